@@ -1,0 +1,80 @@
+//! Command-line arguments, turned once into validated library configurations.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Spatiotemporal blue noise masks: generate them, measure them.
+#[derive(Debug, Parser)]
+#[command(name = "stbn", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Generate a scalar mask by void and cluster, write it, and report its quality.
+    Generate(GenerateArgs),
+    /// Print quality scores of several masks side by side.
+    Compare(CompareArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// Axis sizes, x first (1 to 8 axes).
+    #[arg(long, default_value = "64x64x16")]
+    pub size: String,
+    /// Axis groups: 2D, 3D, 2Dx1D, 2Dx1Dx1D, 2Dx2D, … (default: 2D, 2Dx1D or 2Dx1Dx1D by axis count).
+    #[arg(long)]
+    pub groups: Option<String>,
+    /// σ for every axis, or one per axis separated by commas.
+    #[arg(long, default_value = "1.9", allow_hyphen_values = true)]
+    pub sigma: String,
+    /// Weight per group, separated by commas (default 1 each).
+    #[arg(long, allow_hyphen_values = true)]
+    pub weights: Option<String>,
+    /// Fraction of cells on in the initial pattern, in (0, 0.5].
+    #[arg(long, default_value_t = stbn_core::DEFAULT_DENSITY, allow_hyphen_values = true)]
+    pub density: f64,
+    /// Random seed; the same seed gives the same bytes.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Axes whose distances do not wrap (e.g. `z` or `x,y`).
+    #[arg(long, value_delimiter = ',')]
+    pub non_toroidal: Vec<String>,
+    /// Kernel cutoff per axis (NVIDIA's rule).
+    #[arg(long, default_value_t = stbn_core::kernel::DEFAULT_CUTOFF, conflicts_with = "untruncated", allow_hyphen_values = true)]
+    pub cutoff: f64,
+    /// Use the whole Gaussian kernel (radius half the axis).
+    #[arg(long)]
+    pub untruncated: bool,
+    /// Re-rank within each XY slice so every frame's histogram is exactly flat.
+    #[arg(long)]
+    pub per_slice: bool,
+    /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16.
+    #[arg(long, default_value = "png8")]
+    pub format: String,
+    /// Output folder.
+    #[arg(long, default_value = "stbn-out")]
+    pub out: PathBuf,
+    /// Largest memory estimate accepted, e.g. 8GiB, 512MiB or bytes.
+    #[arg(long, default_value = "8GiB")]
+    pub memory_limit: String,
+    /// Skip the quality report.
+    #[arg(long)]
+    pub no_report: bool,
+    /// No progress bar.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Masks to compare: folders, strip PNGs, .npy files.
+    #[arg(required = true)]
+    pub masks: Vec<PathBuf>,
+    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
+    #[arg(long)]
+    pub slice_height: Option<usize>,
+}

@@ -1,0 +1,194 @@
+//! `stbn generate`: arguments → validated config → ranks → files + manifest → quality report.
+
+use std::time::Instant;
+
+use stbn_core::{AxisGroups, ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
+use stbn_io::{Format, MANIFEST_NAME, Manifest};
+
+use crate::args::GenerateArgs;
+use crate::error::{CliError, output};
+use crate::progress::Bar;
+use crate::quality::{fmt, fmt_temporal, scores};
+
+/// Published scores of NVIDIA's 128×128×64 STBN mask (design notes §7).
+const NVIDIA_TEMPORAL: f64 = 0.00510;
+const NVIDIA_XY: f64 = 0.0155;
+const NVIDIA_Z: f64 = 0.040;
+
+pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
+    let (config, format) = configure(args)?;
+    let mut bar = Bar::new(args.quiet);
+    let start = Instant::now();
+    let ranks = config.generate(&mut bar)?;
+    bar.finish();
+    let secs = start.elapsed().as_secs_f64();
+    let ranks = if args.per_slice {
+        ranks.per_slice()
+    } else {
+        ranks
+    };
+    let shape = config.shape();
+    outln!(
+        "generated {} {} (sigma {}, seed {}) in {secs:.3} s ({:.2} M ranks/s)",
+        shape.size_string(),
+        config.groups(),
+        join(config.sigma()),
+        config.seed(),
+        shape.cells() as f64 / secs.max(1e-9) / 1e6
+    );
+
+    let stem = format!("stbn_scalar_{}_{}", config.groups(), shape.size_string());
+    let files = stbn_io::write_ranks(&args.out, &stem, &ranks, format).map_err(output)?;
+    let manifest = Manifest {
+        manifest_version: 1,
+        kind: "scalar".into(),
+        shape: shape.dims().to_vec(),
+        format: format.name().into(),
+        files: files.clone(),
+        values: format.value_rule().into(),
+        rank_domain: if args.per_slice {
+            "per-slice"
+        } else {
+            "global"
+        }
+        .into(),
+        groups: config.groups().to_string(),
+        sigma: config.sigma().to_vec(),
+        group_weights: config.weights().to_vec(),
+        toroidal: shape.toroidal().to_vec(),
+        density: config.density(),
+        seed: config.seed(),
+        kernel_cutoff: match config.truncation() {
+            Truncation::Cutoff(c) => Some(c),
+            Truncation::None => None,
+        },
+        algorithm: "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        wall_time_s: secs,
+    };
+    manifest
+        .write(&args.out.join(MANIFEST_NAME))
+        .map_err(output)?;
+    outln!(
+        "wrote {} file{} and {MANIFEST_NAME} to {} ({})",
+        files.len(),
+        if files.len() == 1 { "" } else { "s" },
+        args.out.display(),
+        format.name()
+    );
+
+    if !args.no_report {
+        let s = scores(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
+        outln!("quality of the 8-bit values        this mask   NVIDIA 128x128x64 (published)");
+        outln!(
+            "  FAST temporal metric (last 32)   {:>9}   {NVIDIA_TEMPORAL:.5}",
+            fmt_temporal(s.temporal)
+        );
+        outln!(
+            "  XY low-frequency ratio           {:>9}   {NVIDIA_XY:.4}",
+            fmt(s.xy)
+        );
+        outln!(
+            "  Z low-frequency ratio            {:>9}   {NVIDIA_Z:.4}",
+            fmt(s.z)
+        );
+    }
+    Ok(())
+}
+
+fn join(v: &[f64]) -> String {
+    let first = v[0];
+    if v.iter().all(|&s| s == first) {
+        return first.to_string();
+    }
+    v.iter()
+        .map(|s| s.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Every argument checked, before anything is computed or written.
+fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> {
+    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+    let mut b = VoidAndClusterBuilder::new(&dims)
+        .sigma(&numbers("sigma", &args.sigma)?)
+        .density(args.density)
+        .seed(args.seed)
+        .memory_limit(bytes(&args.memory_limit)?)
+        .truncation(if args.untruncated {
+            Truncation::None
+        } else {
+            Truncation::Cutoff(args.cutoff)
+        });
+    if let Some(g) = &args.groups {
+        b = b.groups(AxisGroups::parse(g)?);
+    }
+    if let Some(w) = &args.weights {
+        b = b.weights(&numbers("weights", w)?);
+    }
+    for name in &args.non_toroidal {
+        let axis = single_char(name)
+            .and_then(stbn_core::axis_index)
+            .filter(|&a| a < dims.len())
+            .ok_or_else(|| {
+                let names: String = stbn_core::AXIS_NAMES[..dims.len()].iter().collect();
+                CliError::Usage(format!(
+                    "--non-toroidal '{name}' is not an axis of this {}-axis shape; expected one of {names}",
+                    dims.len()
+                ))
+            })?;
+        b = b.non_toroidal(axis);
+    }
+    let format: Format = args
+        .format
+        .parse()
+        .map_err(|e: String| CliError::Usage(format!("--format: {e}")))?;
+    if args.out.exists() && !args.out.is_dir() {
+        return Err(CliError::Usage(format!(
+            "--out {} is a file; expected a folder (new or existing)",
+            args.out.display()
+        )));
+    }
+    Ok((b.build()?, format))
+}
+
+fn single_char(s: &str) -> Option<char> {
+    let mut it = s.trim().chars();
+    let c = it.next()?;
+    it.next().is_none().then_some(c)
+}
+
+fn numbers(name: &str, text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|p| {
+            p.trim().parse::<f64>().map_err(|_| {
+                CliError::Usage(format!(
+                    "--{name} '{text}': '{p}' is not a number; expected one value or one per axis, like 1.9 or 1.9,1.9,1.5"
+                ))
+            })
+        })
+        .collect()
+}
+
+fn bytes(text: &str) -> Result<u64, CliError> {
+    let t = text.trim();
+    let (num, mult) = [
+        ("GiB", 1u64 << 30),
+        ("MiB", 1 << 20),
+        ("KiB", 1 << 10),
+        ("B", 1),
+    ]
+    .iter()
+    .find_map(|(suffix, m)| t.strip_suffix(suffix).map(|n| (n, *m)))
+    .unwrap_or((t, 1));
+    num.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .map(|v| (v * mult as f64) as u64)
+        .ok_or_else(|| {
+            CliError::Usage(format!(
+                "--memory-limit '{text}' is invalid; expected a size like 8GiB, 512MiB or 1000000"
+            ))
+        })
+}

@@ -1,0 +1,45 @@
+//! `stbn`: generate spatiotemporal blue noise masks and report their quality.
+
+/// `println!` that ignores a closed stdout (e.g. piped into `head`) instead of panicking.
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
+mod args;
+mod compare;
+mod error;
+mod generate;
+mod progress;
+mod quality;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    let cli = match args::Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code())
+        }
+    }
+}
+
+fn run(cli: args::Cli) -> Result<(), error::CliError> {
+    match cli.command {
+        args::Command::Generate(a) => generate::run(&a),
+        args::Command::Compare(a) => compare::run(&a),
+    }
+}

@@ -1,0 +1,94 @@
+//! Low-frequency power ratios of XY slices and of sequences along z.
+
+use rayon::prelude::*;
+use rustfft::num_complex::Complex32;
+
+use crate::ScalarMask;
+use crate::fft::{Plan2d, freq, plan_1d};
+
+/// Radial frequency (cycles/pixel) below which XY power counts as low.
+pub const XY_LOW_CUTOFF: f64 = 0.1;
+/// Frequency (cycles/frame) up to which z power counts as low: the lowest quarter.
+pub const Z_LOW_CUTOFF: f64 = 0.125;
+
+/// (Fraction of non-DC power of each XY slice below 0.1 cycles/pixel, averaged over slices)
+/// ÷ (the area fraction of those frequencies). `None` if the slice has no such frequency.
+pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
+    let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
+    let low: Vec<bool> = (0..w * h)
+        .map(|i| {
+            let (fx, fy) = (freq(i % w, w), freq(i / w, h));
+            i != 0 && (fx * fx + fy * fy).sqrt() < XY_LOW_CUTOFF
+        })
+        .collect();
+    let n_low = low.iter().filter(|&&l| l).count();
+    if n_low == 0 {
+        return None;
+    }
+    let white = n_low as f64 / (w * h - 1) as f64;
+    let plan = Plan2d::new(w, h);
+    let s = w * h;
+    let fractions: Vec<f64> = mask
+        .values()
+        .par_chunks(s)
+        .map_init(
+            || (vec![0f32; s], Vec::new(), Vec::new()),
+            |(p, b, c), slice| {
+                plan.power(slice, p, b, c);
+                let total: f64 = p[1..].iter().map(|&v| v as f64).sum();
+                let lowp: f64 = p
+                    .iter()
+                    .zip(&low)
+                    .filter(|(_, l)| **l)
+                    .map(|(&v, _)| v as f64)
+                    .sum();
+                if total > 0.0 { lowp / total } else { 0.0 }
+            },
+        )
+        .collect();
+    Some(fractions.iter().sum::<f64>() / fractions.len() as f64 / white)
+}
+
+/// (Fraction of non-DC power of each pixel's sequence along z in the lowest quarter of
+/// frequencies, averaged) ÷ (its white-noise value). `None` without a z axis of length ≥ 8.
+pub fn z_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
+    let dims = mask.dims();
+    if dims.len() < 3 {
+        return None;
+    }
+    let z = dims[2];
+    let s = dims[0] * dims[1];
+    let low: Vec<bool> = (0..z)
+        .map(|k| k != 0 && freq(k, z) <= Z_LOW_CUTOFF + 1e-12)
+        .collect();
+    let n_low = low.iter().filter(|&&l| l).count();
+    if n_low == 0 {
+        return None;
+    }
+    let white = n_low as f64 / (z - 1) as f64;
+    let plan = plan_1d(z);
+    let blocks = mask.values().len() / (s * z);
+    let values = mask.values();
+    let sum: f64 = (0..blocks * s)
+        .into_par_iter()
+        .map_init(
+            || vec![Complex32::default(); z],
+            |buf, i| {
+                let (block, pix) = (i / s, i % s);
+                for (k, b) in buf.iter_mut().enumerate() {
+                    *b = Complex32::new(values[block * s * z + k * s + pix], 0.0);
+                }
+                plan.process(buf);
+                let total: f64 = buf[1..].iter().map(|c| c.norm_sqr() as f64).sum();
+                let lowp: f64 = buf
+                    .iter()
+                    .zip(&low)
+                    .filter(|(_, l)| **l)
+                    .map(|(c, _)| c.norm_sqr() as f64)
+                    .sum();
+                if total > 0.0 { lowp / total } else { 0.0 }
+            },
+        )
+        .sum();
+    Some(sum / (blocks * s) as f64 / white)
+}

@@ -1,0 +1,131 @@
+//! FAST's temporal metric (Donnelly et al. 2024): how fast a thresholded, blurred,
+//! EMA-accumulated mask converges, frame by frame.
+
+use rayon::prelude::*;
+use stbn_core::rng::SplitMix64;
+
+use crate::{AnalysisError, GaussianBlur, ScalarMask};
+
+/// Settings of the metric; the defaults are FAST's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TemporalParams {
+    /// Stratified random thresholds.
+    pub thresholds: usize,
+    /// σ of the toroidal Gaussian blur, in pixels.
+    pub sigma: f64,
+    /// EMA weight of the newest frame.
+    pub alpha: f64,
+    /// Frames to run; masks with fewer slices loop.
+    pub frames: usize,
+    /// Seed of the threshold jitter.
+    pub seed: u64,
+}
+
+impl Default for TemporalParams {
+    fn default() -> Self {
+        Self {
+            thresholds: 256,
+            sigma: 1.3435,
+            alpha: 0.1,
+            frames: 64,
+            seed: 0,
+        }
+    }
+}
+
+/// The per-frame curve and its summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TemporalCurve {
+    /// RMS over thresholds of the spatial standard deviation of the blurred EMA image.
+    pub per_frame: Vec<f64>,
+}
+
+impl TemporalCurve {
+    /// Mean of the last `k` frames (all frames if fewer).
+    pub fn mean_last(&self, k: usize) -> f64 {
+        let tail = &self.per_frame[self.per_frame.len().saturating_sub(k)..];
+        tail.iter().sum::<f64>() / tail.len() as f64
+    }
+
+    /// FAST's summary: the mean of the last 32 frames.
+    pub fn score(&self) -> f64 {
+        self.mean_last(32)
+    }
+}
+
+/// For each of `thresholds` stratified thresholds t: the binary slices `[v < t]`, blurred,
+/// accumulated by an EMA over frames (the first frame starts the average); per frame, the
+/// spatial variance, averaged over thresholds; the curve is its square root.
+pub fn fast_temporal_metric(
+    mask: &ScalarMask,
+    params: &TemporalParams,
+) -> Result<TemporalCurve, AnalysisError> {
+    if !(params.alpha > 0.0 && params.alpha <= 1.0) {
+        return Err(AnalysisError::Parameter {
+            name: "alpha",
+            value: params.alpha,
+            expected: "a number in (0, 1]",
+        });
+    }
+    if !(params.sigma.is_finite() && params.sigma > 0.0) {
+        return Err(AnalysisError::Parameter {
+            name: "sigma",
+            value: params.sigma,
+            expected: "a finite number > 0",
+        });
+    }
+    if params.thresholds == 0 || params.frames == 0 {
+        return Err(AnalysisError::Parameter {
+            name: "thresholds/frames",
+            value: 0.0,
+            expected: "at least 1",
+        });
+    }
+    let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
+    let s = w * h;
+    let slices = mask.slices();
+    let blur = GaussianBlur::new(params.sigma);
+    let mut rng = SplitMix64::new(params.seed, 0x7E3);
+    let ts: Vec<f32> = (0..params.thresholds)
+        .map(|i| ((i as f64 + rng.next_f64()) / params.thresholds as f64) as f32)
+        .collect();
+    let alpha = params.alpha as f32;
+    let frames = params.frames;
+    let per_threshold: Vec<Vec<f64>> = ts
+        .par_iter()
+        .map_init(
+            || (vec![0f32; s], vec![0f32; s], vec![0f32; s], Vec::new()),
+            |(bin, blurred, ema, tmp), &t| {
+                let mut var = Vec::with_capacity(frames);
+                for f in 0..frames {
+                    let slice = &mask.values()[(f % slices) * s..][..s];
+                    for (b, &v) in bin.iter_mut().zip(slice) {
+                        *b = if v < t { 1.0 } else { 0.0 };
+                    }
+                    blur.apply(bin, blurred, w, h, tmp);
+                    if f == 0 {
+                        ema.copy_from_slice(blurred);
+                    } else {
+                        for (e, &b) in ema.iter_mut().zip(blurred.iter()) {
+                            *e += alpha * (b - *e);
+                        }
+                    }
+                    let mean = ema.iter().map(|&v| v as f64).sum::<f64>() / s as f64;
+                    let v = ema
+                        .iter()
+                        .map(|&v| (v as f64 - mean) * (v as f64 - mean))
+                        .sum::<f64>()
+                        / s as f64;
+                    var.push(v);
+                }
+                var
+            },
+        )
+        .collect();
+    let per_frame = (0..frames)
+        .map(|f| {
+            (per_threshold.iter().map(|v| v[f]).sum::<f64>() / params.thresholds as f64).sqrt()
+        })
+        .collect();
+    Ok(TemporalCurve { per_frame })
+}

@@ -1,0 +1,63 @@
+//! Checks against published data: NVIDIA's 128×128×64 STBN mask and FAST's own curve for it.
+//! Runs only when STBN_REFERENCE_DIR points at the reference folder (CI sets it).
+
+use std::path::PathBuf;
+
+use stbn_analysis::{
+    TemporalParams, fast_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
+};
+use stbn_io::{LoadOptions, load};
+
+fn reference_dir() -> Option<PathBuf> {
+    match std::env::var_os("STBN_REFERENCE_DIR") {
+        Some(d) => Some(PathBuf::from(d)),
+        None => {
+            println!("skipped: STBN_REFERENCE_DIR is not set");
+            None
+        }
+    }
+}
+
+#[test]
+fn reproduces_fast_temporal_curve_for_nvidia_stbn() {
+    let Some(dir) = reference_dir() else { return };
+    let mask = load(
+        &dir.join("nvidia_stbn_128x128x64_strip.png"),
+        &LoadOptions::default(),
+    )
+    .expect("reference strip loads");
+    assert_eq!(mask.dims, vec![128, 128, 64]);
+    let mask = mask.to_scalar();
+    let want: Vec<f64> =
+        std::fs::read_to_string(dir.join("nvidia_stbn_128x128x64_fast_temporal.csv"))
+            .unwrap()
+            .lines()
+            .filter_map(|l| l.split(',').next_back()?.trim().parse().ok())
+            .collect();
+    assert_eq!(want.len(), 64);
+    let curve = fast_temporal_metric(&mask, &TemporalParams::default()).unwrap();
+    let mut worst = 0f64;
+    for (f, (&a, &b)) in curve.per_frame.iter().zip(&want).enumerate() {
+        let rel = (a - b).abs() / b;
+        worst = worst.max(rel);
+        assert!(
+            rel < 0.01,
+            "frame {f}: ours {a:.6} vs FAST {b:.6} ({:.2}%)",
+            rel * 100.0
+        );
+    }
+    let want_mean = want[32..].iter().sum::<f64>() / 32.0;
+    println!(
+        "last-32 mean: ours {:.6}, FAST {want_mean:.6}; worst frame {:.3}%",
+        curve.score(),
+        worst * 100.0
+    );
+    assert!((curve.score() - want_mean).abs() / want_mean < 0.01);
+    assert!((want_mean - 0.005100).abs() < 1e-5);
+
+    let xy = xy_low_frequency_ratio(&mask).unwrap();
+    let z = z_low_frequency_ratio(&mask).unwrap();
+    println!("NVIDIA XY LF ratio {xy:.4}, Z LF ratio {z:.4}");
+    assert!((0.010..0.020).contains(&xy), "XY ratio {xy}");
+    assert!((0.035..0.045).contains(&z), "Z ratio {z}");
+}

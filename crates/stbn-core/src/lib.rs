@@ -1,0 +1,45 @@
+//! Spatiotemporal blue noise masks: the mask model and the generators.
+//!
+//! A mask is a D-dimensional array of values tiled toroidally; its axes are split into
+//! groups, and each group should look like blue noise when the other axes are held fixed
+//! (the supplement's eq. 1). [`VoidAndClusterBuilder`] validates a configuration once;
+//! [`VoidAndCluster::generate`] ranks every cell.
+//!
+//! ```
+//! use stbn_core::{AxisGroups, Silent, VoidAndClusterBuilder};
+//! let vac = VoidAndClusterBuilder::new(&[16, 16, 4])
+//!     .groups(AxisGroups::parse("2Dx1D")?)
+//!     .seed(7)
+//!     .build()?;
+//! let ranks = vac.generate(&mut Silent)?;
+//! assert!(ranks.is_permutation());
+//! let bytes = ranks.to_u8();
+//! # let _ = bytes;
+//! # Ok::<(), stbn_core::CoreError>(())
+//! ```
+
+mod config;
+mod error;
+mod groups;
+pub mod kernel;
+mod mask;
+mod progress;
+mod ranks;
+pub mod rng;
+mod shape;
+pub mod vac;
+
+pub use config::{
+    BYTES_PER_CELL, DEFAULT_DENSITY, DEFAULT_MEMORY_LIMIT, DEFAULT_SIGMA, VoidAndCluster,
+    VoidAndClusterBuilder, default_groups,
+};
+pub use error::CoreError;
+pub use groups::AxisGroups;
+pub use kernel::Truncation;
+pub use mask::ScalarMask;
+pub use progress::{Event, Flow, Observer, Phase, Silent};
+pub use ranks::{RankDomain, Ranks};
+pub use shape::{AXIS_NAMES, MAX_CELLS, Shape, axis_index, axis_name, parse_size};
+
+/// Most axes a mask may have.
+pub const MAX_AXES: usize = 8;

@@ -1,0 +1,96 @@
+//! Push-model progress reporting with cancellation.
+
+use std::time::Duration;
+
+/// Stages of a generator run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// Choosing and relaxing the initial binary pattern.
+    InitialPattern,
+    /// Phase 1: removing tightest clusters from the initial pattern.
+    RemoveClusters,
+    /// Phase 2: filling the largest voids up to half the cells.
+    FillVoids,
+    /// Phase 3: the second half, with the roles of on and off cells swapped.
+    SecondHalf,
+    /// Anything after ranking (value conversion, re-ranking per slice).
+    Finishing,
+}
+
+impl Phase {
+    /// A short human-readable name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::InitialPattern => "initial pattern",
+            Phase::RemoveClusters => "phase 1",
+            Phase::FillVoids => "phase 2",
+            Phase::SecondHalf => "phase 3",
+            Phase::Finishing => "finishing",
+        }
+    }
+}
+
+/// What a generator tells its observer.
+#[derive(Debug)]
+pub enum Event<'a> {
+    /// The run started; `total` units of work follow (ranks for void and cluster).
+    Started {
+        /// Units of work.
+        total: u64,
+    },
+    /// A new stage began.
+    Phase(Phase),
+    /// `done` of `total` units are finished.
+    Progress {
+        /// Units finished.
+        done: u64,
+        /// Units in all.
+        total: u64,
+    },
+    /// The ranks so far (`u32::MAX` where not yet ranked); sent when the observer asks.
+    Snapshot {
+        /// One entry per cell.
+        ranks: &'a [u32],
+    },
+    /// The run ended successfully.
+    Finished {
+        /// Wall time of the run.
+        elapsed: Duration,
+    },
+}
+
+/// What the observer wants next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    /// Keep going.
+    Continue,
+    /// Stop as soon as possible; the generator returns [`crate::CoreError::Cancelled`].
+    Cancel,
+}
+
+/// Receives events as they happen, on the generator's thread.
+pub trait Observer {
+    /// Handles one event; returning [`Flow::Cancel`] stops the run.
+    fn event(&mut self, event: Event<'_>) -> Flow;
+
+    /// Whether the next progress report should come with a snapshot of the ranks.
+    fn wants_snapshot(&self) -> bool {
+        false
+    }
+}
+
+/// An observer that ignores everything.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct Silent;
+
+impl Observer for Silent {
+    fn event(&mut self, _: Event<'_>) -> Flow {
+        Flow::Continue
+    }
+}
+
+impl<F: FnMut(Event<'_>) -> Flow> Observer for F {
+    fn event(&mut self, event: Event<'_>) -> Flow {
+        self(event)
+    }
+}

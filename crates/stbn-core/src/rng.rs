@@ -1,0 +1,82 @@
+//! A small, fully specified random number generator, so that the same seed gives the same
+//! mask on every platform and with every version of every dependency.
+
+/// SplitMix64 (Steele, Lea, Flood 2014): 64-bit state, passes BigCrush, trivially seekable.
+#[derive(Debug, Clone)]
+pub struct SplitMix64 {
+    state: u64,
+}
+
+impl SplitMix64 {
+    /// A generator for `seed`, on the numbered sub-stream `stream` (independent uses of one
+    /// seed take different streams).
+    pub fn new(seed: u64, stream: u64) -> Self {
+        let mut s = Self {
+            state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03),
+        };
+        s.next_u64();
+        s
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `0..n` (n > 0), by Lemire's multiply-shift with rejection: unbiased.
+    pub fn below(&mut self, n: u64) -> u64 {
+        debug_assert!(n > 0);
+        let threshold = n.wrapping_neg() % n;
+        loop {
+            let m = (self.next_u64() as u128) * (n as u128);
+            if (m as u64) >= threshold {
+                return (m >> 64) as u64;
+            }
+        }
+    }
+
+    /// Uniform in [0, 1) with 53 random bits.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+/// A seeded uniformly random permutation of `0..n` (Fisher–Yates).
+pub fn permutation(n: usize, seed: u64, stream: u64) -> Vec<u32> {
+    let mut rng = SplitMix64::new(seed, stream);
+    let mut p: Vec<u32> = (0..n as u32).collect();
+    for i in (1..n).rev() {
+        let j = rng.below(i as u64 + 1) as usize;
+        p.swap(i, j);
+    }
+    p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn below_stays_in_range_and_covers_it() {
+        let mut r = SplitMix64::new(7, 0);
+        let mut seen = [0u32; 5];
+        for _ in 0..5000 {
+            seen[r.below(5) as usize] += 1;
+        }
+        assert!(seen.iter().all(|&c| (850..1150).contains(&c)), "{seen:?}");
+    }
+
+    #[test]
+    fn permutation_is_a_permutation_and_seeded() {
+        let p = permutation(1000, 3, 1);
+        let mut s = p.clone();
+        s.sort_unstable();
+        assert!(s.iter().enumerate().all(|(i, &v)| v as usize == i));
+        assert_eq!(p, permutation(1000, 3, 1));
+        assert_ne!(p, permutation(1000, 4, 1));
+    }
+}

@@ -1,0 +1,372 @@
+//! The fast generator: incremental fixed-point energies, a tournament tree per search.
+
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::Instant;
+
+use super::tree::{FANOUT, MinTree};
+use super::window::Window;
+use super::{cluster_key, initial_cells, relax_limit, tie_keys, void_key};
+use crate::kernel::MAX_ENERGY;
+use crate::{CoreError, Event, Flow, Observer, Phase, RankDomain, Ranks, VoidAndCluster};
+
+/// Ranks between progress reports.
+const REPORT_EVERY: usize = 1024;
+
+/// Energies and on/off state during relaxation, where cells move both ways.
+struct State<'a> {
+    win: &'a Window,
+    tie: &'a [u32],
+    f: Vec<u32>,
+    on: Vec<bool>,
+    dirty: Vec<u32>,
+    stamp: Vec<u32>,
+    epoch: u32,
+}
+
+impl<'a> State<'a> {
+    fn new(win: &'a Window, tie: &'a [u32], f: Vec<u32>, on: Vec<bool>) -> Self {
+        let blocks = f.len().div_ceil(FANOUT);
+        Self {
+            win,
+            tie,
+            f,
+            on,
+            dirty: Vec::with_capacity(256),
+            stamp: vec![0; blocks],
+            epoch: 0,
+        }
+    }
+
+    /// Turns `cell` on (`ON`) or off, updating energies and collecting every leaf block
+    /// touched.
+    fn toggle<const ON: bool>(&mut self, cell: usize) {
+        self.on[cell] = ON;
+        if self.epoch == u32::MAX {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 0;
+        }
+        self.epoch += 1;
+        self.dirty.clear();
+        let epoch = self.epoch;
+        let (dirty, stamp) = (&mut self.dirty, &mut self.stamp);
+        let mut mark = |b: usize| {
+            if stamp[b] != epoch {
+                stamp[b] = epoch;
+                dirty.push(b as u32);
+            }
+        };
+        mark(cell / FANOUT);
+        self.win.apply::<ON, u32>(&mut self.f, cell, |s, e| {
+            for b in s / FANOUT..=(e - 1) / FANOUT {
+                mark(b);
+            }
+        });
+    }
+
+    fn void_tree(&self) -> MinTree {
+        MinTree::build(self.f.len(), |i| self.void_key(i))
+    }
+
+    fn cluster_tree(&self) -> MinTree {
+        MinTree::build(self.f.len(), |i| self.cluster_key(i))
+    }
+
+    #[inline(always)]
+    fn void_key(&self, i: usize) -> u64 {
+        if self.on[i] {
+            u64::MAX
+        } else {
+            void_key(self.f[i], self.tie[i])
+        }
+    }
+
+    #[inline(always)]
+    fn cluster_key(&self, i: usize) -> u64 {
+        if self.on[i] {
+            cluster_key(self.f[i], self.tie[i])
+        } else {
+            u64::MAX
+        }
+    }
+
+    fn refresh_voids(&self, tree: &mut MinTree) {
+        let key = |i: usize| self.void_key(i);
+        for &b in &self.dirty {
+            tree.refresh(b as usize, &key, false);
+        }
+    }
+
+    fn refresh_clusters(&self, tree: &mut MinTree) {
+        let key = |i: usize| self.cluster_key(i);
+        for &b in &self.dirty {
+            tree.refresh(b as usize, &key, false);
+        }
+    }
+}
+
+/// Flag bit of packed keys: set for cells that are no longer candidates.
+const TAKEN: u64 = 1 << 63;
+
+/// One monotone search of phases 1–3 over packed keys `flag | e << 32 | t`, where `e` is the
+/// energy (voids) or `MAX_ENERGY − energy` (clusters) and `t` the tie key (voids) or its
+/// complement (clusters). Every step only adds kernel weights to `e`, so keys only grow and
+/// the tree repairs only blocks whose winner was touched.
+struct Search<'a> {
+    win: &'a Window,
+    keys: Vec<u64>,
+    tree: MinTree,
+    dirty: Vec<u32>,
+    stamp: Vec<u32>,
+    epoch: u32,
+}
+
+impl<'a> Search<'a> {
+    /// Largest voids among off cells.
+    fn voids(win: &'a Window, f: &[u32], on: &[bool], tie: &[u32]) -> Self {
+        let keys = (0..f.len())
+            .map(|i| void_key(f[i], tie[i]) | if on[i] { TAKEN } else { 0 })
+            .collect();
+        Self::new(win, keys)
+    }
+
+    /// Tightest clusters among on cells.
+    fn clusters(win: &'a Window, f: &[u32], on: &[bool], tie: &[u32]) -> Self {
+        let keys = (0..f.len())
+            .map(|i| {
+                let e = MAX_ENERGY - f[i] as u64;
+                (e << 32) | (!tie[i]) as u64 | if on[i] { 0 } else { TAKEN }
+            })
+            .collect();
+        Self::new(win, keys)
+    }
+
+    fn new(win: &'a Window, keys: Vec<u64>) -> Self {
+        let blocks = keys.len().div_ceil(FANOUT);
+        let tree = MinTree::build(keys.len(), |i| keys[i]);
+        Self {
+            win,
+            keys,
+            tree,
+            dirty: Vec::with_capacity(256),
+            stamp: vec![0; blocks],
+            epoch: 0,
+        }
+    }
+
+    /// The best candidate.
+    #[inline]
+    fn best(&self) -> usize {
+        self.tree.root().1
+    }
+
+    /// Removes `cell` from the candidates and adds its kernel to its window.
+    fn take(&mut self, cell: usize) {
+        self.keys[cell] |= TAKEN;
+        if self.epoch == u32::MAX {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 0;
+        }
+        self.epoch += 1;
+        self.dirty.clear();
+        let epoch = self.epoch;
+        let (dirty, stamp, tree) = (&mut self.dirty, &mut self.stamp, &self.tree);
+        let mut mark = |b: usize| {
+            if stamp[b] != epoch {
+                stamp[b] = epoch;
+                dirty.push(b as u32);
+            }
+        };
+        mark(cell / FANOUT);
+        self.win.apply::<true, u64>(&mut self.keys, cell, |s, e| {
+            for b in s / FANOUT..=(e - 1) / FANOUT {
+                let a = tree.block_arg(b);
+                if a >= s && a < e {
+                    mark(b);
+                }
+            }
+        });
+        for &b in &self.dirty {
+            self.tree.refresh_keys(b as usize, &self.keys, true);
+        }
+    }
+
+    /// Adds `offset[i]` to the energy part of every key, then rebuilds the tree.
+    fn shift(&mut self, offset: impl Fn(usize) -> u32) {
+        for (i, k) in self.keys.iter_mut().enumerate() {
+            *k += (offset(i) as u64) << 32;
+        }
+        let keys = &self.keys;
+        self.tree = MinTree::build(keys.len(), |i| keys[i]);
+    }
+}
+
+impl VoidAndCluster {
+    /// Ranks every cell. Deterministic: the same configuration and seed give the same ranks
+    /// on every machine (phases 1 and 2 run on two threads, on separate copies).
+    pub fn generate(&self, observer: &mut dyn Observer) -> Result<Ranks, CoreError> {
+        let start = Instant::now();
+        let n = self.shape.cells();
+        let total = n as u64;
+        let stop = |flow: Flow| {
+            if flow == Flow::Cancel {
+                Err(CoreError::Cancelled)
+            } else {
+                Ok(())
+            }
+        };
+        stop(observer.event(Event::Started { total }))?;
+        stop(observer.event(Event::Phase(Phase::InitialPattern)))?;
+        if n == 1 {
+            stop(observer.event(Event::Finished {
+                elapsed: start.elapsed(),
+            }))?;
+            return Ok(Ranks::new(self.shape.clone(), vec![0], RankDomain::Global));
+        }
+        let win = Window::new(&self.shape, &self.kernel);
+        let tie = tie_keys(n, self.seed);
+        let ones = self.initial_ones();
+        let mut st = State::new(&win, &tie, vec![0; n], vec![false; n]);
+        for c in initial_cells(n, ones, self.seed) {
+            st.on[c as usize] = true;
+            win.apply::<true, u32>(&mut st.f, c as usize, |_, _| {});
+        }
+
+        // Relaxation: both searches at once, energies going both ways.
+        {
+            let mut voids = st.void_tree();
+            let mut clusters = st.cluster_tree();
+            for step in 0..relax_limit(n) {
+                if step % REPORT_EVERY == REPORT_EVERY - 1 {
+                    stop(observer.event(Event::Progress { done: 0, total }))?;
+                }
+                let (_, c) = clusters.root();
+                st.toggle::<false>(c);
+                st.refresh_voids(&mut voids);
+                st.refresh_clusters(&mut clusters);
+                let (_, v) = voids.root();
+                if v == c {
+                    st.toggle::<true>(c);
+                    break;
+                }
+                st.toggle::<true>(v);
+                st.refresh_voids(&mut voids);
+                st.refresh_clusters(&mut clusters);
+            }
+        }
+
+        let mut ranks = vec![u32::MAX; n];
+        let cancel = AtomicBool::new(false);
+        let removed = AtomicU64::new(0);
+        let clusters = Search::clusters(&win, &st.f, &st.on, &tie);
+        let voids = Search::voids(&win, &st.f, &st.on, &tie);
+        drop(st);
+        let result = std::thread::scope(|s| {
+            let phase1 = s.spawn(|| remove_clusters(clusters, ones, &cancel, &removed));
+            let r = self.fill_voids(voids, &mut ranks, ones, observer, &cancel, &removed);
+            if r.is_err() {
+                cancel.store(true, Ordering::Relaxed);
+            }
+            let order = phase1.join().expect("phase 1 thread panicked");
+            r.map(|()| order)
+        })?;
+        let order = result.ok_or(CoreError::Cancelled)?;
+        for (k, &c) in order.iter().enumerate() {
+            ranks[c as usize] = (ones - 1 - k) as u32;
+        }
+        stop(observer.event(Event::Progress { done: total, total }))?;
+        stop(observer.event(Event::Finished {
+            elapsed: start.elapsed(),
+        }))?;
+        Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
+    }
+
+    /// Phases 2 and 3 on the calling thread.
+    fn fill_voids(
+        &self,
+        mut search: Search<'_>,
+        ranks: &mut [u32],
+        ones: usize,
+        observer: &mut dyn Observer,
+        cancel: &AtomicBool,
+        removed: &AtomicU64,
+    ) -> Result<(), CoreError> {
+        let n = ranks.len();
+        let total = n as u64;
+        let half = n / 2;
+        let non_toroidal = self.shape.toroidal().iter().any(|t| !t);
+        if observer.event(Event::Phase(Phase::FillVoids)) == Flow::Cancel {
+            return Err(CoreError::Cancelled);
+        }
+        let mut second_half = false;
+        for rank in ones..n {
+            if !second_half && rank >= half {
+                second_half = true;
+                if observer.event(Event::Phase(Phase::SecondHalf)) == Flow::Cancel {
+                    return Err(CoreError::Cancelled);
+                }
+                if non_toroidal {
+                    // The tightest cluster of off cells maximizes Total − F: shift every energy
+                    // by (max Total − Total) so the same min-search finds it.
+                    let mut totals = vec![0u32; n];
+                    for q in 0..n {
+                        search.win.apply::<true, u32>(&mut totals, q, |_, _| {});
+                    }
+                    let tmax = totals.iter().copied().max().unwrap_or(0);
+                    search.shift(|i| tmax - totals[i]);
+                }
+            }
+            if rank % REPORT_EVERY == 0 {
+                if cancel.load(Ordering::Relaxed) {
+                    return Err(CoreError::Cancelled);
+                }
+                let done = (rank - ones) as u64 + removed.load(Ordering::Relaxed);
+                if observer.event(Event::Progress { done, total }) == Flow::Cancel {
+                    return Err(CoreError::Cancelled);
+                }
+                if observer.wants_snapshot()
+                    && observer.event(Event::Snapshot { ranks }) == Flow::Cancel
+                {
+                    return Err(CoreError::Cancelled);
+                }
+            }
+            let v = search.best();
+            ranks[v] = rank as u32;
+            search.take(v);
+        }
+        Ok(())
+    }
+}
+
+/// Phase 1: removal order of the initial pattern's cells, or `None` if cancelled.
+fn remove_clusters(
+    mut search: Search<'_>,
+    ones: usize,
+    cancel: &AtomicBool,
+    removed: &AtomicU64,
+) -> Option<Vec<u32>> {
+    let mut order = Vec::with_capacity(ones);
+    for k in 0..ones {
+        if k % REPORT_EVERY == 0 {
+            if cancel.load(Ordering::Relaxed) {
+                return None;
+            }
+            removed.store(k as u64, Ordering::Relaxed);
+        }
+        let c = search.best();
+        order.push(c as u32);
+        search.take(c);
+    }
+    removed.store(ones as u64, Ordering::Relaxed);
+    Some(order)
+}
+
+/// Energies after turning on `cells` one at a time through the incremental window update
+/// (for drift checks against [`super::reference::energy_field`]).
+pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> {
+    let win = Window::new(&config.shape, &config.kernel);
+    let mut f = vec![0u32; config.shape.cells()];
+    for &c in cells {
+        win.apply::<true, u32>(&mut f, c, |_, _| {});
+    }
+    f
+}

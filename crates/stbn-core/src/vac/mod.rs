@@ -1,0 +1,57 @@
+//! Void and cluster in D dimensions with axis groups (supplement §4.2, design notes §3).
+//!
+//! Both implementations here make the same choices, so they return identical ranks:
+//! - energies are the fixed-point integers of [`crate::kernel`];
+//! - ties are broken by a seeded random permutation of the cells (`tie`): among equal
+//!   energies the cell with the smallest tie key is the largest void, the one with the
+//!   largest tie key the tightest cluster — no spatial bias;
+//! - the initial pattern is the first `ones` cells of a second seeded permutation, relaxed
+//!   by moving the tightest cluster to the largest void until the move would undo itself;
+//! - phase 1 removes tightest clusters (ranks ones−1 … 0), phase 2 adds largest voids
+//!   (ranks ones … N/2−1), phase 3 adds the tightest cluster of off cells (ranks N/2 … N−1).
+//!
+//! [`VoidAndCluster::generate`](crate::VoidAndCluster::generate) is the fast one;
+//! [`reference::generate`] recomputes every energy from scratch at every step, for tests.
+
+mod fast;
+pub mod reference;
+mod tree;
+mod window;
+
+pub use fast::incremental_energy;
+
+use crate::rng::permutation;
+
+/// Stream of the tie-break permutation.
+const TIE_STREAM: u64 = 1;
+/// Stream of the initial-pattern permutation.
+const PATTERN_STREAM: u64 = 2;
+
+/// The seeded tie-break key of every cell: a permutation of `0..n`.
+pub(crate) fn tie_keys(n: usize, seed: u64) -> Vec<u32> {
+    permutation(n, seed, TIE_STREAM)
+}
+
+/// The cells on in the initial pattern (before relaxation).
+pub(crate) fn initial_cells(n: usize, ones: usize, seed: u64) -> Vec<u32> {
+    let mut p = permutation(n, seed, PATTERN_STREAM);
+    p.truncate(ones);
+    p
+}
+
+/// Most relaxation moves before giving up on a fixed point (it is reached long before).
+pub(crate) fn relax_limit(n: usize) -> usize {
+    4 * n + 16
+}
+
+/// Key of a candidate void: smaller is a larger void.
+#[inline(always)]
+pub(crate) fn void_key(energy: u32, tie: u32) -> u64 {
+    ((energy as u64) << 32) | tie as u64
+}
+
+/// Key of a candidate cluster: smaller is a tighter cluster.
+#[inline(always)]
+pub(crate) fn cluster_key(energy: u32, tie: u32) -> u64 {
+    !void_key(energy, tie)
+}

@@ -1,0 +1,137 @@
+//! The fast generator must return exactly the reference's ranks.
+
+use stbn_core::vac::{incremental_energy, reference};
+use stbn_core::{AxisGroups, Silent, Truncation, VoidAndCluster, VoidAndClusterBuilder};
+
+fn config(dims: &[usize], groups: &str) -> VoidAndClusterBuilder {
+    VoidAndClusterBuilder::new(dims).groups(AxisGroups::parse(groups).unwrap())
+}
+
+fn check(c: VoidAndCluster) {
+    let fast = c.generate(&mut Silent).unwrap();
+    assert!(fast.is_permutation(), "not a permutation: {:?}", c.shape());
+    let slow = reference::generate(&c);
+    assert_eq!(
+        fast.as_slice(),
+        slow.as_slice(),
+        "fast != reference for {:?} {} σ {:?}",
+        c.shape(),
+        c.groups(),
+        c.sigma()
+    );
+}
+
+#[test]
+fn every_preset_matches_the_reference() {
+    for (dims, groups) in [
+        (&[8, 8][..], "2D"),
+        (&[7, 5][..], "2D"),
+        (&[6, 6, 4][..], "2Dx1D"),
+        (&[4, 4, 3, 3][..], "2Dx1Dx1D"),
+        (&[4, 4, 4, 4][..], "2Dx2D"),
+        (&[4, 5, 6][..], "3D"),
+        (&[5, 4, 3][..], "1Dx1Dx1D"),
+        (&[4, 4, 3, 2][..], "3Dx1D"),
+        (&[37][..], "1D"),
+    ] {
+        for seed in [0, 1] {
+            check(config(dims, groups).seed(seed).build().unwrap());
+        }
+    }
+}
+
+#[test]
+fn odd_sizes_and_axes_of_one_and_two() {
+    for dims in [
+        &[3, 5, 7][..],
+        &[4, 4, 2],
+        &[2, 2, 2],
+        &[1, 8, 8],
+        &[8, 1, 8],
+        &[9, 9, 1],
+    ] {
+        check(config(dims, "2Dx1D").seed(3).build().unwrap());
+    }
+    check(config(&[1, 1], "2D").build().unwrap());
+    check(config(&[2, 1], "2D").build().unwrap());
+}
+
+#[test]
+fn non_toroidal_axes_get_a_real_phase_three() {
+    for axis in [0, 1, 2] {
+        check(
+            config(&[6, 5, 6], "2Dx1D")
+                .non_toroidal(axis)
+                .seed(axis as u64)
+                .build()
+                .unwrap(),
+        );
+    }
+    check(
+        config(&[9, 9], "2D")
+            .non_toroidal(0)
+            .non_toroidal(1)
+            .build()
+            .unwrap(),
+    );
+}
+
+#[test]
+fn several_sigmas_cutoffs_and_weights() {
+    for sigma in [
+        &[0.05][..],
+        &[0.7],
+        &[1.5],
+        &[1.9, 1.9, 1.5],
+        &[3.0],
+        &[1000.0],
+    ] {
+        check(
+            config(&[6, 7, 5], "2Dx1D")
+                .sigma(sigma)
+                .seed(9)
+                .build()
+                .unwrap(),
+        );
+    }
+    check(
+        config(&[6, 6, 6], "2Dx1D")
+            .truncation(Truncation::None)
+            .build()
+            .unwrap(),
+    );
+    check(
+        config(&[6, 6, 6], "2Dx1D")
+            .truncation(Truncation::Cutoff(0.2))
+            .build()
+            .unwrap(),
+    );
+    check(
+        config(&[6, 6, 6], "2Dx1D")
+            .weights(&[1.0, 3.5])
+            .density(0.3)
+            .build()
+            .unwrap(),
+    );
+}
+
+#[test]
+fn incremental_energy_does_not_drift() {
+    let c = config(&[9, 7, 6], "2Dx1D").non_toroidal(1).build().unwrap();
+    let n = c.shape().cells();
+    let cells: Vec<usize> = (0..n).filter(|i| (i * 7919) % 5 < 2).collect();
+    let fast = incremental_energy(&c, &cells);
+    let mut on = vec![false; n];
+    for &i in &cells {
+        on[i] = true;
+    }
+    let slow = reference::energy_field(&c, &on, true);
+    let drift = fast
+        .iter()
+        .zip(&slow)
+        .map(|(&a, &b)| (a as i64 - b as i64).abs())
+        .max()
+        .unwrap();
+    println!("max drift between incremental and recomputed energy: {drift}");
+    assert_eq!(drift, 0);
+}

@@ -1,0 +1,18 @@
+//! Reading and writing STBN masks: gray PNG slices and strips (8/16-bit), `.npy`, and the
+//! JSON manifest beside every output. Every write is atomic (temporary file, then rename).
+
+mod atomic;
+mod error;
+mod layout;
+mod manifest;
+mod npy;
+mod png;
+mod samples;
+
+pub use atomic::{write_atomic, write_bytes_atomic};
+pub use error::IoError;
+pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, write_ranks};
+pub use manifest::{MANIFEST_NAME, Manifest};
+pub use npy::{read_npy, write_npy};
+pub use png::{numbered_slices, read_gray_png, write_gray_png};
+pub use samples::{LoadedMask, Samples};

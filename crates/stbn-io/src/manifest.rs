@@ -1,0 +1,78 @@
+//! The JSON manifest written beside every output: what the files hold and how they were made.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::IoError;
+use crate::atomic::write_bytes_atomic;
+
+/// File name of the manifest inside an output folder.
+pub const MANIFEST_NAME: &str = "manifest.json";
+
+/// Everything needed to read the files back and to reproduce them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Manifest {
+    /// Manifest schema version.
+    pub manifest_version: u32,
+    /// What the mask holds (`scalar`).
+    pub kind: String,
+    /// Axis sizes, x first.
+    pub shape: Vec<usize>,
+    /// Storage format (`png8`, `png16`, `strip`, `strip16`, `npy`, `npy-f32`, …).
+    pub format: String,
+    /// Files of the mask, in slice order, relative to the manifest.
+    pub files: Vec<String>,
+    /// How stored values relate to ranks.
+    #[serde(default)]
+    pub values: String,
+    /// `global` or `per-slice` ranks.
+    #[serde(default)]
+    pub rank_domain: String,
+    /// Axis groups, e.g. `2Dx1D`.
+    #[serde(default)]
+    pub groups: String,
+    /// σ per axis.
+    #[serde(default)]
+    pub sigma: Vec<f64>,
+    /// Weight per group.
+    #[serde(default)]
+    pub group_weights: Vec<f64>,
+    /// Toroidal flag per axis.
+    #[serde(default)]
+    pub toroidal: Vec<bool>,
+    /// Initial pattern density.
+    #[serde(default)]
+    pub density: f64,
+    /// Seed.
+    #[serde(default)]
+    pub seed: u64,
+    /// Kernel cutoff, or `null` if untruncated.
+    #[serde(default)]
+    pub kernel_cutoff: Option<f64>,
+    /// Generator used.
+    #[serde(default)]
+    pub algorithm: String,
+    /// Version of the stbn crates that wrote it.
+    #[serde(default)]
+    pub crate_version: String,
+    /// Seconds the generation took.
+    #[serde(default)]
+    pub wall_time_s: f64,
+}
+
+impl Manifest {
+    /// Writes the manifest atomically.
+    pub fn write(&self, path: &Path) -> Result<(), IoError> {
+        let text = serde_json::to_string_pretty(self)
+            .map_err(|e| IoError::format(path, format!("cannot encode manifest: {e}")))?;
+        write_bytes_atomic(path, text.as_bytes())
+    }
+
+    /// Reads a manifest.
+    pub fn read(path: &Path) -> Result<Self, IoError> {
+        let text = std::fs::read_to_string(path).map_err(|e| IoError::io(path, e))?;
+        serde_json::from_str(&text)
+            .map_err(|e| IoError::format(path, format!("not a valid stbn manifest: {e}")))
+    }
+}
