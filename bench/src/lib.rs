@@ -49,6 +49,7 @@ pub fn measure<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, usize, T) {
     let mut times = Vec::with_capacity(runs);
     let mut last = None;
     for _ in 0..runs {
+        drop(last.take());
         let t = Instant::now();
         let out = f();
         times.push(t.elapsed().as_secs_f64());
