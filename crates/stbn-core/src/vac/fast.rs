@@ -12,28 +12,59 @@ use crate::{CoreError, Event, Flow, Observer, Phase, RankDomain, Ranks, VoidAndC
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
 
+/// Leaf blocks touched by one step, each listed once (an epoch stamp per block).
+struct DirtyBlocks {
+    list: Vec<u32>,
+    stamp: Vec<u32>,
+    epoch: u32,
+}
+
+impl DirtyBlocks {
+    fn new(cells: usize) -> Self {
+        Self {
+            list: Vec::with_capacity(256),
+            stamp: vec![0; cells.div_ceil(FANOUT)],
+            epoch: 0,
+        }
+    }
+
+    /// Starts a new step with an empty list.
+    fn begin(&mut self) {
+        if self.epoch == u32::MAX {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 0;
+        }
+        self.epoch += 1;
+        self.list.clear();
+    }
+
+    #[inline(always)]
+    fn mark(&mut self, b: usize) {
+        if self.stamp[b] != self.epoch {
+            self.stamp[b] = self.epoch;
+            self.list.push(b as u32);
+        }
+    }
+}
+
 /// Energies and on/off state during relaxation, where cells move both ways.
 struct State<'a> {
     win: &'a Window,
     tie: &'a [u32],
     f: Vec<u32>,
     on: Vec<bool>,
-    dirty: Vec<u32>,
-    stamp: Vec<u32>,
-    epoch: u32,
+    dirty: DirtyBlocks,
 }
 
 impl<'a> State<'a> {
     fn new(win: &'a Window, tie: &'a [u32], f: Vec<u32>, on: Vec<bool>) -> Self {
-        let blocks = f.len().div_ceil(FANOUT);
+        let dirty = DirtyBlocks::new(f.len());
         Self {
             win,
             tie,
             f,
             on,
-            dirty: Vec::with_capacity(256),
-            stamp: vec![0; blocks],
-            epoch: 0,
+            dirty,
         }
     }
 
@@ -41,24 +72,12 @@ impl<'a> State<'a> {
     /// touched.
     fn toggle<const ON: bool>(&mut self, cell: usize) {
         self.on[cell] = ON;
-        if self.epoch == u32::MAX {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.epoch = 0;
-        }
-        self.epoch += 1;
-        self.dirty.clear();
-        let epoch = self.epoch;
-        let (dirty, stamp) = (&mut self.dirty, &mut self.stamp);
-        let mut mark = |b: usize| {
-            if stamp[b] != epoch {
-                stamp[b] = epoch;
-                dirty.push(b as u32);
-            }
-        };
-        mark(cell / FANOUT);
+        let dirty = &mut self.dirty;
+        dirty.begin();
+        dirty.mark(cell / FANOUT);
         self.win.apply::<ON, u32>(&mut self.f, cell, |s, e| {
             for b in s / FANOUT..=(e - 1) / FANOUT {
-                mark(b);
+                dirty.mark(b);
             }
         });
     }
@@ -91,14 +110,14 @@ impl<'a> State<'a> {
 
     fn refresh_voids(&self, tree: &mut MinTree) {
         let key = |i: usize| self.void_key(i);
-        for &b in &self.dirty {
+        for &b in &self.dirty.list {
             tree.refresh(b as usize, &key, false);
         }
     }
 
     fn refresh_clusters(&self, tree: &mut MinTree) {
         let key = |i: usize| self.cluster_key(i);
-        for &b in &self.dirty {
+        for &b in &self.dirty.list {
             tree.refresh(b as usize, &key, false);
         }
     }
@@ -115,9 +134,7 @@ struct Search<'a> {
     win: &'a Window,
     keys: Vec<u64>,
     tree: MinTree,
-    dirty: Vec<u32>,
-    stamp: Vec<u32>,
-    epoch: u32,
+    dirty: DirtyBlocks,
 }
 
 impl<'a> Search<'a> {
@@ -141,15 +158,13 @@ impl<'a> Search<'a> {
     }
 
     fn new(win: &'a Window, keys: Vec<u64>) -> Self {
-        let blocks = keys.len().div_ceil(FANOUT);
         let tree = MinTree::build(keys.len(), |i| keys[i]);
+        let dirty = DirtyBlocks::new(keys.len());
         Self {
             win,
             keys,
             tree,
-            dirty: Vec::with_capacity(256),
-            stamp: vec![0; blocks],
-            epoch: 0,
+            dirty,
         }
     }
 
@@ -162,30 +177,18 @@ impl<'a> Search<'a> {
     /// Removes `cell` from the candidates and adds its kernel to its window.
     fn take(&mut self, cell: usize) {
         self.keys[cell] |= TAKEN;
-        if self.epoch == u32::MAX {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.epoch = 0;
-        }
-        self.epoch += 1;
-        self.dirty.clear();
-        let epoch = self.epoch;
-        let (dirty, stamp, tree) = (&mut self.dirty, &mut self.stamp, &self.tree);
-        let mut mark = |b: usize| {
-            if stamp[b] != epoch {
-                stamp[b] = epoch;
-                dirty.push(b as u32);
-            }
-        };
-        mark(cell / FANOUT);
+        let (dirty, tree) = (&mut self.dirty, &self.tree);
+        dirty.begin();
+        dirty.mark(cell / FANOUT);
         self.win.apply::<true, u64>(&mut self.keys, cell, |s, e| {
             for b in s / FANOUT..=(e - 1) / FANOUT {
                 let a = tree.block_arg(b);
                 if a >= s && a < e {
-                    mark(b);
+                    dirty.mark(b);
                 }
             }
         });
-        for &b in &self.dirty {
+        for &b in &self.dirty.list {
             self.tree.refresh_keys(b as usize, &self.keys, true);
         }
     }
