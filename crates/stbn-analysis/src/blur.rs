@@ -32,9 +32,10 @@ impl GaussianBlur {
     /// Blurs the `w`×`h` image `src` into `dst`, wrapping at the edges. `tmp` is scratch.
     pub fn apply(&self, src: &[f32], dst: &mut [f32], w: usize, h: usize, tmp: &mut Vec<f32>) {
         let r = self.radius;
-        tmp.resize(w * h, 0.0);
+        // Scratch: the horizontally blurred image, then one padded row.
+        tmp.resize(w * h + w + 2 * r, 0.0);
+        let (tmp, pad) = tmp.split_at_mut(w * h);
         // Horizontal: a padded copy of each row, then one pass per tap.
-        let mut pad = vec![0f32; w + 2 * r];
         for y in 0..h {
             let row = &src[y * w..(y + 1) * w];
             for (i, p) in pad.iter_mut().enumerate() {

@@ -22,6 +22,14 @@ pub enum CoreError {
         /// Largest supported count.
         max: u64,
     },
+    /// A mask's value count differs from its shape's cell count.
+    #[error("{values} values given for a shape of {cells} cells")]
+    ValueCount {
+        /// Values given.
+        values: usize,
+        /// Cells of the shape.
+        cells: usize,
+    },
     /// The memory estimate is above the configured limit.
     #[error("generating this shape needs about {needed} bytes, above the limit of {limit} bytes")]
     MemoryLimit {

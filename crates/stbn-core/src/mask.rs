@@ -15,9 +15,9 @@ impl ScalarMask {
         Shape::new(dims)?;
         let cells: usize = dims.iter().product();
         if values.len() != cells {
-            return Err(CoreError::TooManyCells {
-                cells: values.len() as u128,
-                max: cells as u64,
+            return Err(CoreError::ValueCount {
+                values: values.len(),
+                cells,
             });
         }
         Ok(Self {

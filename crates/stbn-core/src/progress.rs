@@ -7,14 +7,12 @@ use std::time::Duration;
 pub enum Phase {
     /// Choosing and relaxing the initial binary pattern.
     InitialPattern,
-    /// Phase 1: removing tightest clusters from the initial pattern.
-    RemoveClusters,
-    /// Phase 2: filling the largest voids up to half the cells.
+    /// Phase 2, filling the largest voids up to half the cells; phase 1 (removing tightest
+    /// clusters from the initial pattern) runs alongside on a second thread, and progress
+    /// counts both.
     FillVoids,
     /// Phase 3: the second half, with the roles of on and off cells swapped.
     SecondHalf,
-    /// Anything after ranking (value conversion, re-ranking per slice).
-    Finishing,
 }
 
 impl Phase {
@@ -22,10 +20,8 @@ impl Phase {
     pub fn name(self) -> &'static str {
         match self {
             Phase::InitialPattern => "initial pattern",
-            Phase::RemoveClusters => "phase 1",
-            Phase::FillVoids => "phase 2",
+            Phase::FillVoids => "phases 1-2",
             Phase::SecondHalf => "phase 3",
-            Phase::Finishing => "finishing",
         }
     }
 }

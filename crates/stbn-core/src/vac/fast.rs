@@ -12,6 +12,15 @@ use crate::{CoreError, Event, Flow, Observer, Phase, RankDomain, Ranks, VoidAndC
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
 
+/// Turns the observer's answer into an early return.
+#[inline]
+fn proceed(flow: Flow) -> Result<(), CoreError> {
+    match flow {
+        Flow::Continue => Ok(()),
+        Flow::Cancel => Err(CoreError::Cancelled),
+    }
+}
+
 /// Leaf blocks touched by one step, each listed once (an epoch stamp per block).
 struct DirtyBlocks {
     list: Vec<u32>,
@@ -108,17 +117,13 @@ impl<'a> State<'a> {
         }
     }
 
-    fn refresh_voids(&self, tree: &mut MinTree) {
-        let key = |i: usize| self.void_key(i);
+    /// Repairs both relaxation trees after a toggle.
+    fn refresh(&self, voids: &mut MinTree, clusters: &mut MinTree) {
+        let void_key = |i: usize| self.void_key(i);
+        let cluster_key = |i: usize| self.cluster_key(i);
         for &b in &self.dirty.list {
-            tree.refresh(b as usize, &key, false);
-        }
-    }
-
-    fn refresh_clusters(&self, tree: &mut MinTree) {
-        let key = |i: usize| self.cluster_key(i);
-        for &b in &self.dirty.list {
-            tree.refresh(b as usize, &key, false);
+            voids.refresh(b as usize, &void_key, false);
+            clusters.refresh(b as usize, &cluster_key, false);
         }
     }
 }
@@ -210,17 +215,10 @@ impl VoidAndCluster {
         let start = Instant::now();
         let n = self.shape.cells();
         let total = n as u64;
-        let stop = |flow: Flow| {
-            if flow == Flow::Cancel {
-                Err(CoreError::Cancelled)
-            } else {
-                Ok(())
-            }
-        };
-        stop(observer.event(Event::Started { total }))?;
-        stop(observer.event(Event::Phase(Phase::InitialPattern)))?;
+        proceed(observer.event(Event::Started { total }))?;
+        proceed(observer.event(Event::Phase(Phase::InitialPattern)))?;
         if n == 1 {
-            stop(observer.event(Event::Finished {
+            proceed(observer.event(Event::Finished {
                 elapsed: start.elapsed(),
             }))?;
             return Ok(Ranks::new(self.shape.clone(), vec![0], RankDomain::Global));
@@ -240,20 +238,18 @@ impl VoidAndCluster {
             let mut clusters = st.cluster_tree();
             for step in 0..relax_limit(n) {
                 if step % REPORT_EVERY == REPORT_EVERY - 1 {
-                    stop(observer.event(Event::Progress { done: 0, total }))?;
+                    proceed(observer.event(Event::Progress { done: 0, total }))?;
                 }
                 let (_, c) = clusters.root();
                 st.toggle::<false>(c);
-                st.refresh_voids(&mut voids);
-                st.refresh_clusters(&mut clusters);
+                st.refresh(&mut voids, &mut clusters);
                 let (_, v) = voids.root();
                 if v == c {
                     st.toggle::<true>(c);
                     break;
                 }
                 st.toggle::<true>(v);
-                st.refresh_voids(&mut voids);
-                st.refresh_clusters(&mut clusters);
+                st.refresh(&mut voids, &mut clusters);
             }
         }
 
@@ -276,8 +272,8 @@ impl VoidAndCluster {
         for (k, &c) in order.iter().enumerate() {
             ranks[c as usize] = (ones - 1 - k) as u32;
         }
-        stop(observer.event(Event::Progress { done: total, total }))?;
-        stop(observer.event(Event::Finished {
+        proceed(observer.event(Event::Progress { done: total, total }))?;
+        proceed(observer.event(Event::Finished {
             elapsed: start.elapsed(),
         }))?;
         Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
@@ -297,16 +293,12 @@ impl VoidAndCluster {
         let total = n as u64;
         let half = n / 2;
         let non_toroidal = self.shape.toroidal().iter().any(|t| !t);
-        if observer.event(Event::Phase(Phase::FillVoids)) == Flow::Cancel {
-            return Err(CoreError::Cancelled);
-        }
+        proceed(observer.event(Event::Phase(Phase::FillVoids)))?;
         let mut second_half = false;
         for rank in ones..n {
             if !second_half && rank >= half {
                 second_half = true;
-                if observer.event(Event::Phase(Phase::SecondHalf)) == Flow::Cancel {
-                    return Err(CoreError::Cancelled);
-                }
+                proceed(observer.event(Event::Phase(Phase::SecondHalf)))?;
                 if non_toroidal {
                     // The tightest cluster of off cells maximizes Total − F: shift every energy
                     // by (max Total − Total) so the same min-search finds it.
@@ -323,13 +315,9 @@ impl VoidAndCluster {
                     return Err(CoreError::Cancelled);
                 }
                 let done = (rank - ones) as u64 + removed.load(Ordering::Relaxed);
-                if observer.event(Event::Progress { done, total }) == Flow::Cancel {
-                    return Err(CoreError::Cancelled);
-                }
-                if observer.wants_snapshot()
-                    && observer.event(Event::Snapshot { ranks }) == Flow::Cancel
-                {
-                    return Err(CoreError::Cancelled);
+                proceed(observer.event(Event::Progress { done, total }))?;
+                if observer.wants_snapshot() {
+                    proceed(observer.event(Event::Snapshot { ranks }))?;
                 }
             }
             let v = search.best();
