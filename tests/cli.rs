@@ -173,3 +173,155 @@ fn bad_input_is_one_line_exit_2_and_writes_nothing() {
     assert_eq!(std::fs::read(dir.join("file")).unwrap(), b"x");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+const ALL_FIGURES: [&str; 9] = [
+    "spectrum.png",
+    "autocorrelation.png",
+    "histogram.png",
+    "dft_xy.png",
+    "dft_xz.png",
+    "dft_yz.png",
+    "mc_rmse.png",
+    "ema_rmse.png",
+    "temporal.png",
+];
+
+fn report(dir: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap()
+}
+
+fn assert_full_analysis(dir: &Path, mask: &str, out: &str) {
+    let o = stbn(&["analyze", mask, "--out", out], dir);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(text.contains("FAST temporal metric"), "{text}");
+    let r = report(&dir.join(out));
+    for key in [
+        "scores",
+        "spectrum",
+        "autocorrelation",
+        "histogram",
+        "dft",
+        "mc",
+        "ema",
+        "temporal",
+    ] {
+        assert!(r.get(key).is_some(), "report lacks {key}");
+    }
+    for f in ALL_FIGURES {
+        let bytes = std::fs::read(dir.join(out).join(f)).unwrap_or_else(|_| panic!("{f}"));
+        assert!(bytes.starts_with(b"\x89PNG"), "{f} is not a PNG");
+    }
+    let frames = r["mc"]["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 11);
+    assert_eq!(r["temporal"]["per_frame"].as_array().unwrap().len(), 64);
+}
+
+#[test]
+fn analyze_writes_the_report_and_every_figure() {
+    let dir = temp("analyze");
+    let g = stbn(
+        &[
+            "generate",
+            "--size",
+            "32x32x8",
+            "--out",
+            "m",
+            "--no-report",
+            "--format",
+            "npy",
+        ],
+        &dir,
+    );
+    assert!(g.status.success());
+    assert_full_analysis(&dir, "m", "a");
+    let r = report(&dir.join("a"));
+    assert_eq!(r["histogram"]["permutation"], serde_json::json!(true));
+    assert_eq!(r["mask"]["dims"], serde_json::json!([32, 32, 8]));
+    if let Some(refdir) = std::env::var_os("STBN_REFERENCE_DIR") {
+        let strip = PathBuf::from(refdir).join("nvidia_stbn_128x128x64_strip.png");
+        assert_full_analysis(&dir, strip.to_str().unwrap(), "nv");
+        let r = report(&dir.join("nv"));
+        let t = r["temporal"]["last32_mean"].as_f64().unwrap();
+        assert!((t - 0.0051).abs() < 5e-5, "NVIDIA temporal {t}");
+    } else {
+        println!("NVIDIA strip part skipped: STBN_REFERENCE_DIR is not set");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn analyze_only_computes_the_parts_asked_for() {
+    let dir = temp("analyze-only");
+    let g = stbn(
+        &["generate", "--size", "16x16x4", "--out", "m", "--no-report"],
+        &dir,
+    );
+    assert!(g.status.success());
+    let o = stbn(
+        &[
+            "analyze",
+            "m",
+            "--out",
+            "a",
+            "--only",
+            "histogram,mc",
+            "--frames",
+            "3000000000",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = report(&dir.join("a"));
+    let keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(keys, ["figures", "histogram", "mask", "mc", "seconds"]);
+    let mut files: Vec<String> = std::fs::read_dir(dir.join("a"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files, ["histogram.png", "mc_rmse.png", "report.json"]);
+    // Billions of frames: measured in closed form, finite.
+    let last = r["mc"]["mean_blurred"]
+        .as_array()
+        .unwrap()
+        .last()
+        .unwrap()
+        .as_f64();
+    assert!(last.is_some_and(f64::is_finite));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn analyze_bad_input_is_one_line_exit_2_and_writes_nothing() {
+    let dir = temp("analyze-bad");
+    std::fs::write(dir.join("corrupt.png"), b"\x89PNG\r\n\x1a\nnot really").unwrap();
+    std::fs::write(dir.join("short.npy"), b"\x93NUMPY\x01\x00").unwrap();
+    let g = stbn(
+        &["generate", "--size", "8x8x2", "--out", "m", "--no-report"],
+        &dir,
+    );
+    assert!(g.status.success());
+    let cases: &[(&[&str], &str)] = &[
+        (&["missing"], "missing"),
+        (&["corrupt.png"], "corrupt.png"),
+        (&["short.npy"], "short.npy"),
+        (&["m", "--only", "spectra"], "unknown part “spectra”"),
+        (&["m", "--ema-alpha", "0"], "--ema-alpha 0"),
+        (&["m", "--ema-alpha", "1.5"], "--ema-alpha 1.5"),
+        (&["m", "--blur-sigma", "-1"], "--blur-sigma -1"),
+        (&["m", "--frames", "0"], "--frames 0"),
+    ];
+    for (args, want) in cases {
+        let mut full = vec!["analyze"];
+        full.extend_from_slice(args);
+        full.extend_from_slice(&["--out", "never"]);
+        let out = stbn(&full, &dir);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: expected '{want}' in: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(!dir.join("never").exists(), "{args:?} wrote output");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

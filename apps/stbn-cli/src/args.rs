@@ -16,6 +16,8 @@ pub struct Cli {
 pub enum Command {
     /// Generate a scalar mask by void and cluster, write it, and report its quality.
     Generate(GenerateArgs),
+    /// Analyze one mask: report.json, PNG figures and a summary.
+    Analyze(AnalyzeArgs),
     /// Print quality scores of several masks side by side.
     Compare(CompareArgs),
 }
@@ -74,6 +76,31 @@ pub struct CompareArgs {
     /// Masks to compare: folders, strip PNGs, .npy files.
     #[arg(required = true)]
     pub masks: Vec<PathBuf>,
+    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
+    #[arg(long)]
+    pub slice_height: Option<usize>,
+}
+
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// Mask to analyze: a folder, strip PNG or .npy file.
+    pub mask: PathBuf,
+    /// Folder for report.json and the figures.
+    #[arg(long, default_value = "stbn-analysis")]
+    pub out: PathBuf,
+    /// Parts to compute, comma separated: scores, spectrum, autocorrelation, histogram, dft,
+    /// mc, ema, temporal (default: all).
+    #[arg(long, value_delimiter = ',')]
+    pub only: Vec<String>,
+    /// Largest frame count of the MC and EMA curves (measured at 1, 2, 4, … and this).
+    #[arg(long, default_value_t = 1024)]
+    pub frames: usize,
+    /// EMA weight of the newest frame, in (0, 1].
+    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
+    pub ema_alpha: f64,
+    /// σ in pixels of the blur before the blurred RMSE.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub blur_sigma: f64,
     /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
     #[arg(long)]
     pub slice_height: Option<usize>,

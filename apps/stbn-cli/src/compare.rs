@@ -13,17 +13,22 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         .iter()
         .map(|p| stbn_io::load(p, &opts).map_err(input).map(|m| (p, m)))
         .collect::<Result<Vec<_>, _>>()?;
-    outln!("| mask | shape | type | FAST temporal (last 32) | XY LF ratio | Z LF ratio |");
-    outln!("|---|---|---|---|---|---|");
+    outln!(
+        "| mask | shape | type | FAST temporal (last 32) | MC blur t0.5 k4 | MC blur t0.5 k16 | EMA blur k64 | XY LF ratio | Z LF ratio |"
+    );
+    outln!("|---|---|---|---|---|---|---|---|---|");
     for (path, m) in masks {
         let s = scores(&m.to_scalar());
         let shape: Vec<String> = m.dims.iter().map(|d| d.to_string()).collect();
         outln!(
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             path.display(),
             shape.join("x"),
             m.samples.type_name(),
             fmt_temporal(s.temporal),
+            fmt(s.mc_k4),
+            fmt(s.mc_k16),
+            fmt(s.ema_k64),
             fmt(s.xy),
             fmt(s.z)
         );

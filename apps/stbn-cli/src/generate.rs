@@ -8,12 +8,7 @@ use stbn_io::{Format, MANIFEST_NAME, Manifest};
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
 use crate::progress::Bar;
-use crate::quality::{fmt, fmt_temporal, scores};
-
-/// Published scores of NVIDIA's 128×128×64 STBN mask (design notes §7).
-const NVIDIA_TEMPORAL: f64 = 0.00510;
-const NVIDIA_XY: f64 = 0.0155;
-const NVIDIA_Z: f64 = 0.040;
+use crate::quality::{fmt, fmt_temporal, nvidia, scores};
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     let (config, format) = configure(args)?;
@@ -81,16 +76,29 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
         let s = scores(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
         outln!("quality of the 8-bit values        this mask   NVIDIA 128x128x64 (published)");
         outln!(
-            "  FAST temporal metric (last 32)   {:>9}   {NVIDIA_TEMPORAL:.5}",
-            fmt_temporal(s.temporal)
+            "  FAST temporal metric (last 32)   {:>9}   {:.5}",
+            fmt_temporal(s.temporal),
+            nvidia::TEMPORAL
         );
         outln!(
-            "  XY low-frequency ratio           {:>9}   {NVIDIA_XY:.4}",
-            fmt(s.xy)
+            "  MC RMSE, blurred, t 0.5, k 4     {:>9}   {:.4}",
+            fmt(s.mc_k4),
+            nvidia::MC_K4
         );
         outln!(
-            "  Z low-frequency ratio            {:>9}   {NVIDIA_Z:.4}",
-            fmt(s.z)
+            "  MC RMSE, blurred, t 0.5, k 16    {:>9}   {:.4}",
+            fmt(s.mc_k16),
+            nvidia::MC_K16
+        );
+        outln!(
+            "  XY low-frequency ratio           {:>9}   {:.4}",
+            fmt(s.xy),
+            nvidia::XY
+        );
+        outln!(
+            "  Z low-frequency ratio            {:>9}   {:.4}",
+            fmt(s.z),
+            nvidia::Z
         );
     }
     Ok(())

@@ -8,6 +8,7 @@ macro_rules! outln {
     }};
 }
 
+mod analyze;
 mod args;
 mod compare;
 mod error;
@@ -40,6 +41,7 @@ fn main() -> ExitCode {
 fn run(cli: args::Cli) -> Result<(), error::CliError> {
     match cli.command {
         args::Command::Generate(a) => generate::run(&a),
+        args::Command::Analyze(a) => analyze::run(&a),
         args::Command::Compare(a) => compare::run(&a),
     }
 }

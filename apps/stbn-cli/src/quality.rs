@@ -1,25 +1,73 @@
 //! The quality scores printed after generating and by `stbn compare`.
 
 use stbn_analysis::{
-    ScalarMask, TemporalParams, fast_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
+    ConvergenceParams, ScalarMask, TemporalParams, ema, fast_temporal_metric, monte_carlo,
+    xy_low_frequency_ratio, z_low_frequency_ratio,
 };
+
+/// Published scores of NVIDIA's 128×128×64 STBN mask (design notes §7, issue 3).
+pub mod nvidia {
+    pub const TEMPORAL: f64 = 0.00510;
+    pub const XY: f64 = 0.0155;
+    pub const Z: f64 = 0.040;
+    pub const MC_K4: f64 = 0.0212;
+    pub const MC_K16: f64 = 0.0090;
+}
+
+/// EMA weight used by the summary score.
+pub const EMA_ALPHA: f64 = 0.1;
 
 /// Scores of one mask.
 pub struct Scores {
     pub xy: Option<f64>,
     pub z: Option<f64>,
     pub temporal: Option<f64>,
+    /// Blurred MC RMSE for threshold 0.5 after 4 and 16 frames.
+    pub mc_k4: Option<f64>,
+    pub mc_k16: Option<f64>,
+    /// Blurred EMA (α 0.1) RMSE after 64 frames, mean over the five thresholds.
+    pub ema_k64: Option<f64>,
 }
 
 pub fn scores(mask: &ScalarMask) -> Scores {
-    let temporal = (mask.dims().len() >= 3)
+    let animated = mask.dims().len() >= 3;
+    let temporal = animated
         .then(|| fast_temporal_metric(mask, &TemporalParams::default()).ok())
         .flatten()
         .map(|c| c.score());
+    let mc = animated
+        .then(|| {
+            monte_carlo(
+                mask,
+                &ConvergenceParams {
+                    thresholds: vec![0.5],
+                    frames: vec![4, 16],
+                    ..ConvergenceParams::default()
+                },
+            )
+            .ok()
+        })
+        .flatten();
+    let ema64 = animated
+        .then(|| {
+            ema(
+                mask,
+                &ConvergenceParams {
+                    frames: vec![64],
+                    ..ConvergenceParams::default()
+                },
+                EMA_ALPHA,
+            )
+            .ok()
+        })
+        .flatten();
     Scores {
         xy: xy_low_frequency_ratio(mask),
         z: z_low_frequency_ratio(mask),
         temporal,
+        mc_k4: mc.as_ref().map(|c| c.blurred[0][0]),
+        mc_k16: mc.as_ref().map(|c| c.blurred[0][1]),
+        ema_k64: ema64.map(|c| c.mean_blurred()[0]),
     }
 }
 

@@ -24,6 +24,11 @@ impl GaussianBlur {
         }
     }
 
+    /// The normalized 1-D taps, `2·radius + 1` of them.
+    pub fn taps(&self) -> &[f32] {
+        &self.weights
+    }
+
     /// Kernel radius in pixels.
     pub fn radius(&self) -> usize {
         self.radius

@@ -15,4 +15,17 @@ pub enum AnalysisError {
         /// What is allowed.
         expected: &'static str,
     },
+    /// Axes that the mask does not have, or the same axis twice.
+    #[error(
+        "axes {axes:?} are invalid for a mask of {ndim} axes; expected distinct axes below {ndim}"
+    )]
+    Axes {
+        /// Axes asked for.
+        axes: Vec<usize>,
+        /// Axes of the mask.
+        ndim: usize,
+    },
+    /// A figure could not be drawn.
+    #[error("plotting failed: {0}")]
+    Plot(String),
 }

@@ -1,17 +1,36 @@
 //! Quality measures for scalar masks (design notes §7).
 //!
+//! - Spectra: [`plane_spectrum`] (XY, XZ, YZ, … planes averaged over the other axes) with
+//!   log-magnitude images, radial profiles and radial autocorrelation; [`axis_spectrum`]
+//!   along any one axis.
 //! - [`xy_low_frequency_ratio`] and [`z_low_frequency_ratio`]: share of non-DC power at low
 //!   frequencies, relative to white noise (1 = white, good blue noise ≪ 1).
+//! - [`Histogram`] per slice and over the volume, flatness and permutation checks.
+//! - Convergence: [`monte_carlo`] and [`ema`] RMSE of thresholded masks over frames.
 //! - [`fast_temporal_metric`]: FAST's thresholded, blurred, EMA-accumulated error curve.
+//! - With the `plot` feature, [`plot`] renders figures into RGB buffers.
+//!
+//! Every analysis is its own function, so a caller computes (and allocates) only what it asks for.
 
 mod blur;
+mod convergence;
+mod dft;
 mod error;
 mod fft;
+mod histogram;
+mod planes;
+#[cfg(feature = "plot")]
+pub mod plot;
 mod spectrum;
 mod temporal;
 
 pub use blur::GaussianBlur;
+pub use convergence::{
+    ConvergenceCurves, ConvergenceParams, DEFAULT_THRESHOLDS, ema, monte_carlo, powers_of_two,
+};
+pub use dft::{PlaneSpectrum, Profile, axis_spectrum, plane_spectrum, spectrum_profile};
 pub use error::AnalysisError;
+pub use histogram::{Histogram, is_flat, is_permutation};
 pub use spectrum::{xy_low_frequency_ratio, z_low_frequency_ratio};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};
 

@@ -129,3 +129,69 @@ pub fn fast_temporal_metric(
         .collect();
     Ok(TemporalCurve { per_frame })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The metric as a plain loop: same thresholds, direct 2-D convolution, f64 throughout.
+    fn direct(mask: &ScalarMask, p: &TemporalParams) -> Vec<f64> {
+        let (w, h) = (mask.dims()[0], mask.dims()[1]);
+        let s = w * h;
+        let blur = GaussianBlur::new(p.sigma);
+        let taps = blur.taps();
+        let r = blur.radius() as isize;
+        let mut rng = SplitMix64::new(p.seed, 0x7E3);
+        let ts: Vec<f32> = (0..p.thresholds)
+            .map(|i| ((i as f64 + rng.next_f64()) / p.thresholds as f64) as f32)
+            .collect();
+        let mut var = vec![0f64; p.frames];
+        for &t in &ts {
+            let mut ema = vec![0f64; s];
+            for (f, v) in var.iter_mut().enumerate() {
+                let slice = &mask.values()[(f % mask.slices()) * s..][..s];
+                for y in 0..h as isize {
+                    for x in 0..w as isize {
+                        let mut b = 0f64;
+                        for dy in -r..=r {
+                            for dx in -r..=r {
+                                let sx = (x + dx).rem_euclid(w as isize) as usize;
+                                let sy = (y + dy).rem_euclid(h as isize) as usize;
+                                let on = f64::from(u8::from(slice[sy * w + sx] < t));
+                                b += taps[(dx + r) as usize] as f64
+                                    * taps[(dy + r) as usize] as f64
+                                    * on;
+                            }
+                        }
+                        let e = &mut ema[y as usize * w + x as usize];
+                        *e = if f == 0 { b } else { *e + p.alpha * (b - *e) };
+                    }
+                }
+                let mean = ema.iter().sum::<f64>() / s as f64;
+                *v += ema.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / s as f64;
+            }
+        }
+        var.iter()
+            .map(|v| (v / p.thresholds as f64).sqrt())
+            .collect()
+    }
+
+    #[test]
+    fn matches_a_direct_loop_on_a_tiny_mask() {
+        let mut rng = SplitMix64::new(9, 1);
+        let dims = [7, 6, 3];
+        let values = (0..7 * 6 * 3).map(|_| rng.next_f64() as f32).collect();
+        let mask = ScalarMask::new(&dims, values).unwrap();
+        let p = TemporalParams {
+            thresholds: 16,
+            frames: 10,
+            ..TemporalParams::default()
+        };
+        let got = fast_temporal_metric(&mask, &p).unwrap();
+        let want = direct(&mask, &p);
+        for (f, (a, b)) in got.per_frame.iter().zip(&want).enumerate() {
+            assert!((a - b).abs() < 1e-5 * b, "frame {f}: {a} vs {b}");
+        }
+        assert!(fast_temporal_metric(&mask, &TemporalParams { alpha: 0.0, ..p }).is_err());
+    }
+}

@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 
 use stbn_analysis::{
-    TemporalParams, fast_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
+    ConvergenceParams, Histogram, TemporalParams, fast_temporal_metric, monte_carlo,
+    plane_spectrum, xy_low_frequency_ratio, z_low_frequency_ratio,
 };
 use stbn_io::{LoadOptions, load};
 
@@ -60,4 +61,29 @@ fn reproduces_fast_temporal_curve_for_nvidia_stbn() {
     println!("NVIDIA XY LF ratio {xy:.4}, Z LF ratio {z:.4}");
     assert!((0.010..0.020).contains(&xy), "XY ratio {xy}");
     assert!((0.035..0.045).contains(&z), "Z ratio {z}");
+
+    // The published Monte Carlo figures (issue 3): blurred RMSE of [mask < 0.5] after 4 and
+    // 16 frames, 0.0212 and 0.0090.
+    let mc = monte_carlo(
+        &mask,
+        &ConvergenceParams {
+            thresholds: vec![0.5],
+            frames: vec![4, 16],
+            ..ConvergenceParams::default()
+        },
+    )
+    .unwrap();
+    let (k4, k16) = (mc.blurred[0][0], mc.blurred[0][1]);
+    println!("NVIDIA MC blurred RMSE t 0.5: k4 {k4:.5}, k16 {k16:.5}");
+    assert!((k4 - 0.0212).abs() < 0.0002, "k4 {k4}");
+    assert!((k16 - 0.0090).abs() < 0.0001, "k16 {k16}");
+
+    // An 8-bit mask whose volume histogram is exactly flat, but not each slice.
+    let h = Histogram::new(&mask, 256).unwrap();
+    assert!(h.volume_flat() && !h.slices_flat());
+    // Blue noise: the autocorrelation dips below zero next to each pixel.
+    let a = plane_spectrum(&mask, [0, 1])
+        .unwrap()
+        .radial_autocorrelation();
+    assert!(a.y[1] < -0.1, "r(1) = {}", a.y[1]);
 }

@@ -14,5 +14,5 @@ pub use error::IoError;
 pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, write_ranks};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, write_npy};
-pub use png::{numbered_slices, read_gray_png, write_gray_png};
+pub use png::{numbered_slices, read_gray_png, write_gray_png, write_rgb_png};
 pub use samples::{LoadedMask, Samples};

@@ -31,6 +31,17 @@ pub fn write_gray_png(path: &Path, w: usize, h: usize, data: &Samples) -> Result
     })
 }
 
+/// Writes one `w`×`h` 8-bit RGB PNG atomically (figures); `rgb` holds 3 bytes per pixel.
+pub fn write_rgb_png(path: &Path, w: usize, h: usize, rgb: &[u8]) -> Result<(), IoError> {
+    let img = image::RgbImage::from_raw(w as u32, h as u32, rgb.to_vec())
+        .ok_or_else(|| IoError::geometry(path, "byte count does not match w×h×3"))?;
+    write_atomic(path, |out| {
+        DynamicImage::ImageRgb8(img)
+            .write_to(out, ImageFormat::Png)
+            .map_err(|e| IoError::format(path, format!("PNG encoding failed: {e}")))
+    })
+}
+
 /// Reads a PNG as gray samples: channel 0 of gray, gray-alpha, RGB or RGBA images, keeping
 /// 8 or 16 bits. Returns (width, height, samples).
 pub fn read_gray_png(path: &Path) -> Result<(usize, usize, Samples), IoError> {
