@@ -146,6 +146,27 @@ const BAD: &[(&[&str], &str)] = &[
     (&["--cutoff", "2"], "kernel cutoff 2"),
     (&["--weights", "1"], "group weights"),
     (&["--bogus"], "--bogus"),
+    (&["--kind", "pink"], "unknown kind 'pink'"),
+    (&["--kind", "golden-mod", "--period", "0"], "period 0"),
+    (
+        &["--kind", "bayer", "--bayer-order", "13"],
+        "Bayer order 13",
+    ),
+    (
+        &["--kind", "white", "--format", "npy"],
+        "--format npy stores u32 ranks",
+    ),
+    (&["--kind", "white", "--size", "0x4"], "axis x has size 0"),
+    (&["--kind", "golden", "--sigma", "-2"], "sigma -2"),
+    (&["--kind", "indep2d", "--sigma", "1,2"], "single value"),
+    (
+        &["--kind", "hilbert", "--curve-order", "0"],
+        "curve order 0",
+    ),
+    (
+        &["--kind", "morton", "--format", "png16"],
+        "png8 (RGBA) or npy-f32",
+    ),
 ];
 
 #[test]
@@ -322,6 +343,151 @@ fn analyze_bad_input_is_one_line_exit_2_and_writes_nothing() {
         assert!(err.contains(want), "{args:?}: expected '{want}' in: {err}");
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(!dir.join("never").exists(), "{args:?} wrote output");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+const KINDS: [&str; 10] = [
+    "white",
+    "indep2d",
+    "golden",
+    "golden-naive",
+    "golden-mod",
+    "ign",
+    "bayer",
+    "bayer-offset",
+    "hilbert",
+    "morton",
+];
+
+#[test]
+fn every_kind_works_with_defaults_and_round_trips_through_stbn_io() {
+    let dir = temp("kinds");
+    for kind in KINDS {
+        let out = stbn(&["generate", "--kind", kind, "--out", kind], &dir);
+        assert!(
+            out.status.success(),
+            "{kind}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("FAST temporal metric"), "{kind}: {text}");
+        let loaded = stbn_io::load(&dir.join(kind), &stbn_io::LoadOptions::default()).unwrap();
+        assert_eq!(loaded.dims, [64, 64, 16], "{kind}");
+        let m = stbn_io::Manifest::read(&dir.join(kind).join("manifest.json")).unwrap();
+        assert_eq!(m.kind, kind);
+        if kind == "hilbert" || kind == "morton" {
+            let v = stbn_io::load_vectors(&dir.join(kind)).unwrap();
+            assert_eq!((v.dims(), v.channels()), (&[64usize, 64, 16][..], 2));
+            assert!(v.values().iter().all(|x| x.abs() < 1.0));
+        }
+        // Analyzable like any mask.
+        let a = stbn(
+            &[
+                "analyze",
+                kind,
+                "--only",
+                "scores,histogram",
+                "--out",
+                &format!("{kind}-a"),
+            ],
+            &dir,
+        );
+        assert!(
+            a.status.success(),
+            "{kind}: {}",
+            String::from_utf8_lossy(&a.stderr)
+        );
+    }
+    // The float format keeps the values themselves.
+    let out = stbn(
+        &[
+            "generate",
+            "--kind",
+            "golden",
+            "--size",
+            "8x8x3",
+            "--format",
+            "npy-f32",
+            "--out",
+            "gf",
+            "--first-frame",
+            "4294967296",
+            "--no-report",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let g = stbn_io::load(&dir.join("gf"), &stbn_io::LoadOptions::default()).unwrap();
+    let direct = stbn_core::BaselineBuilder::new(&[8, 8, 3], stbn_core::BaselineKind::Golden)
+        .first_frame(1 << 32)
+        .build()
+        .unwrap()
+        .generate(&mut stbn_core::Silent)
+        .unwrap();
+    assert_eq!(g.samples, stbn_io::Samples::F32(direct.values().to_vec()));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn sparse_experiment_writes_its_table_plot_and_json() {
+    let dir = temp("sparse");
+    let out = stbn(
+        &[
+            "experiment",
+            "sparse",
+            "--size",
+            "32x32x8",
+            "--frames",
+            "16",
+            "--importance",
+            "constant:0.125",
+            "--out",
+            "s",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    for name in ["STBN", "white", "indep2d", "golden"] {
+        assert!(text.contains(&format!("| {name} |")), "{text}");
+    }
+    let j: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("s/sparse.json")).unwrap()).unwrap();
+    let stbn_cov = j["masks"]["STBN"]["coverage"].as_array().unwrap();
+    let white_cov = j["masks"]["white"]["coverage"].as_array().unwrap();
+    assert_eq!(stbn_cov.len(), 16);
+    assert!(stbn_cov[7].as_f64().unwrap() > white_cov[7].as_f64().unwrap());
+    assert!(
+        std::fs::read(dir.join("s/sparse_coverage.png"))
+            .unwrap()
+            .starts_with(b"\x89PNG")
+    );
+    for (args, want) in [
+        (&["--importance", "constant:2"][..], "constant:2"),
+        (&["--importance", "nope.png"], "nope.png"),
+        (&["--importance", "lines"], "expected radial"),
+        (&["--size", "32x32"], "needs frames"),
+        (&["--frames", "0"], "--frames 0"),
+    ] {
+        let mut full = vec!["experiment", "sparse", "--out", "never"];
+        if !args.contains(&"--size") {
+            full.extend_from_slice(&["--size", "16x16x4"]);
+        }
+        full.extend_from_slice(args);
+        let o = stbn(&full, &dir);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err}");
+        assert!(!dir.join("never").exists());
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

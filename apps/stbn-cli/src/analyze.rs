@@ -10,7 +10,7 @@ use stbn_analysis::plot::{self, LinePlot, Rgb, Series};
 use stbn_analysis::{
     ConvergenceCurves, ConvergenceParams, Histogram, PlaneSpectrum, ScalarMask, TemporalParams,
     axis_spectrum, fast_temporal_metric, is_permutation, plane_spectrum, powers_of_two,
-    spectrum_profile, xy_low_frequency_ratio, z_low_frequency_ratio,
+    spectrum_profile, xy_low_frequency_ratios, z_low_frequency_ratio,
 };
 use stbn_core::axis_name;
 use stbn_io::{LoadedMask, Samples};
@@ -51,6 +51,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         &args.mask,
         &stbn_io::LoadOptions {
             slice_height: args.slice_height,
+            ..Default::default()
         },
     )
     .map_err(input)?;
@@ -201,16 +202,29 @@ impl Analysis<'_> {
     }
 
     fn scores(&mut self) -> Result<(), CliError> {
-        let xy = xy_low_frequency_ratio(self.mask);
+        let per_slice = xy_low_frequency_ratios(self.mask);
+        let xy = per_slice
+            .as_ref()
+            .map(|r| r.iter().sum::<f64>() / r.len() as f64);
         let z = z_low_frequency_ratio(self.mask);
         outln!(
             "  XY low-frequency ratio {}   Z low-frequency ratio {}   (1 = white noise)",
             crate::quality::fmt(xy),
             crate::quality::fmt(z)
         );
+        if let Some(r) = per_slice.as_ref().filter(|r| r.len() > 1) {
+            let (lo, hi) = r
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+            outln!("  XY low-frequency ratio per slice: {lo:.4} to {hi:.4}");
+        }
         self.report.insert(
             "scores".into(),
-            json!({ "xy_low_frequency_ratio": xy, "z_low_frequency_ratio": z }),
+            json!({
+                "xy_low_frequency_ratio": xy,
+                "xy_low_frequency_ratio_per_slice": per_slice,
+                "z_low_frequency_ratio": z,
+            }),
         );
         Ok(())
     }

@@ -20,10 +20,45 @@ pub enum Command {
     Analyze(AnalyzeArgs),
     /// Print quality scores of several masks side by side.
     Compare(CompareArgs),
+    /// Experiments of the paper's supplement.
+    #[command(subcommand)]
+    Experiment(Experiment),
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Experiment {
+    /// Sparse sampling (supplement fig. 16): pixels covered over frames when frame k samples
+    /// p iff importance(p) > mask(p, k), for STBN, white noise, independent 2D and golden ratio.
+    Sparse(SparseArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SparseArgs {
+    /// Mask size, x first; every mask of the comparison is generated at this size.
+    #[arg(long, default_value = "128x128x64")]
+    pub size: String,
+    /// Importance map: radial (0.3 at the centre down to 0.02), constant:F, or a gray PNG of
+    /// the slice size (0–255 → 0–1).
+    #[arg(long, default_value = "radial")]
+    pub importance: String,
+    /// Frames to run (masks loop past their last slice).
+    #[arg(long, default_value_t = 64)]
+    pub frames: usize,
+    /// Seed of every generated mask.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Folder for sparse.json and sparse_coverage.png.
+    #[arg(long, default_value = "stbn-sparse")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
+    /// What to generate: stbn (void and cluster), the baselines white, indep2d, golden,
+    /// golden-naive, golden-mod, ign, bayer, bayer-offset, or 2-D vectors by curve inversion
+    /// of an STBN mask: hilbert, morton.
+    #[arg(long, default_value = "stbn")]
+    pub kind: String,
     /// Axis sizes, x first (1 to 8 axes).
     #[arg(long, default_value = "64x64x16")]
     pub size: String,
@@ -69,6 +104,18 @@ pub struct GenerateArgs {
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+    /// Frame index of the first slice (golden*, ign, bayer-offset), e.g. 4294967296.
+    #[arg(long, default_value_t = 0)]
+    pub first_frame: u64,
+    /// Restart period in frames of golden-mod.
+    #[arg(long, default_value_t = stbn_core::baselines::DEFAULT_GOLDEN_PERIOD)]
+    pub period: u64,
+    /// Bayer matrix size 2^n (default: the largest that fits the slice).
+    #[arg(long)]
+    pub bayer_order: Option<u32>,
+    /// Curve order n of hilbert/morton (a 2^n × 2^n grid of vectors).
+    #[arg(long, default_value_t = 8)]
+    pub curve_order: u32,
 }
 
 #[derive(Debug, Args)]

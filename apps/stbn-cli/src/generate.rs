@@ -11,6 +11,13 @@ use crate::progress::Bar;
 use crate::quality::{fmt, fmt_temporal, nvidia, scores};
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
+    match crate::baseline::parse_kind(args)? {
+        crate::baseline::Kind::Stbn => run_stbn(args),
+        other => crate::baseline::run(args, other),
+    }
+}
+
+fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     let (config, format) = configure(args)?;
     let mut bar = Bar::new(args.quiet);
     let start = Instant::now();
@@ -37,6 +44,7 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     let manifest = Manifest {
         manifest_version: 1,
         kind: "scalar".into(),
+        channels: 1,
         shape: shape.dims().to_vec(),
         format: format.name().into(),
         files: files.clone(),
@@ -73,7 +81,15 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     );
 
     if !args.no_report {
-        let s = scores(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
+        report(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
+    }
+    Ok(())
+}
+
+/// Prints the scores of 8-bit values beside NVIDIA's published ones.
+pub fn report(mask: &ScalarMask) {
+    {
+        let s = scores(mask);
         outln!("quality of the 8-bit values        this mask   NVIDIA 128x128x64 (published)");
         outln!(
             "  FAST temporal metric (last 32)   {:>9}   {:.5}",
@@ -101,7 +117,6 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
             nvidia::Z
         );
     }
-    Ok(())
 }
 
 fn join(v: &[f64]) -> String {
@@ -116,7 +131,7 @@ fn join(v: &[f64]) -> String {
 }
 
 /// Every argument checked, before anything is computed or written.
-fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> {
+pub fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> {
     let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
     let mut b = VoidAndClusterBuilder::new(&dims)
         .sigma(&numbers("sigma", &args.sigma)?)
@@ -147,6 +162,12 @@ fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> 
             })?;
         b = b.non_toroidal(axis);
     }
+    let format = output_format(args)?;
+    Ok((b.build()?, format))
+}
+
+/// The `--format` and `--out` arguments, checked.
+pub fn output_format(args: &GenerateArgs) -> Result<Format, CliError> {
     let format: Format = args
         .format
         .parse()
@@ -157,7 +178,7 @@ fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> 
             args.out.display()
         )));
     }
-    Ok((b.build()?, format))
+    Ok(format)
 }
 
 fn single_char(s: &str) -> Option<char> {
@@ -166,7 +187,7 @@ fn single_char(s: &str) -> Option<char> {
     it.next().is_none().then_some(c)
 }
 
-fn numbers(name: &str, text: &str) -> Result<Vec<f64>, CliError> {
+pub fn numbers(name: &str, text: &str) -> Result<Vec<f64>, CliError> {
     text.split(',')
         .map(|p| {
             p.trim().parse::<f64>().map_err(|_| {

@@ -10,8 +10,10 @@ macro_rules! outln {
 
 mod analyze;
 mod args;
+mod baseline;
 mod compare;
 mod error;
+mod experiment;
 mod generate;
 mod progress;
 mod quality;
@@ -43,5 +45,6 @@ fn run(cli: args::Cli) -> Result<(), error::CliError> {
         args::Command::Generate(a) => generate::run(&a),
         args::Command::Analyze(a) => analyze::run(&a),
         args::Command::Compare(a) => compare::run(&a),
+        args::Command::Experiment(args::Experiment::Sparse(a)) => experiment::sparse(&a),
     }
 }

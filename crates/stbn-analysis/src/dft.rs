@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 use rustfft::num_complex::Complex32;
 
-use crate::fft::{Plan2d, freq, plan_1d};
+use crate::fft::{Plan1d, Plan2d, Scratch, freq};
 use crate::planes::Section;
 use crate::{AnalysisError, ScalarMask};
 
@@ -32,18 +32,18 @@ pub fn plane_spectrum(mask: &ScalarMask, axes: [usize; 2]) -> Result<PlaneSpectr
         .bases
         .par_iter()
         .fold(
-            || (vec![0f64; n], Vec::new(), Vec::new(), Vec::new()),
-            |(mut acc, mut vals, mut buf, mut col), &base| {
+            || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
+            |(mut acc, mut vals, mut buf, mut scratch), &base| {
                 section.gather(values, base, &mut vals);
                 if let Some(scale) = centre(&mut vals) {
                     buf.clear();
                     buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
-                    plan.transform(&mut buf, &mut col);
+                    plan.transform(&mut buf, &mut scratch);
                     for (a, c) in acc.iter_mut().zip(&buf) {
                         *a += c.norm_sqr() as f64 * scale;
                     }
                 }
-                (acc, vals, buf, col)
+                (acc, vals, buf, scratch)
             },
         )
         .map(|(acc, ..)| acc)
@@ -64,24 +64,24 @@ pub fn plane_spectrum(mask: &ScalarMask, axes: [usize; 2]) -> Result<PlaneSpectr
 pub fn axis_spectrum(mask: &ScalarMask, axis: usize) -> Result<Vec<f64>, AnalysisError> {
     let section = Section::new(mask.dims(), &[axis])?;
     let n = section.sizes[0];
-    let plan = plan_1d(n);
+    let plan = Plan1d::new(n);
     let values = mask.values();
     let sum = section
         .bases
         .par_iter()
         .fold(
-            || (vec![0f64; n], Vec::new(), Vec::new()),
-            |(mut acc, mut vals, mut buf), &base| {
+            || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
+            |(mut acc, mut vals, mut buf, mut scratch), &base| {
                 section.gather(values, base, &mut vals);
                 if let Some(scale) = centre(&mut vals) {
                     buf.clear();
                     buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
-                    plan.process(&mut buf);
+                    plan.process(&mut buf, &mut scratch);
                     for (a, c) in acc.iter_mut().zip(&buf) {
                         *a += c.norm_sqr() as f64 * scale;
                     }
                 }
-                (acc, vals, buf)
+                (acc, vals, buf, scratch)
             },
         )
         .map(|(acc, ..)| acc)
@@ -184,7 +184,7 @@ impl PlaneSpectrum {
             .iter()
             .map(|&p| Complex32::new(p as f32, 0.0))
             .collect();
-        Plan2d::new(w, h).transform(&mut buf, &mut Vec::new());
+        Plan2d::new(w, h).transform(&mut buf, &mut Scratch::default());
         let n = (w * h) as f64;
         let bins = w.min(h) / 2 + 1;
         let (mut sum, mut count) = (vec![0f64; bins], vec![0usize; bins]);

@@ -24,42 +24,69 @@ impl Plan2d {
         }
     }
 
-    /// Forward 2-D DFT of `buf` (W×H, x fastest) in place; `col` is scratch.
-    pub(crate) fn transform(&self, buf: &mut [Complex32], col: &mut Vec<Complex32>) {
+    /// Forward 2-D DFT of `buf` (W×H, x fastest) in place.
+    pub(crate) fn transform(&self, buf: &mut [Complex32], s: &mut Scratch) {
         let (w, h) = (self.w, self.h);
-        self.row.process(buf);
-        col.resize(h, Complex32::default());
+        s.fft.resize(
+            self.row
+                .get_inplace_scratch_len()
+                .max(self.col.get_inplace_scratch_len()),
+            Complex32::default(),
+        );
+        self.row
+            .process_with_scratch(buf, &mut s.fft[..self.row.get_inplace_scratch_len()]);
+        s.col.resize(h, Complex32::default());
         for x in 0..w {
             for y in 0..h {
-                col[y] = buf[y * w + x];
+                s.col[y] = buf[y * w + x];
             }
-            self.col.process(col);
+            self.col
+                .process_with_scratch(&mut s.col, &mut s.fft[..self.col.get_inplace_scratch_len()]);
             for y in 0..h {
-                buf[y * w + x] = col[y];
+                buf[y * w + x] = s.col[y];
             }
         }
     }
 
-    /// |DFT|² of `values` (x fastest) into `power`; `buf` and `col` are scratch.
+    /// |DFT|² of `values` (x fastest) into `power`; `buf` is scratch.
     pub(crate) fn power(
         &self,
         values: &[f32],
         power: &mut [f32],
         buf: &mut Vec<Complex32>,
-        col: &mut Vec<Complex32>,
+        s: &mut Scratch,
     ) {
         buf.clear();
         buf.extend(values.iter().map(|&v| Complex32::new(v, 0.0)));
-        self.transform(buf, col);
+        self.transform(buf, s);
         for (p, c) in power.iter_mut().zip(buf.iter()) {
             *p = c.norm_sqr();
         }
     }
 }
 
-/// Plan for sequences of length n.
-pub(crate) fn plan_1d(n: usize) -> Arc<dyn Fft<f32>> {
-    FftPlanner::new().plan_fft_forward(n)
+/// Scratch buffers of one thread, reused across transforms.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    col: Vec<Complex32>,
+    fft: Vec<Complex32>,
+}
+
+/// Forward plan for sequences of length n.
+#[derive(Clone)]
+pub(crate) struct Plan1d(Arc<dyn Fft<f32>>);
+
+impl Plan1d {
+    pub(crate) fn new(n: usize) -> Self {
+        Self(FftPlanner::new().plan_fft_forward(n))
+    }
+
+    /// Forward DFT of `buf` in place.
+    pub(crate) fn process(&self, buf: &mut [Complex32], s: &mut Scratch) {
+        s.fft
+            .resize(self.0.get_inplace_scratch_len(), Complex32::default());
+        self.0.process_with_scratch(buf, &mut s.fft);
+    }
 }
 
 /// Distance of frequency bin `k` of an n-point DFT from DC, in cycles per sample.
@@ -100,7 +127,7 @@ mod tests {
                 .collect();
             let plan = Plan2d::new(w, h);
             let mut buf: Vec<Complex32> = values.iter().map(|&v| Complex32::new(v, 0.0)).collect();
-            plan.transform(&mut buf, &mut Vec::new());
+            plan.transform(&mut buf, &mut Scratch::default());
             let want = naive_dft(&values, w, h);
             for (i, (c, (re, im))) in buf.iter().zip(&want).enumerate() {
                 assert!(
@@ -109,7 +136,12 @@ mod tests {
                 );
             }
             let mut power = vec![0f32; w * h];
-            plan.power(&values, &mut power, &mut Vec::new(), &mut Vec::new());
+            plan.power(
+                &values,
+                &mut power,
+                &mut Vec::new(),
+                &mut Scratch::default(),
+            );
             for (p, (re, im)) in power.iter().zip(&want) {
                 assert!((*p as f64 - (re * re + im * im)).abs() < 1e-3);
             }

@@ -31,7 +31,7 @@ pub use convergence::{
 pub use dft::{PlaneSpectrum, Profile, axis_spectrum, plane_spectrum, spectrum_profile};
 pub use error::AnalysisError;
 pub use histogram::{Histogram, is_flat, is_permutation};
-pub use spectrum::{xy_low_frequency_ratio, z_low_frequency_ratio};
+pub use spectrum::{xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};
 
 pub use stbn_core::ScalarMask;

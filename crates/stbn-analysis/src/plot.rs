@@ -169,10 +169,13 @@ where
         .y_label_area_size(70)
         .build_cartesian_2d(x, y)
         .map_err(plot_err)?;
+    let (log_x, log_y) = (plot.log_x, plot.log_y);
     chart
         .configure_mesh()
         .x_desc(&plot.x_label)
         .y_desc(&plot.y_label)
+        .x_label_formatter(&|v| tick(*v, log_x))
+        .y_label_formatter(&|v| tick(*v, log_y))
         .label_style((FAMILY, 14))
         .axis_desc_style((FAMILY, 16))
         .draw()
@@ -198,6 +201,29 @@ where
             .map_err(plot_err)?;
     }
     Ok(())
+}
+
+/// Tick text: compact numbers; on log axes only 1, 2 and 5 times a power of ten, so the
+/// dense minor ticks do not overprint.
+fn tick(v: f64, log: bool) -> String {
+    if log && v > 0.0 {
+        let m = v / 10f64.powf(v.log10().floor());
+        if ![1.0, 2.0, 5.0, 10.0]
+            .iter()
+            .any(|t| (m - t).abs() < 1e-6 * t)
+        {
+            return String::new();
+        }
+    }
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if (1e-3..1e5).contains(&a) {
+        let s = format!("{v:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.0e}")
+    }
 }
 
 /// A bar chart of `values` over equal bins of [x0, x1).
@@ -283,6 +309,17 @@ mod tests {
         }
         let img = bars("h", "v", "n", (0.0, 1.0), &[1.0, 3.0, 2.0]).unwrap();
         assert!(non_white(&img) > 10_000);
+    }
+
+    #[test]
+    fn ticks_are_compact_and_sparse_on_log_axes() {
+        assert_eq!(tick(10.0, true), "10");
+        assert_eq!(tick(20.0, true), "20");
+        assert_eq!(tick(30.0, true), "");
+        assert_eq!(tick(0.005, true), "0.005");
+        assert_eq!(tick(0.25, false), "0.25");
+        assert_eq!(tick(1e-6, false), "1e-6");
+        assert_eq!(tick(0.0, false), "0");
     }
 
     #[test]

@@ -4,7 +4,7 @@ use rayon::prelude::*;
 use rustfft::num_complex::Complex32;
 
 use crate::ScalarMask;
-use crate::fft::{Plan2d, freq, plan_1d};
+use crate::fft::{Plan1d, Plan2d, Scratch, freq};
 
 /// Radial frequency (cycles/pixel) below which XY power counts as low.
 pub const XY_LOW_CUTOFF: f64 = 0.1;
@@ -14,6 +14,12 @@ pub const Z_LOW_CUTOFF: f64 = 0.125;
 /// (Fraction of non-DC power of each XY slice below 0.1 cycles/pixel, averaged over slices)
 /// ÷ (the area fraction of those frequencies). `None` if the slice has no such frequency.
 pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
+    let r = xy_low_frequency_ratios(mask)?;
+    Some(r.iter().sum::<f64>() / r.len() as f64)
+}
+
+/// The XY low-frequency ratio of each slice on its own (how the spectrum changes over frames).
+pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
     let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
     let low: Vec<bool> = (0..w * h)
         .map(|i| {
@@ -32,7 +38,7 @@ pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
         .values()
         .par_chunks(s)
         .map_init(
-            || (vec![0f32; s], Vec::new(), Vec::new()),
+            || (vec![0f32; s], Vec::new(), Scratch::default()),
             |(p, b, c), slice| {
                 plan.power(slice, p, b, c);
                 let total: f64 = p[1..].iter().map(|&v| v as f64).sum();
@@ -46,7 +52,7 @@ pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
             },
         )
         .collect();
-    Some(fractions.iter().sum::<f64>() / fractions.len() as f64 / white)
+    Some(fractions.into_iter().map(|f| f / white).collect())
 }
 
 /// (Fraction of non-DC power of each pixel's sequence along z in the lowest quarter of
@@ -66,19 +72,19 @@ pub fn z_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
         return None;
     }
     let white = n_low as f64 / (z - 1) as f64;
-    let plan = plan_1d(z);
+    let plan = Plan1d::new(z);
     let blocks = mask.values().len() / (s * z);
     let values = mask.values();
     let sum: f64 = (0..blocks * s)
         .into_par_iter()
         .map_init(
-            || vec![Complex32::default(); z],
-            |buf, i| {
+            || (vec![Complex32::default(); z], Scratch::default()),
+            |(buf, scratch), i| {
                 let (block, pix) = (i / s, i % s);
                 for (k, b) in buf.iter_mut().enumerate() {
                     *b = Complex32::new(values[block * s * z + k * s + pix], 0.0);
                 }
-                plan.process(buf);
+                plan.process(buf, scratch);
                 let total: f64 = buf[1..].iter().map(|c| c.norm_sqr() as f64).sum();
                 let lowp: f64 = buf
                     .iter()

@@ -84,6 +84,9 @@ pub enum CoreError {
         /// Kernel entries over all groups.
         entries: u64,
     },
+    /// A generator setting is out of range (the message names it and what is allowed).
+    #[error("{0}")]
+    InvalidParameter(String),
     /// The observer asked to stop.
     #[error("generation cancelled")]
     Cancelled,

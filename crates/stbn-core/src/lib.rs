@@ -3,7 +3,9 @@
 //! A mask is a D-dimensional array of values tiled toroidally; its axes are split into
 //! groups, and each group should look like blue noise when the other axes are held fixed
 //! (the supplement's eq. 1). [`VoidAndClusterBuilder`] validates a configuration once;
-//! [`VoidAndCluster::generate`] ranks every cell.
+//! [`VoidAndCluster::generate`] ranks every cell. [`baselines`] holds the masks the paper
+//! compares against, [`sampling`] the ways renderers read masks, [`curves`] curve inversion
+//! of scalar masks into 2-D vectors.
 //!
 //! ```
 //! use stbn_core::{AxisGroups, Silent, VoidAndClusterBuilder};
@@ -18,7 +20,9 @@
 //! # Ok::<(), stbn_core::CoreError>(())
 //! ```
 
+pub mod baselines;
 mod config;
+pub mod curves;
 mod error;
 mod groups;
 pub mod kernel;
@@ -26,9 +30,12 @@ mod mask;
 mod progress;
 mod ranks;
 pub mod rng;
+pub mod sampling;
 mod shape;
 pub mod vac;
+mod vector_mask;
 
+pub use baselines::{Baseline, BaselineBuilder, BaselineKind};
 pub use config::{
     BYTES_PER_CELL, DEFAULT_DENSITY, DEFAULT_MEMORY_LIMIT, DEFAULT_SIGMA, VoidAndCluster,
     VoidAndClusterBuilder, default_groups,
@@ -39,7 +46,9 @@ pub use kernel::Truncation;
 pub use mask::ScalarMask;
 pub use progress::{Event, Flow, Observer, Phase, Silent};
 pub use ranks::{RankDomain, Ranks};
+pub use sampling::Spread;
 pub use shape::{AXIS_NAMES, MAX_CELLS, Shape, axis_index, axis_name, parse_size};
+pub use vector_mask::VectorMask;
 
 /// Most axes a mask may have.
 pub const MAX_AXES: usize = 8;

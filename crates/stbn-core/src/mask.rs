@@ -58,6 +58,19 @@ impl ScalarMask {
         }
     }
 
+    /// 8-bit storage ⌊v·256⌋ (clamped), the inverse of [`Self::from_u8`] up to its bin.
+    pub fn to_u8(&self) -> Vec<u8> {
+        self.values
+            .iter()
+            .map(|&v| (v * 256.0).floor().clamp(0.0, 255.0) as u8)
+            .collect()
+    }
+
+    /// The mask as its 8-bit storage reads back: what engines and published figures see.
+    pub fn quantized_u8(&self) -> Self {
+        Self::from_u8(&self.dims, &self.to_u8())
+    }
+
     /// Axis sizes, x first.
     pub fn dims(&self) -> &[usize] {
         &self.dims

@@ -75,6 +75,15 @@ pub trait Observer {
     }
 }
 
+/// Turns the observer's answer into an early return.
+#[inline]
+pub(crate) fn proceed(flow: Flow) -> Result<(), crate::CoreError> {
+    match flow {
+        Flow::Continue => Ok(()),
+        Flow::Cancel => Err(crate::CoreError::Cancelled),
+    }
+}
+
 /// An observer that ignores everything.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Silent;

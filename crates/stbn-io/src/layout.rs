@@ -4,11 +4,11 @@
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
-use stbn_core::Ranks;
+use stbn_core::{Ranks, ScalarMask};
 
 use crate::manifest::{MANIFEST_NAME, Manifest};
 use crate::npy::{read_npy, write_npy};
-use crate::png::{join, numbered_slices, read_gray_png, split, write_gray_png};
+use crate::png::{join, numbered_slices, read_png_channel, split, write_gray_png};
 use crate::{IoError, LoadedMask, Samples};
 
 /// How a mask is stored.
@@ -99,15 +99,69 @@ pub fn write_ranks(
     ranks: &Ranks,
     format: Format,
 ) -> Result<Vec<String>, IoError> {
+    write_samples(
+        dir,
+        stem,
+        ranks.shape().dims(),
+        &format.samples(ranks),
+        format,
+    )
+}
+
+/// Writes a mask of values in [0, 1) (baselines): 8-bit formats store ⌊v·256⌋, 16-bit
+/// ⌊v·65536⌋, `npy-f32` the values; `npy` (u32 ranks) is refused.
+pub fn write_values(
+    dir: &Path,
+    stem: &str,
+    mask: &ScalarMask,
+    format: Format,
+) -> Result<Vec<String>, IoError> {
+    let quantize = |levels: f32| {
+        mask.values()
+            .iter()
+            .map(move |&v| (v * levels).floor().clamp(0.0, levels - 1.0))
+    };
+    let samples = match format {
+        Format::Png8 | Format::Strip8 | Format::NpyU8 => {
+            Samples::U8(quantize(256.0).map(|v| v as u8).collect())
+        }
+        Format::Png16 | Format::Strip16 | Format::NpyU16 => {
+            Samples::U16(quantize(65536.0).map(|v| v as u16).collect())
+        }
+        Format::NpyF32 => Samples::F32(mask.values().to_vec()),
+        Format::NpyRanks => {
+            return Err(IoError::format(
+                dir,
+                "format npy stores u32 ranks, which this mask does not have; expected npy-f32, npy-u8, npy-u16 or a PNG format",
+            ));
+        }
+    };
+    write_samples(dir, stem, mask.dims(), &samples, format)
+}
+
+/// How [`write_values`] stores values, for the manifest.
+pub fn values_rule(format: Format) -> &'static str {
+    match format {
+        Format::Png8 | Format::Strip8 | Format::NpyU8 => "floor(value*256)",
+        Format::Png16 | Format::Strip16 | Format::NpyU16 => "floor(value*65536)",
+        Format::NpyF32 | Format::NpyRanks => "value",
+    }
+}
+
+fn write_samples(
+    dir: &Path,
+    stem: &str,
+    dims: &[usize],
+    samples: &Samples,
+    format: Format,
+) -> Result<Vec<String>, IoError> {
     std::fs::create_dir_all(dir).map_err(|e| IoError::io(dir, e))?;
-    let dims = ranks.shape().dims();
     let (w, h) = (dims[0], dims.get(1).copied().unwrap_or(1));
-    let samples = format.samples(ranks);
-    let slices = ranks.shape().cells() / (w * h);
+    let slices = dims.iter().product::<usize>() / (w * h);
     let mut names = Vec::new();
     match format {
         Format::Png8 | Format::Png16 => {
-            for (i, part) in split(&samples, slices).iter().enumerate() {
+            for (i, part) in split(samples, slices).iter().enumerate() {
                 let name = format!("{stem}_{i}.png");
                 write_gray_png(&dir.join(&name), w, h, part)?;
                 names.push(name);
@@ -115,12 +169,12 @@ pub fn write_ranks(
         }
         Format::Strip8 | Format::Strip16 => {
             let name = format!("{stem}_strip.png");
-            write_gray_png(&dir.join(&name), w, h * slices, &samples)?;
+            write_gray_png(&dir.join(&name), w, h * slices, samples)?;
             names.push(name);
         }
         _ => {
             let name = format!("{stem}.npy");
-            write_npy(&dir.join(&name), dims, &samples)?;
+            write_npy(&dir.join(&name), dims, samples)?;
             names.push(name);
         }
     }
@@ -132,6 +186,8 @@ pub fn write_ranks(
 pub struct LoadOptions {
     /// Height of one slice in a strip (default: from a manifest, else the strip's width).
     pub slice_height: Option<usize>,
+    /// Channel to read from multi-channel PNGs and vector masks (default 0).
+    pub channel: usize,
 }
 
 /// Loads a mask from a folder (with a manifest, or of numbered slice PNGs), a strip PNG, or
@@ -141,9 +197,9 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
     if meta.is_dir() {
         let manifest = path.join(MANIFEST_NAME);
         if manifest.exists() {
-            return load_manifest(path, &Manifest::read(&manifest)?);
+            return load_manifest(path, &Manifest::read(&manifest)?, opts.channel);
         }
-        return load_slices(path, &numbered_slices(path)?, None);
+        return load_slices(path, &numbered_slices(path)?, None, opts.channel);
     }
     match path.extension().and_then(|e| e.to_str()) {
         Some("npy") => read_npy(path),
@@ -156,14 +212,15 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
                 let m = Manifest::read(&m)?;
                 let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
                 if m.files.len() == 1 && m.files[0] == name {
-                    return load_strip(path, Some(&m.shape), opts.slice_height);
+                    return load_strip(path, Some(&m.shape), opts.slice_height, opts.channel);
                 }
             }
-            load_strip(path, None, opts.slice_height)
+            load_strip(path, None, opts.slice_height, opts.channel)
         }
         Some("json") => load_manifest(
             path.parent().unwrap_or(Path::new(".")),
             &Manifest::read(path)?,
+            opts.channel,
         ),
         _ => Err(IoError::format(
             path,
@@ -172,15 +229,18 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
     }
 }
 
-fn load_manifest(dir: &Path, m: &Manifest) -> Result<LoadedMask, IoError> {
+fn load_manifest(dir: &Path, m: &Manifest, channel: usize) -> Result<LoadedMask, IoError> {
+    if m.channels > 1 {
+        return crate::vectors::load_vector_channel(dir, m, channel);
+    }
     let files: Vec<PathBuf> = m.files.iter().map(|f| dir.join(f)).collect();
     let mask = match m.format.as_str() {
-        "png8" | "png16" => load_slices(dir, &files, Some(&m.shape))?,
+        "png8" | "png16" => load_slices(dir, &files, Some(&m.shape), channel)?,
         "strip" | "strip16" => {
             let f = files
                 .first()
                 .ok_or_else(|| IoError::geometry(dir, "manifest lists no strip file"))?;
-            load_strip(f, Some(&m.shape), None)?
+            load_strip(f, Some(&m.shape), None, channel)?
         }
         f if f.starts_with("npy") => {
             let p = files
@@ -218,10 +278,11 @@ fn dims_from_name(path: &Path) -> Option<Vec<usize>> {
         .find_map(|p| stbn_core::parse_size(p).ok().filter(|d| d.len() >= 2))
 }
 
-fn load_slices(
+pub(crate) fn load_slices(
     dir: &Path,
     files: &[PathBuf],
     shape: Option<&[usize]>,
+    channel: usize,
 ) -> Result<LoadedMask, IoError> {
     if files.is_empty() {
         return Err(IoError::geometry(
@@ -232,7 +293,7 @@ fn load_slices(
     let mut parts = Vec::with_capacity(files.len());
     let mut size = None;
     for f in files {
-        let (w, h, s) = read_gray_png(f)?;
+        let (w, h, s) = read_png_channel(f, channel)?;
         match size {
             None => size = Some((w, h)),
             Some(prev) if prev != (w, h) => {
@@ -266,8 +327,9 @@ fn load_strip(
     path: &Path,
     shape: Option<&[usize]>,
     slice_height: Option<usize>,
+    channel: usize,
 ) -> Result<LoadedMask, IoError> {
-    let (w, h, samples) = read_gray_png(path)?;
+    let (w, h, samples) = read_png_channel(path, channel)?;
     let sh = slice_height
         .or_else(|| shape.and_then(|s| s.get(1).copied()))
         .unwrap_or(w);
@@ -286,7 +348,7 @@ fn load_strip(
     Ok(LoadedMask { dims, samples })
 }
 
-fn check_cells(path: &Path, dims: &[usize], samples: &Samples) -> Result<(), IoError> {
+pub(crate) fn check_cells(path: &Path, dims: &[usize], samples: &Samples) -> Result<(), IoError> {
     stbn_core::Shape::new(dims)?;
     let cells: usize = dims.iter().product();
     if cells != samples.len() {

@@ -1,5 +1,5 @@
-//! Reading and writing STBN masks: gray PNG slices and strips (8/16-bit), `.npy`, and the
-//! JSON manifest beside every output. Every write is atomic (temporary file, then rename).
+//! Reading and writing STBN masks: gray PNG slices and strips (8/16-bit), RGBA PNG slices of
+//! vector masks (NVIDIA's encoding), `.npy`, and the JSON manifest beside every output. Every write is atomic (temporary file, then rename).
 
 mod atomic;
 mod error;
@@ -8,11 +8,15 @@ mod manifest;
 mod npy;
 mod png;
 mod samples;
+mod vectors;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
 pub use error::IoError;
-pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, write_ranks};
+pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_ranks, write_values};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, write_npy};
-pub use png::{numbered_slices, read_gray_png, write_gray_png, write_rgb_png};
+pub use png::{
+    numbered_slices, read_gray_png, read_png_channel, write_gray_png, write_rgb_png, write_rgba_png,
+};
 pub use samples::{LoadedMask, Samples};
+pub use vectors::{decode_unorm8, encode_unorm8, load_vectors, write_vectors};

@@ -15,8 +15,12 @@ pub const MANIFEST_NAME: &str = "manifest.json";
 pub struct Manifest {
     /// Manifest schema version.
     pub manifest_version: u32,
-    /// What the mask holds (`scalar`).
+    /// What the mask holds: `scalar`, a baseline (`white`, `golden`, …) or a vector kind
+    /// (`vec2`, `hilbert`, …).
     pub kind: String,
+    /// Values per cell: 1 for scalar masks (0 in older manifests means 1).
+    #[serde(default)]
+    pub channels: usize,
     /// Axis sizes, x first.
     pub shape: Vec<usize>,
     /// Storage format (`png8`, `png16`, `strip`, `strip16`, `npy`, `npy-f32`, …).

@@ -45,26 +45,50 @@ pub fn write_rgb_png(path: &Path, w: usize, h: usize, rgb: &[u8]) -> Result<(), 
 /// Reads a PNG as gray samples: channel 0 of gray, gray-alpha, RGB or RGBA images, keeping
 /// 8 or 16 bits. Returns (width, height, samples).
 pub fn read_gray_png(path: &Path) -> Result<(usize, usize, Samples), IoError> {
+    read_png_channel(path, 0)
+}
+
+/// Reads channel `c` of a PNG (gray 1, gray-alpha 2, RGB 3, RGBA 4 channels), keeping 8 or
+/// 16 bits. Returns (width, height, samples).
+pub fn read_png_channel(path: &Path, c: usize) -> Result<(usize, usize, Samples), IoError> {
     let bytes = std::fs::read(path).map_err(|e| IoError::io(path, e))?;
     let img = image::load_from_memory_with_format(&bytes, ImageFormat::Png)
         .map_err(|e| IoError::format(path, format!("not a readable PNG: {e}")))?;
     let (w, h) = (img.width() as usize, img.height() as usize);
+    let n = img.color().channel_count() as usize;
+    if c >= n {
+        return Err(IoError::format(
+            path,
+            format!("channel {c} asked for, but the PNG has {n} channel(s)"),
+        ));
+    }
     let samples = match img {
         DynamicImage::ImageLuma8(b) => Samples::U8(b.into_raw()),
         DynamicImage::ImageLuma16(b) => Samples::U16(b.into_raw()),
-        DynamicImage::ImageLumaA8(b) => Samples::U8(channel0(b.as_raw(), 2)),
-        DynamicImage::ImageRgb8(b) => Samples::U8(channel0(b.as_raw(), 3)),
-        DynamicImage::ImageRgba8(b) => Samples::U8(channel0(b.as_raw(), 4)),
-        DynamicImage::ImageLumaA16(b) => Samples::U16(channel0(b.as_raw(), 2)),
-        DynamicImage::ImageRgb16(b) => Samples::U16(channel0(b.as_raw(), 3)),
-        DynamicImage::ImageRgba16(b) => Samples::U16(channel0(b.as_raw(), 4)),
+        DynamicImage::ImageLumaA8(b) => Samples::U8(channel(b.as_raw(), 2, c)),
+        DynamicImage::ImageRgb8(b) => Samples::U8(channel(b.as_raw(), 3, c)),
+        DynamicImage::ImageRgba8(b) => Samples::U8(channel(b.as_raw(), 4, c)),
+        DynamicImage::ImageLumaA16(b) => Samples::U16(channel(b.as_raw(), 2, c)),
+        DynamicImage::ImageRgb16(b) => Samples::U16(channel(b.as_raw(), 3, c)),
+        DynamicImage::ImageRgba16(b) => Samples::U16(channel(b.as_raw(), 4, c)),
         other => Samples::U8(other.to_luma8().into_raw()),
     };
     Ok((w, h, samples))
 }
 
-fn channel0<T: Copy>(raw: &[T], channels: usize) -> Vec<T> {
-    raw.iter().step_by(channels).copied().collect()
+/// Writes one `w`×`h` 8-bit RGBA PNG atomically; `rgba` holds 4 bytes per pixel.
+pub fn write_rgba_png(path: &Path, w: usize, h: usize, rgba: Vec<u8>) -> Result<(), IoError> {
+    let img = image::RgbaImage::from_raw(w as u32, h as u32, rgba)
+        .ok_or_else(|| IoError::geometry(path, "byte count does not match w×h×4"))?;
+    write_atomic(path, |out| {
+        DynamicImage::ImageRgba8(img)
+            .write_to(out, ImageFormat::Png)
+            .map_err(|e| IoError::format(path, format!("PNG encoding failed: {e}")))
+    })
+}
+
+fn channel<T: Copy>(raw: &[T], channels: usize, c: usize) -> Vec<T> {
+    raw.iter().skip(c).step_by(channels).copied().collect()
 }
 
 /// Splits samples into `n` equal consecutive parts.

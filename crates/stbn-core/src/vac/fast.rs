@@ -7,19 +7,11 @@ use super::tree::{FANOUT, MinTree};
 use super::window::Window;
 use super::{cluster_key, initial_cells, relax_limit, tie_keys, void_key};
 use crate::kernel::MAX_ENERGY;
-use crate::{CoreError, Event, Flow, Observer, Phase, RankDomain, Ranks, VoidAndCluster};
+use crate::progress::proceed;
+use crate::{CoreError, Event, Observer, Phase, RankDomain, Ranks, VoidAndCluster};
 
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
-
-/// Turns the observer's answer into an early return.
-#[inline]
-fn proceed(flow: Flow) -> Result<(), CoreError> {
-    match flow {
-        Flow::Continue => Ok(()),
-        Flow::Cancel => Err(CoreError::Cancelled),
-    }
-}
 
 /// Leaf blocks touched by one step, each listed once (an epoch stamp per block).
 struct DirtyBlocks {

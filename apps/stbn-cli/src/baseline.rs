@@ -1,0 +1,253 @@
+//! `stbn generate --kind …` for everything but STBN itself: the baselines of design notes §5
+//! and 2-D vector masks by curve inversion of an STBN mask.
+
+use std::time::Instant;
+
+use stbn_core::baselines::BaselineKind;
+use stbn_core::curves::{Curve, invert};
+use stbn_core::{BaselineBuilder, ScalarMask};
+use stbn_io::{MANIFEST_NAME, Manifest};
+
+use crate::args::GenerateArgs;
+use crate::error::{CliError, output};
+use crate::generate::{configure, numbers, output_format, report};
+use crate::progress::Bar;
+
+/// Every `--kind`.
+pub const KIND_NAMES: &str = "stbn, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton";
+
+/// What `--kind` asks for.
+pub enum Kind {
+    Stbn,
+    Baseline(BaselineKind),
+    Curve(Curve),
+}
+
+pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
+    Ok(match args.kind.trim().to_ascii_lowercase().as_str() {
+        "stbn" => Kind::Stbn,
+        "white" => Kind::Baseline(BaselineKind::White),
+        "indep2d" => Kind::Baseline(BaselineKind::Independent2d),
+        "golden" => Kind::Baseline(BaselineKind::Golden),
+        "golden-naive" => Kind::Baseline(BaselineKind::GoldenNaive),
+        "golden-mod" => Kind::Baseline(BaselineKind::GoldenMod {
+            period: args.period,
+        }),
+        "ign" => Kind::Baseline(BaselineKind::Ign),
+        "bayer" => Kind::Baseline(BaselineKind::Bayer),
+        "bayer-offset" => Kind::Baseline(BaselineKind::BayerOffset),
+        "hilbert" => Kind::Curve(Curve::Hilbert),
+        "morton" => Kind::Curve(Curve::Morton),
+        other => {
+            return Err(CliError::Usage(format!(
+                "unknown kind '{other}'; expected one of {KIND_NAMES}"
+            )));
+        }
+    })
+}
+
+pub fn run(args: &GenerateArgs, kind: Kind) -> Result<(), CliError> {
+    match kind {
+        Kind::Stbn => unreachable!("handled by generate"),
+        Kind::Baseline(k) => run_baseline(args, k),
+        Kind::Curve(c) => run_curve(args, c),
+    }
+}
+
+fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError> {
+    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+    let sigma = single_sigma(&args.sigma)?;
+    let mut b = BaselineBuilder::new(&dims, kind)
+        .seed(args.seed)
+        .sigma(sigma)
+        .first_frame(args.first_frame);
+    if let Some(o) = args.bayer_order {
+        b = b.bayer_order(o);
+    }
+    let config = b.build()?;
+    let format = output_format(args)?;
+    if format == stbn_io::Format::NpyRanks {
+        return Err(CliError::Usage(format!(
+            "--format npy stores u32 ranks, which a {} mask does not have; expected npy-f32, npy-u8, npy-u16 or a PNG format",
+            kind.name()
+        )));
+    }
+    let mut bar = Bar::new(args.quiet);
+    let start = Instant::now();
+    let mask = config.generate(&mut bar)?;
+    bar.finish();
+    let secs = start.elapsed().as_secs_f64();
+    let shape = config.shape();
+    outln!(
+        "generated {} {} (seed {}) in {secs:.3} s",
+        shape.size_string(),
+        kind.name(),
+        args.seed
+    );
+    let stem = format!("{}_{}", kind.name(), shape.size_string());
+    let files = stbn_io::write_values(&args.out, &stem, &mask, format).map_err(output)?;
+    let uses_vac = matches!(
+        kind,
+        BaselineKind::Independent2d
+            | BaselineKind::Golden
+            | BaselineKind::GoldenNaive
+            | BaselineKind::GoldenMod { .. }
+    );
+    let algorithm = match kind {
+        BaselineKind::White => "white noise, SplitMix64 per cell".to_string(),
+        BaselineKind::Independent2d => {
+            "independent 2-D void and cluster per slice (seed per slice from the master seed)"
+                .into()
+        }
+        BaselineKind::Golden => format!(
+            "2-D void and cluster + golden ratio, exact 64-bit fixed point, first frame {}",
+            args.first_frame
+        ),
+        BaselineKind::GoldenNaive => format!(
+            "2-D void and cluster + golden ratio in f32 (shader formula), first frame {}",
+            args.first_frame
+        ),
+        BaselineKind::GoldenMod { period } => format!(
+            "2-D void and cluster + golden ratio with frame index mod {period}, first frame {}",
+            args.first_frame
+        ),
+        BaselineKind::Ign => format!(
+            "interleaved gradient noise (Jimenez 2014), frame mod 64 offset 5.588238, first frame {}",
+            args.first_frame
+        ),
+        BaselineKind::Bayer => {
+            format!("Bayer matrix {0}x{0}, static", 1u32 << config.bayer_order())
+        }
+        BaselineKind::BayerOffset => format!(
+            "Bayer matrix {0}x{0} + exact golden-ratio offset per frame, first frame {1}",
+            1u32 << config.bayer_order(),
+            args.first_frame
+        ),
+    };
+    let manifest = Manifest {
+        manifest_version: 1,
+        kind: kind.name().into(),
+        channels: 1,
+        shape: shape.dims().to_vec(),
+        format: format.name().into(),
+        files: files.clone(),
+        values: stbn_io::values_rule(format).into(),
+        sigma: if uses_vac { vec![sigma] } else { vec![] },
+        toroidal: shape.toroidal().to_vec(),
+        seed: args.seed,
+        algorithm,
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        wall_time_s: secs,
+        ..Manifest::default()
+    };
+    finish(args, &manifest)?;
+    if !args.no_report {
+        report(&mask.quantized_u8());
+    }
+    Ok(())
+}
+
+fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
+    let (config, format) = configure(args)?;
+    if !matches!(format, stbn_io::Format::Png8 | stbn_io::Format::NpyF32) {
+        return Err(CliError::Usage(format!(
+            "--format {}: vector masks are written as png8 (RGBA) or npy-f32",
+            format.name()
+        )));
+    }
+    // Check the order before spending time on the scalar mask.
+    let probe = ScalarMask::new(&[1], vec![0.0])?;
+    invert(&probe, curve, args.curve_order)?;
+    let mut bar = Bar::new(args.quiet);
+    let start = Instant::now();
+    let ranks = config.generate(&mut bar)?;
+    bar.finish();
+    let ranks = if args.per_slice {
+        ranks.per_slice()
+    } else {
+        ranks
+    };
+    let vectors = invert(&ScalarMask::from_ranks(&ranks), curve, args.curve_order)?;
+    let secs = start.elapsed().as_secs_f64();
+    let shape = config.shape();
+    outln!(
+        "generated {} {} vectors (STBN {} through a {side}x{side} {} curve, seed {}) in {secs:.3} s",
+        shape.size_string(),
+        curve.name(),
+        config.groups(),
+        curve.name(),
+        config.seed(),
+        side = 1u32 << args.curve_order
+    );
+    let stem = format!(
+        "{}_vec2_{}_{}",
+        curve.name(),
+        config.groups(),
+        shape.size_string()
+    );
+    let files = stbn_io::write_vectors(&args.out, &stem, &vectors, format).map_err(output)?;
+    let manifest = Manifest {
+        manifest_version: 1,
+        kind: curve.name().into(),
+        channels: 2,
+        shape: shape.dims().to_vec(),
+        format: format.name().into(),
+        files,
+        values: match format {
+            stbn_io::Format::Png8 => "RGBA8: floor((v*0.5+0.5)*256) per component, B 0, A 255",
+            _ => "f32 components in [-1, 1], shape (..., Z, Y, X, C)",
+        }
+        .into(),
+        rank_domain: if args.per_slice {
+            "per-slice"
+        } else {
+            "global"
+        }
+        .into(),
+        groups: config.groups().to_string(),
+        sigma: config.sigma().to_vec(),
+        toroidal: shape.toroidal().to_vec(),
+        density: config.density(),
+        seed: config.seed(),
+        algorithm: format!(
+            "void and cluster, then curve inversion through a {} curve of order {}",
+            curve.name(),
+            args.curve_order
+        ),
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        wall_time_s: secs,
+        ..Manifest::default()
+    };
+    finish(args, &manifest)?;
+    if !args.no_report {
+        for c in 0..2 {
+            outln!("channel {c} ({})", ["x", "y"][c]);
+            report(&vectors.channel(c).quantized_u8());
+        }
+    }
+    Ok(())
+}
+
+fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
+    manifest
+        .write(&args.out.join(MANIFEST_NAME))
+        .map_err(output)?;
+    let n = manifest.files.len();
+    outln!(
+        "wrote {n} file{} and {MANIFEST_NAME} to {} ({})",
+        if n == 1 { "" } else { "s" },
+        args.out.display(),
+        manifest.format
+    );
+    Ok(())
+}
+
+fn single_sigma(text: &str) -> Result<f64, CliError> {
+    let v = numbers("sigma", text)?;
+    if v.iter().any(|&s| s != v[0]) {
+        return Err(CliError::Usage(format!(
+            "--sigma '{text}': baselines use one σ for their 2-D masks; expected a single value"
+        )));
+    }
+    Ok(v[0])
+}
