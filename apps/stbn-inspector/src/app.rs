@@ -1,0 +1,239 @@
+//! The app: persisted [`Settings`] apart from runtime state, one `show` that draws every
+//! panel (used by eframe and by the egui_kittest tests alike).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Duration;
+
+use crossbeam_channel::{Receiver, bounded};
+use eframe::egui;
+use stbn_core::{Ranks, ScalarMask};
+
+use crate::generation::{Generation, LiveStatus};
+use crate::jobs::Jobs;
+use crate::panels;
+use crate::settings::Settings;
+use crate::view::Plane;
+
+/// A mask being shown.
+pub(crate) struct Shown {
+    /// Where it came from (file path or "generated …").
+    pub name: String,
+    /// Its values in [0, 1).
+    pub mask: Arc<ScalarMask>,
+    /// Ranks, when it was generated here (saved exactly).
+    pub ranks: Option<Ranks>,
+    /// Changes whenever the mask does, so cached images refresh.
+    pub id: u64,
+}
+
+/// The inspector: persisted settings plus runtime state.
+pub struct Inspector {
+    /// What persists between runs.
+    pub settings: Settings,
+    pub(crate) shown: Option<Shown>,
+    pub(crate) plane: Plane,
+    pub(crate) jobs: Jobs,
+    pub(crate) generation: Option<Generation>,
+    pub(crate) error: Option<String>,
+    pub(crate) notice: Option<String>,
+    pub(crate) open_dialog: Option<String>,
+    pub(crate) loading: Option<(PathBuf, Receiver<Result<ScalarMask, String>>)>,
+    pub(crate) saving: Option<Receiver<Result<String, String>>>,
+    pub(crate) start_pending: bool,
+    pub(crate) slice_texture: Option<(SliceKey, egui::TextureHandle)>,
+    pub(crate) dft_textures: Vec<([usize; 2], u64, egui::TextureHandle)>,
+    next_id: u64,
+}
+
+/// Everything the slice image depends on.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct SliceKey {
+    pub source: u64,
+    pub plane: Plane,
+    pub points: Option<u32>,
+    pub tile: bool,
+}
+
+/// Time the UI spends per frame applying worker messages.
+const DRAIN_BUDGET: Duration = Duration::from_millis(3);
+
+impl Inspector {
+    /// An inspector with `settings` and nothing open.
+    pub fn new(settings: Settings) -> Self {
+        Self {
+            settings,
+            shown: None,
+            plane: Plane::default_for(&[1, 1]),
+            jobs: Jobs::default(),
+            generation: None,
+            error: None,
+            notice: None,
+            open_dialog: None,
+            loading: None,
+            saving: None,
+            start_pending: false,
+            slice_texture: None,
+            dft_textures: Vec::new(),
+            next_id: 1,
+        }
+    }
+
+    /// Starts loading `path` (any layout stbn-io reads) on a worker thread.
+    pub fn open(&mut self, path: &Path) {
+        let (tx, rx) = bounded(1);
+        let p = path.to_path_buf();
+        std::thread::spawn(move || {
+            let r = stbn_io::load(&p, &stbn_io::LoadOptions::default())
+                .map(|m| m.to_scalar())
+                .map_err(|e| e.to_string());
+            let _ = tx.send(r);
+        });
+        self.loading = Some((path.to_path_buf(), rx));
+        self.error = None;
+    }
+
+    /// Starts the generator set up in the settings at the next frame.
+    pub fn start_generation_soon(&mut self) {
+        self.start_pending = true;
+    }
+
+    /// Starts the generator set up in the settings; a bad setting becomes the error shown.
+    pub(crate) fn start_generation(&mut self, ctx: &egui::Context) {
+        match crate::generation::configure(&self.settings.generator) {
+            Ok(job) => {
+                self.error = None;
+                self.generation = Some(Generation::start(job, Self::repaint(ctx)));
+            }
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    /// Axis sizes of the mask shown, if any.
+    pub fn mask_dims(&self) -> Option<&[usize]> {
+        self.shown.as_ref().map(|s| s.mask.dims())
+    }
+
+    /// The last error message, if any.
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
+    }
+
+    /// Whether a mask is being loaded.
+    pub fn is_loading(&self) -> bool {
+        self.loading.is_some()
+    }
+
+    /// State of the live generation, if one was started.
+    pub fn live_status(&self) -> Option<&LiveStatus> {
+        self.generation.as_ref().map(|g| &g.status)
+    }
+
+    /// How long the last cancel took to stop the worker.
+    pub fn cancel_latency(&self) -> Option<Duration> {
+        self.generation.as_ref().and_then(|g| g.cancel_latency)
+    }
+
+    /// Index of the shown plane along every axis.
+    pub fn slice_indices(&self) -> &[usize] {
+        &self.plane.fixed
+    }
+
+    /// Analyses still running.
+    pub fn jobs_running(&self) -> usize {
+        self.jobs.running()
+    }
+
+    pub(crate) fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
+        self.plane.fit(mask.dims());
+        let mask = Arc::new(mask);
+        self.jobs.set_mask(Some(mask.clone()));
+        self.shown = Some(Shown {
+            name,
+            mask,
+            ranks,
+            id: self.fresh_id(),
+        });
+    }
+
+    pub(crate) fn fresh_id(&mut self) -> u64 {
+        self.next_id += 1;
+        self.next_id
+    }
+
+    /// A callback that wakes the UI from another thread.
+    pub(crate) fn repaint(ctx: &egui::Context) -> Arc<dyn Fn() + Send + Sync> {
+        let ctx = ctx.clone();
+        Arc::new(move || ctx.request_repaint())
+    }
+
+    /// Applies what the workers finished; never blocks.
+    fn poll(&mut self, ctx: &egui::Context) {
+        if let Some((path, rx)) = &self.loading {
+            if let Ok(r) = rx.try_recv() {
+                let path = path.clone();
+                self.loading = None;
+                match r {
+                    Ok(mask) => {
+                        self.settings.remember(path.clone());
+                        self.show_mask(path.display().to_string(), mask, None);
+                    }
+                    Err(e) => self.error = Some(format!("cannot open {}: {e}", path.display())),
+                }
+            } else {
+                ctx.request_repaint_after(Duration::from_millis(30));
+            }
+        }
+        if let Some(r) = self.saving.as_ref().and_then(|rx| rx.try_recv().ok()) {
+            self.saving = None;
+            match r {
+                Ok(msg) => self.notice = Some(msg),
+                Err(e) => self.error = Some(e),
+            }
+        }
+        if let Some(g) = &mut self.generation {
+            g.drain(DRAIN_BUDGET);
+            if g.status == LiveStatus::Running {
+                ctx.request_repaint_after(Duration::from_millis(100));
+            }
+            if let Some((mask, ranks)) = g.result.take() {
+                let name = format!("generated {}", self.settings.generator.kind.label());
+                self.show_mask(name, mask, ranks);
+            }
+        }
+        self.jobs.poll();
+        if std::mem::take(&mut self.start_pending) {
+            self.start_generation(ctx);
+        }
+        let dropped = ctx.input(|i| i.raw.dropped_files.first().map(|f| f.path().to_path_buf()));
+        if let Some(p) = dropped {
+            self.open(&p);
+        }
+    }
+
+    /// Draws the whole UI into `ui` (the window's root).
+    pub fn show(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        self.poll(&ctx);
+        panels::menu::show(self, ui);
+        if self.settings.panels.generate {
+            panels::generate::show(self, ui);
+        }
+        panels::slice::show(self, ui);
+        panels::open_dialog::show(self, &ctx);
+        panels::dft::show(self, &ctx);
+        panels::spectrum::show(self, &ctx);
+        panels::histogram::show(self, &ctx);
+        panels::convergence::show(self, &ctx);
+    }
+}
+
+impl eframe::App for Inspector {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+    }
+}

@@ -1,0 +1,223 @@
+//! Left panel: set up a generator, start and cancel it, watch its progress and rate, and
+//! save the result in any stbn-io format.
+
+use std::path::PathBuf;
+
+use crossbeam_channel::bounded;
+use eframe::egui;
+use egui_plot::{Line, Plot};
+
+use crate::generation::LiveStatus;
+use crate::{GenKind, Inspector};
+
+/// Formats offered by "Save".
+const FORMATS: [&str; 8] = [
+    "png8", "png16", "strip", "strip16", "npy", "npy-f32", "npy-u8", "npy-u16",
+];
+
+pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
+    egui::Panel::left("generate")
+        .default_size(300.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.heading("Generate");
+                settings(app, ui);
+                ui.separator();
+                status(app, ui);
+                ui.separator();
+                save(app, ui);
+            });
+        });
+}
+
+fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
+    let running = app
+        .generation
+        .as_ref()
+        .is_some_and(|g| g.status == LiveStatus::Running);
+    let g = &mut app.settings.generator;
+    egui::Grid::new("gen-settings")
+        .num_columns(2)
+        .show(ui, |ui| {
+            let l = ui.label("kind");
+            egui::ComboBox::from_id_salt("kind")
+                .selected_text(g.kind.label())
+                .show_ui(ui, |ui| {
+                    for k in GenKind::ALL {
+                        ui.selectable_value(&mut g.kind, k, k.label());
+                    }
+                })
+                .response
+                .labelled_by(l.id);
+            ui.end_row();
+            let l = ui.label("size");
+            ui.text_edit_singleline(&mut g.size).labelled_by(l.id);
+            ui.end_row();
+            if g.kind == GenKind::Stbn {
+                let l = ui.label("groups");
+                ui.add(egui::TextEdit::singleline(&mut g.groups).hint_text("default"))
+                    .labelled_by(l.id);
+                ui.end_row();
+                let l = ui.label("density");
+                ui.add(
+                    egui::DragValue::new(&mut g.density)
+                        .range(0.001..=0.5)
+                        .speed(0.005),
+                )
+                .labelled_by(l.id);
+                ui.end_row();
+            }
+            let l = ui.label("σ");
+            ui.add(
+                egui::DragValue::new(&mut g.sigma)
+                    .range(0.05..=100.0)
+                    .speed(0.05),
+            )
+            .labelled_by(l.id);
+            ui.end_row();
+            let l = ui.label("seed");
+            ui.add(egui::DragValue::new(&mut g.seed)).labelled_by(l.id);
+            ui.end_row();
+        });
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(!running, egui::Button::new("Start"))
+            .clicked()
+        {
+            app.start_generation(ui.ctx());
+        }
+        if ui
+            .add_enabled(running, egui::Button::new("Cancel"))
+            .clicked()
+        {
+            if let Some(g) = &mut app.generation {
+                g.cancel();
+            }
+        }
+    });
+}
+
+fn status(app: &mut Inspector, ui: &mut egui::Ui) {
+    let Some(g) = &app.generation else {
+        ui.label("not started");
+        return;
+    };
+    let state = match &g.status {
+        LiveStatus::Running => "running".to_string(),
+        LiveStatus::Finished => "finished".to_string(),
+        LiveStatus::Cancelled => "cancelled".to_string(),
+        LiveStatus::Failed(e) => format!("failed: {e}"),
+    };
+    ui.label(format!("status: {state}"));
+    if let Some(p) = g.phase {
+        ui.label(format!("phase: {}", p.name()));
+    }
+    let frac = g.done as f32 / g.total.max(1) as f32;
+    ui.add(egui::ProgressBar::new(frac).text(format!("{} / {} cells", g.done, g.total)));
+    ui.label(format!(
+        "{:.2} M cells/s · elapsed {:.1} s{}",
+        g.rate() / 1e6,
+        g.seconds(),
+        g.remaining()
+            .map_or(String::new(), |r| format!(" · remaining {r:.1} s"))
+    ));
+    if let Some(l) = g.cancel_latency {
+        ui.label(format!(
+            "stopped {:.0} ms after Cancel",
+            l.as_secs_f64() * 1e3
+        ));
+    }
+    ui.label("fraction done against seconds");
+    Plot::new("progress-curve")
+        .height(140.0)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .include_y(0.0)
+        .include_y(1.0)
+        .show(ui, |p| {
+            p.line(Line::new("done", g.curve.clone()));
+        });
+}
+
+fn save(app: &mut Inspector, ui: &mut egui::Ui) {
+    ui.label("Save the mask shown");
+    ui.horizontal(|ui| {
+        let l = ui.label("format");
+        egui::ComboBox::from_id_salt("save-format")
+            .selected_text(app.settings.save_format.clone())
+            .show_ui(ui, |ui| {
+                for f in FORMATS {
+                    ui.selectable_value(&mut app.settings.save_format, f.to_string(), f);
+                }
+            })
+            .response
+            .labelled_by(l.id);
+    });
+    ui.horizontal(|ui| {
+        let l = ui.label("folder");
+        ui.text_edit_singleline(&mut app.settings.save_dir)
+            .labelled_by(l.id);
+    });
+    let can = app.shown.is_some() && app.saving.is_none();
+    if ui.add_enabled(can, egui::Button::new("Save")).clicked() {
+        let Some(s) = &app.shown else { return };
+        let format: stbn_io::Format = match app.settings.save_format.parse() {
+            Ok(f) => f,
+            Err(e) => {
+                app.error = Some(e);
+                return;
+            }
+        };
+        let dir = PathBuf::from(app.settings.save_dir.trim());
+        let (mask, ranks) = (s.mask.clone(), s.ranks.clone());
+        let (tx, rx) = bounded(1);
+        std::thread::spawn(move || {
+            let _ = tx.send(write(&dir, format, &mask, ranks.as_ref()));
+        });
+        app.saving = Some(rx);
+    }
+    if app.saving.is_some() {
+        ui.spinner();
+    }
+}
+
+fn write(
+    dir: &std::path::Path,
+    format: stbn_io::Format,
+    mask: &stbn_core::ScalarMask,
+    ranks: Option<&stbn_core::Ranks>,
+) -> Result<String, String> {
+    let size: Vec<String> = mask.dims().iter().map(|d| d.to_string()).collect();
+    let stem = format!("stbn_{}", size.join("x"));
+    let (files, values) = match ranks {
+        Some(r) => (
+            stbn_io::write_ranks(dir, &stem, r, format),
+            format.value_rule(),
+        ),
+        None => (
+            stbn_io::write_values(dir, &stem, mask, format),
+            stbn_io::values_rule(format),
+        ),
+    };
+    let files = files.map_err(|e| e.to_string())?;
+    let m = stbn_io::Manifest {
+        manifest_version: 1,
+        kind: if ranks.is_some() { "scalar" } else { "values" }.into(),
+        channels: 1,
+        shape: mask.dims().to_vec(),
+        format: format.name().into(),
+        files: files.clone(),
+        values: values.into(),
+        algorithm: "saved by stbn-inspector".into(),
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        ..stbn_io::Manifest::default()
+    };
+    m.write(&dir.join(stbn_io::MANIFEST_NAME))
+        .map_err(|e| e.to_string())?;
+    Ok(format!(
+        "saved {} file(s) to {}",
+        files.len(),
+        dir.display()
+    ))
+}

@@ -1,0 +1,116 @@
+//! What the inspector remembers between runs (eframe storage): recent files, open panels,
+//! generator and view settings. Runtime state lives in [`crate::Inspector`].
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+use crate::GenKind;
+
+/// Persisted settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Most recently opened masks, newest first.
+    pub recent: Vec<PathBuf>,
+    /// Which panels are open.
+    pub panels: Panels,
+    /// The generation panel's fields.
+    pub generator: GeneratorSettings,
+    /// Nearest-neighbour zoom of the slice view.
+    pub zoom: f32,
+    /// Show the slice 2×2 tiled (seams).
+    pub tile: bool,
+    /// Show the point set below the threshold instead of the values.
+    pub show_points: bool,
+    /// Threshold of the point set.
+    pub threshold: f32,
+    /// Output format for "Save".
+    pub save_format: String,
+    /// Output folder for "Save".
+    pub save_dir: String,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            recent: Vec::new(),
+            panels: Panels::default(),
+            generator: GeneratorSettings::default(),
+            zoom: 3.0,
+            tile: false,
+            show_points: false,
+            threshold: 0.1,
+            save_format: "png8".into(),
+            save_dir: "stbn-out".into(),
+        }
+    }
+}
+
+impl Settings {
+    /// Puts `path` first in the recent list (at most 10).
+    pub fn remember(&mut self, path: PathBuf) {
+        self.recent.retain(|p| p != &path);
+        self.recent.insert(0, path);
+        self.recent.truncate(10);
+    }
+}
+
+/// Open panels.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Panels {
+    /// Generation panel (left).
+    pub generate: bool,
+    /// DFT magnitude images.
+    pub dft: bool,
+    /// Radial power spectrum and autocorrelation.
+    pub spectrum: bool,
+    /// Histogram.
+    pub histogram: bool,
+    /// RMSE against frames, MC and EMA, with baselines.
+    pub convergence: bool,
+}
+
+impl Default for Panels {
+    fn default() -> Self {
+        Self {
+            generate: true,
+            dft: false,
+            spectrum: false,
+            histogram: false,
+            convergence: false,
+        }
+    }
+}
+
+/// Fields of the generation panel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GeneratorSettings {
+    /// What to generate.
+    pub kind: GenKind,
+    /// Axis sizes, e.g. `64x64x16`.
+    pub size: String,
+    /// Axis groups (STBN), empty for the default.
+    pub groups: String,
+    /// σ of every axis.
+    pub sigma: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Initial pattern density (STBN).
+    pub density: f64,
+}
+
+impl Default for GeneratorSettings {
+    fn default() -> Self {
+        Self {
+            kind: GenKind::Stbn,
+            size: "64x64x16".into(),
+            groups: String::new(),
+            sigma: stbn_core::DEFAULT_SIGMA,
+            seed: 0,
+            density: stbn_core::DEFAULT_DENSITY,
+        }
+    }
+}

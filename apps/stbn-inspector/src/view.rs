@@ -1,0 +1,177 @@
+//! Pure logic of the slice view: which plane of an N-D mask is shown, extracting it, and
+//! turning values into pixels. No egui here, so it is unit-tested directly.
+
+/// Which two axes are shown and where the others are fixed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Plane {
+    /// Horizontal and vertical axis.
+    pub axes: [usize; 2],
+    /// Index along every axis (the shown axes' entries are ignored).
+    pub fixed: Vec<usize>,
+}
+
+impl Plane {
+    /// X horizontal, Y vertical, every other axis at 0; a 1-D mask shows x against nothing.
+    pub fn default_for(dims: &[usize]) -> Self {
+        Self {
+            axes: [0, if dims.len() > 1 { 1 } else { 0 }],
+            fixed: vec![0; dims.len()],
+        }
+    }
+
+    /// Makes the plane valid for `dims`: distinct axes in range, indices clamped.
+    pub fn fit(&mut self, dims: &[usize]) {
+        let n = dims.len();
+        self.fixed.resize(n, 0);
+        for (f, &d) in self.fixed.iter_mut().zip(dims) {
+            *f = (*f).min(d - 1);
+        }
+        if self.axes[0] >= n {
+            self.axes[0] = 0;
+        }
+        if self.axes[1] >= n || (self.axes[1] == self.axes[0] && n > 1) {
+            self.axes[1] = (0..n).find(|&a| a != self.axes[0]).unwrap_or(0);
+        }
+    }
+
+    /// Axes that get a slider.
+    pub fn slider_axes(&self, ndim: usize) -> Vec<usize> {
+        (0..ndim).filter(|a| !self.axes.contains(a)).collect()
+    }
+}
+
+/// The shown plane as (width, height, values row by row).
+pub fn extract(dims: &[usize], values: &[f32], plane: &Plane) -> (usize, usize, Vec<f32>) {
+    let mut strides = Vec::with_capacity(dims.len());
+    let mut s = 1;
+    for &d in dims {
+        strides.push(s);
+        s *= d;
+    }
+    let [ax, ay] = plane.axes;
+    let base: usize = (0..dims.len())
+        .filter(|a| !plane.axes.contains(a))
+        .map(|a| plane.fixed[a] * strides[a])
+        .sum();
+    let w = dims[ax];
+    let h = if ay == ax { 1 } else { dims[ay] };
+    let mut out = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            let yo = if ay == ax { 0 } else { y * strides[ay] };
+            out.push(values[base + x * strides[ax] + yo]);
+        }
+    }
+    (w, h, out)
+}
+
+/// Gray pixels (RGBA) for values in [0, 1); NaN (not yet ranked) shows dark blue. With a
+/// threshold, cells below it are black points on white.
+pub fn to_rgba(values: &[f32], threshold: Option<f32>) -> Vec<[u8; 4]> {
+    values
+        .iter()
+        .map(|&v| {
+            if v.is_nan() {
+                return [20, 24, 60, 255];
+            }
+            let g = match threshold {
+                Some(t) => {
+                    if v < t {
+                        0
+                    } else {
+                        255
+                    }
+                }
+                None => (v.clamp(0.0, 1.0) * 255.0).round() as u8,
+            };
+            [g, g, g, 255]
+        })
+        .collect()
+}
+
+/// The image repeated 2×2, to check that the tile is seamless.
+pub fn tile_2x2<T: Copy>(w: usize, h: usize, px: &[T]) -> (usize, usize, Vec<T>) {
+    let mut out = Vec::with_capacity(4 * w * h);
+    for y in 0..2 * h {
+        let row = &px[(y % h) * w..(y % h + 1) * w];
+        out.extend_from_slice(row);
+        out.extend_from_slice(row);
+    }
+    (2 * w, 2 * h, out)
+}
+
+/// Ranks so far (u32::MAX = not yet ranked) for the live image: ranked cells from 0.3 (rank
+/// 0) to 1.0 (the last rank), so the pattern stands out; NaN where unranked.
+pub fn ranks_to_values(ranks: &[u32]) -> Vec<f32> {
+    let n = ranks.len() as f32;
+    ranks
+        .iter()
+        .map(|&r| {
+            if r == u32::MAX {
+                f32::NAN
+            } else {
+                0.3 + 0.7 * (r as f32 + 0.5) / n
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn extracts_any_plane_of_a_4d_mask() {
+        let dims = [3, 2, 4, 2];
+        let values: Vec<f32> = (0..48).map(|i| i as f32).collect();
+        let mut p = Plane::default_for(&dims);
+        p.fixed = vec![0, 0, 1, 1];
+        let (w, h, v) = extract(&dims, &values, &p);
+        assert_eq!((w, h), (3, 2));
+        assert_eq!(v, [30.0, 31.0, 32.0, 33.0, 34.0, 35.0]);
+        // XZ at y = 1, w = 0: x across, z down.
+        p.axes = [0, 2];
+        p.fixed = vec![0, 1, 0, 0];
+        let (w, h, v) = extract(&dims, &values, &p);
+        assert_eq!((w, h), (3, 4));
+        assert_eq!(&v[..4], &[3.0, 4.0, 5.0, 9.0]);
+        // Z across, W down at x = 2, y = 0.
+        p.axes = [2, 3];
+        p.fixed = vec![2, 0, 0, 0];
+        let (_, _, v) = extract(&dims, &values, &p);
+        assert_eq!(v, [2.0, 8.0, 14.0, 20.0, 26.0, 32.0, 38.0, 44.0]);
+        assert_eq!(p.slider_axes(4), vec![0, 1]);
+    }
+
+    #[test]
+    fn fitting_repairs_stale_planes() {
+        let mut p = Plane {
+            axes: [3, 3],
+            fixed: vec![9, 9, 9, 9],
+        };
+        p.fit(&[4, 5, 6]);
+        assert_eq!(p.axes, [0, 1]);
+        assert_eq!(p.fixed, vec![3, 4, 5]);
+        let mut q = Plane::default_for(&[7]);
+        q.fit(&[7]);
+        let (w, h, v) = extract(&[7], &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0], &q);
+        assert_eq!((w, h, v.len()), (7, 1, 7));
+    }
+
+    #[test]
+    fn colours_thresholds_and_tiling() {
+        assert_eq!(
+            to_rgba(&[0.0, 0.999, f32::NAN], None)[..2],
+            [[0, 0, 0, 255], [255, 255, 255, 255]]
+        );
+        assert_eq!(to_rgba(&[f32::NAN], None)[0], [20, 24, 60, 255]);
+        assert_eq!(
+            to_rgba(&[0.05, 0.5], Some(0.1)),
+            [[0, 0, 0, 255], [255, 255, 255, 255]]
+        );
+        let (w, h, t) = tile_2x2(2, 1, &[1, 2]);
+        assert_eq!((w, h, t), (4, 2, vec![1, 2, 1, 2, 1, 2, 1, 2]));
+        let v = ranks_to_values(&[1, u32::MAX, 0, 3]);
+        assert!(v[1].is_nan() && (v[0] - (0.3 + 0.7 * 0.375)).abs() < 1e-6);
+    }
+}

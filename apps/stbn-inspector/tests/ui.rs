@@ -1,0 +1,160 @@
+//! The inspector driven through egui_kittest: open a mask, move the slice slider, switch to
+//! the DFT view, start and cancel a live generation, open a corrupt file.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use stbn_inspector::{GenKind, Inspector, LiveStatus, Settings};
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("stbn-inspector-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A 16×16×4 STBN mask written as PNG slices with a manifest.
+fn small_mask(dir: &std::path::Path) -> PathBuf {
+    let ranks = stbn_core::VoidAndClusterBuilder::new(&[16, 16, 4])
+        .build()
+        .unwrap()
+        .generate(&mut stbn_core::Silent)
+        .unwrap();
+    let out = dir.join("mask");
+    let files = stbn_io::write_ranks(&out, "m", &ranks, stbn_io::Format::Png8).unwrap();
+    stbn_io::Manifest {
+        manifest_version: 1,
+        kind: "scalar".into(),
+        channels: 1,
+        shape: vec![16, 16, 4],
+        format: "png8".into(),
+        files,
+        ..Default::default()
+    }
+    .write(&out.join(stbn_io::MANIFEST_NAME))
+    .unwrap();
+    out
+}
+
+fn harness(app: Inspector) -> Harness<'static, Inspector> {
+    Harness::builder()
+        .with_size([1280.0, 800.0])
+        .with_context_setup(stbn_inspector::install_fonts)
+        .build_ui_state(|ui, app: &mut Inspector| app.show(ui), app)
+}
+
+/// Steps until `done` holds (workers finish on their own threads), at most `limit`.
+fn step_until(h: &mut Harness<'_, Inspector>, limit: Duration, done: impl Fn(&Inspector) -> bool) {
+    let start = Instant::now();
+    while !done(h.state()) {
+        assert!(start.elapsed() < limit, "timed out");
+        h.step();
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    h.step();
+}
+
+#[test]
+fn open_a_mask_move_the_slider_and_see_the_slice_change() {
+    let dir = temp("slider");
+    let path = small_mask(&dir);
+    let mut app = Inspector::new(Settings::default());
+    app.open(&path);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    assert_eq!(h.state().mask_dims(), Some(&[16usize, 16, 4][..]));
+    h.get_by_label("showing x×y at z 0");
+    // Focus the z slider and press the right arrow: the next slice is shown.
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "z");
+    slider.focus();
+    h.step();
+    h.key_press(egui::Key::ArrowRight);
+    h.run_steps(2);
+    assert_eq!(h.state().slice_indices()[2], 1);
+    h.get_by_label("showing x×y at z 1");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_dft_view_computes_off_the_ui_thread_and_shows_its_images() {
+    let dir = temp("dft");
+    let path = small_mask(&dir);
+    let mut app = Inspector::new(Settings::default());
+    app.open(&path);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    assert!(h.query_by_label("DFT XY").is_none());
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "DFT")
+        .click();
+    h.run_steps(3);
+    h.get_by_label("DFT XY");
+    step_until(&mut h, Duration::from_secs(10), |a| a.jobs_running() == 0);
+    h.get_by_label("DFT XZ");
+    h.get_by_label("DFT YZ");
+    assert!(h.query_by_label_contains("computing").is_none());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_live_generation_starts_streams_and_cancels_within_100_ms() {
+    let mut settings = Settings::default();
+    settings.generator.kind = GenKind::Stbn;
+    settings.generator.size = "128x128x64".into();
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Running));
+    // Let it run a little and stream progress.
+    std::thread::sleep(Duration::from_millis(300));
+    h.run_steps(3);
+    h.get_by_label("status: running");
+    h.get_by_label("Cancel").click();
+    step_until(&mut h, Duration::from_secs(5), |a| {
+        a.live_status() != Some(&LiveStatus::Running)
+    });
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Cancelled));
+    let latency = h.state().cancel_latency().expect("measured");
+    assert!(
+        latency < Duration::from_millis(100),
+        "cancel took {latency:?}"
+    );
+    h.get_by_label("status: cancelled");
+}
+
+#[test]
+fn a_small_generation_finishes_and_becomes_the_mask_shown() {
+    let mut settings = Settings::default();
+    settings.generator.size = "16x16x4".into();
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("Start").click();
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Finished));
+    h.get_by_label("status: finished");
+    h.get_by_label("showing x×y at z 0");
+}
+
+#[test]
+fn a_corrupt_file_shows_an_error_instead_of_crashing() {
+    let dir = temp("corrupt");
+    let bad = dir.join("broken.png");
+    std::fs::write(&bad, b"\x89PNG\r\n\x1a\nthis is not a png").unwrap();
+    let mut app = Inspector::new(Settings::default());
+    app.open(&bad);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| !a.is_loading());
+    let err = h.state().error().expect("an error").to_string();
+    assert!(err.contains("broken.png"), "{err}");
+    h.get_by_label_contains("error: cannot open");
+    assert!(h.state().mask_dims().is_none());
+    // A bad generator setting is an error message too.
+    h.state_mut().settings.generator.size = "0x16".into();
+    h.get_by_label("Start").click();
+    h.step();
+    assert!(h.state().error().unwrap().contains("size 0"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
