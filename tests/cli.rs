@@ -491,3 +491,109 @@ fn sparse_experiment_writes_its_table_plot_and_json() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn vector_kinds_write_png_npy_manifest_and_trace() {
+    let dir = temp("vectors");
+    for (kind, fmt) in [
+        ("vec2", "png8"),
+        ("vec3", "npy-f32"),
+        ("circle", "png8"),
+        ("hemisphere", "npy-f32"),
+        ("vec1", "png8"),
+    ] {
+        let out = stbn(
+            &[
+                "generate",
+                "--kind",
+                kind,
+                "--size",
+                "16x16x4",
+                "--swaps",
+                "3000",
+                "--format",
+                fmt,
+                "--out",
+                kind,
+                "--trace",
+                &format!("{kind}.csv"),
+            ],
+            &dir,
+        );
+        assert!(
+            out.status.success(),
+            "{kind}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("3000 swaps proposed"), "{text}");
+        assert!(text.contains("half-space integrands"), "{text}");
+        let v = stbn_io::load_vectors(&dir.join(kind)).unwrap();
+        assert_eq!(v.dims(), [16, 16, 4]);
+        let want = match kind {
+            "vec1" => 1,
+            "vec2" | "circle" => 2,
+            _ => 3,
+        };
+        assert_eq!(v.channels(), want, "{kind}");
+        let csv = std::fs::read_to_string(dir.join(format!("{kind}.csv"))).unwrap();
+        let rows: Vec<&str> = csv.lines().collect();
+        assert_eq!(rows[0], "elapsed_s,swaps,accepted,energy");
+        assert!(rows.len() >= 3, "{csv}");
+        assert!(rows.last().unwrap().split(',').nth(1) == Some("3000"));
+    }
+    // Same seed and swap count: the same bytes.
+    for o in ["a", "b"] {
+        let r = stbn(
+            &[
+                "generate",
+                "--kind",
+                "vec2",
+                "--size",
+                "16x16x4",
+                "--swaps",
+                "2000",
+                "--format",
+                "npy-f32",
+                "--out",
+                o,
+                "--no-report",
+            ],
+            &dir,
+        );
+        assert!(r.status.success());
+    }
+    let name = "stbn_vec2_2Dx1D_16x16x4.npy";
+    assert_eq!(
+        std::fs::read(dir.join("a").join(name)).unwrap(),
+        std::fs::read(dir.join("b").join(name)).unwrap()
+    );
+    // Importance sampling from an image.
+    let lum: Vec<u8> = (0..64).map(|i| (i * 4) as u8).collect();
+    stbn_io::write_gray_png(&dir.join("lum.png"), 8, 8, &stbn_io::Samples::U8(lum)).unwrap();
+    let r = stbn(
+        &[
+            "generate",
+            "--kind",
+            "image",
+            "--importance",
+            "lum.png",
+            "--size",
+            "16x16x2",
+            "--swaps",
+            "500",
+            "--out",
+            "img",
+            "--no-report",
+        ],
+        &dir,
+    );
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let (_, _, alpha) =
+        stbn_io::read_png_channel(&dir.join("img/stbn_image_2Dx1D_16x16x2_0.png"), 3).unwrap();
+    let stbn_io::Samples::U8(a) = alpha else {
+        panic!()
+    };
+    assert!(a.iter().any(|&x| x < 255), "alpha holds the normalized pdf");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -14,8 +14,8 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Generate a scalar mask by void and cluster, write it, and report its quality.
-    Generate(GenerateArgs),
+    /// Generate a mask (STBN, a baseline, or vectors), write it, and report its quality.
+    Generate(Box<GenerateArgs>),
     /// Analyze one mask: report.json, PNG figures and a summary.
     Analyze(AnalyzeArgs),
     /// Print quality scores of several masks side by side.
@@ -116,6 +116,33 @@ pub struct GenerateArgs {
     /// Curve order n of hilbert/morton (a 2^n × 2^n grid of vectors).
     #[arg(long, default_value_t = 8)]
     pub curve_order: u32,
+    /// Vector kinds: wall-time budget of the swap optimizer, e.g. 5s, 300ms.
+    #[arg(long)]
+    pub time_budget: Option<String>,
+    /// Vector kinds: most swaps to propose (default 0.001·N² without a time budget).
+    #[arg(long)]
+    pub swaps: Option<u64>,
+    /// Vector kinds: stop once the energy is at or below this.
+    #[arg(long, allow_hyphen_values = true)]
+    pub energy_target: Option<f64>,
+    /// Vector kinds: write (elapsed, swaps, accepted, energy) checkpoints to this CSV.
+    #[arg(long)]
+    pub trace: Option<PathBuf>,
+    /// Vector kinds: σ of the value term.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub value_sigma: f64,
+    /// Vector kinds: value distance l1, l2, linf or negdot (unit vectors).
+    #[arg(long, default_value = "l2")]
+    pub distance: String,
+    /// Vector kinds: swap only within each slice.
+    #[arg(long)]
+    pub within_slice: bool,
+    /// Vector kinds: stratified over time (supplement §4.3).
+    #[arg(long)]
+    pub stratified_time: bool,
+    /// Kind image: the gray PNG whose luminance is the density of the 2-D points.
+    #[arg(long)]
+    pub importance: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

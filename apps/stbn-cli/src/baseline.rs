@@ -14,13 +14,14 @@ use crate::generate::{configure, numbers, output_format, report};
 use crate::progress::Bar;
 
 /// Every `--kind`.
-pub const KIND_NAMES: &str = "stbn, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton";
+pub const KIND_NAMES: &str = "stbn, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton, vec1, vec2, vec3, vec4, circle, sphere, hemisphere, image";
 
 /// What `--kind` asks for.
 pub enum Kind {
     Stbn,
     Baseline(BaselineKind),
     Curve(Curve),
+    Vector(stbn_core::swap::SampleSpace),
 }
 
 pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
@@ -38,6 +39,14 @@ pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
         "bayer-offset" => Kind::Baseline(BaselineKind::BayerOffset),
         "hilbert" => Kind::Curve(Curve::Hilbert),
         "morton" => Kind::Curve(Curve::Morton),
+        "vec1" | "vec2" | "vec3" | "vec4" => {
+            let d = args.kind.trim()[3..].parse().expect("matched");
+            Kind::Vector(stbn_core::swap::SampleSpace::Uniform(d))
+        }
+        "circle" => Kind::Vector(stbn_core::swap::SampleSpace::Circle),
+        "sphere" => Kind::Vector(stbn_core::swap::SampleSpace::Sphere),
+        "hemisphere" => Kind::Vector(stbn_core::swap::SampleSpace::Hemisphere),
+        "image" => Kind::Vector(crate::vector::image_space(args)?),
         other => {
             return Err(CliError::Usage(format!(
                 "unknown kind '{other}'; expected one of {KIND_NAMES}"
@@ -51,6 +60,7 @@ pub fn run(args: &GenerateArgs, kind: Kind) -> Result<(), CliError> {
         Kind::Stbn => unreachable!("handled by generate"),
         Kind::Baseline(k) => run_baseline(args, k),
         Kind::Curve(c) => run_curve(args, c),
+        Kind::Vector(space) => crate::vector::run(args, space),
     }
 }
 
@@ -228,7 +238,7 @@ fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     Ok(())
 }
 
-fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
+pub fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
     manifest
         .write(&args.out.join(MANIFEST_NAME))
         .map_err(output)?;

@@ -17,6 +17,7 @@ mod experiment;
 mod generate;
 mod progress;
 mod quality;
+mod vector;
 
 use std::process::ExitCode;
 

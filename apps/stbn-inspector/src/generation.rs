@@ -191,7 +191,7 @@ impl Observer for ChannelObserver {
                 self.last_snapshot = Instant::now();
                 self.send(Msg::Snapshot(ranks.to_vec()), false);
             }
-            Event::Finished { .. } => {}
+            Event::Finished { .. } | Event::Checkpoint { .. } => {}
         }
         if self.cancel.load(Ordering::Relaxed) {
             Flow::Cancel

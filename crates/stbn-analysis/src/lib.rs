@@ -8,6 +8,8 @@
 //! - [`Histogram`] per slice and over the volume, flatness and permutation checks.
 //! - Convergence: [`monte_carlo`] and [`ema`] RMSE of thresholded masks over frames.
 //! - [`fast_temporal_metric`]: FAST's thresholded, blurred, EMA-accumulated error curve.
+//! - Vector masks: the same measures on random half-space indicators
+//!   ([`halfspace_temporal_metric`], [`halfspace_low_frequency_ratios`], [`halfspace_monte_carlo`]).
 //! - With the `plot` feature, [`plot`] renders figures into RGB buffers.
 //!
 //! Every analysis is its own function, so a caller computes (and allocates) only what it asks for.
@@ -23,6 +25,7 @@ mod planes;
 pub mod plot;
 mod spectrum;
 mod temporal;
+mod vector;
 
 pub use blur::GaussianBlur;
 pub use convergence::{
@@ -33,5 +36,8 @@ pub use error::AnalysisError;
 pub use histogram::{Histogram, is_flat, is_permutation};
 pub use spectrum::{xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};
+pub use vector::{
+    HalfSpaces, halfspace_low_frequency_ratios, halfspace_monte_carlo, halfspace_temporal_metric,
+};
 
 pub use stbn_core::ScalarMask;

@@ -15,10 +15,12 @@ pub const Z_LOW_CUTOFF: f64 = 0.125;
 /// ÷ (the area fraction of those frequencies). `None` if the slice has no such frequency.
 pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
     let r = xy_low_frequency_ratios(mask)?;
-    Some(r.iter().sum::<f64>() / r.len() as f64)
+    let finite: Vec<f64> = r.into_iter().filter(|v| v.is_finite()).collect();
+    (!finite.is_empty()).then(|| finite.iter().sum::<f64>() / finite.len() as f64)
 }
 
-/// The XY low-frequency ratio of each slice on its own (how the spectrum changes over frames).
+/// The XY low-frequency ratio of each slice on its own (how the spectrum changes over frames);
+/// NaN for a constant slice, which has no power to divide.
 pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
     let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
     let low: Vec<bool> = (0..w * h)
@@ -34,7 +36,7 @@ pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
     let white = n_low as f64 / (w * h - 1) as f64;
     let plan = Plan2d::new(w, h);
     let s = w * h;
-    let fractions: Vec<f64> = mask
+    let fractions: Vec<Option<f64>> = mask
         .values()
         .par_chunks(s)
         .map_init(
@@ -48,11 +50,16 @@ pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
                     .filter(|(_, l)| **l)
                     .map(|(&v, _)| v as f64)
                     .sum();
-                if total > 0.0 { lowp / total } else { 0.0 }
+                (total > 0.0).then(|| lowp / total)
             },
         )
         .collect();
-    Some(fractions.into_iter().map(|f| f / white).collect())
+    Some(
+        fractions
+            .into_iter()
+            .map(|f| f.map_or(f64::NAN, |f| f / white))
+            .collect(),
+    )
 }
 
 /// (Fraction of non-DC power of each pixel's sequence along z in the lowest quarter of
@@ -75,7 +82,8 @@ pub fn z_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
     let plan = Plan1d::new(z);
     let blocks = mask.values().len() / (s * z);
     let values = mask.values();
-    let sum: f64 = (0..blocks * s)
+    // Constant sequences have no non-DC power; they are left out of the mean.
+    let (sum, count) = (0..blocks * s)
         .into_par_iter()
         .map_init(
             || (vec![Complex32::default(); z], Scratch::default()),
@@ -92,9 +100,11 @@ pub fn z_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
                     .filter(|(_, l)| **l)
                     .map(|(c, _)| c.norm_sqr() as f64)
                     .sum();
-                if total > 0.0 { lowp / total } else { 0.0 }
+                (total > 0.0).then(|| lowp / total)
             },
         )
-        .sum();
-    Some(sum / (blocks * s) as f64 / white)
+        .flatten()
+        .fold(|| (0f64, 0usize), |(s, n), v| (s + v, n + 1))
+        .reduce(|| (0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+    (count > 0).then(|| sum / count as f64 / white)
 }

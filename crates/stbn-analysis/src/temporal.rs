@@ -60,6 +60,23 @@ pub fn fast_temporal_metric(
     mask: &ScalarMask,
     params: &TemporalParams,
 ) -> Result<TemporalCurve, AnalysisError> {
+    check(params)?;
+    let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
+    let s = w * h;
+    let slices = mask.slices();
+    let ts = stratified_thresholds(params);
+    let values = mask.values();
+    Ok(curve(w, h, params, ts.len(), |i, f, bin| {
+        let slice = &values[(f % slices) * s..][..s];
+        let t = ts[i];
+        for (b, &v) in bin.iter_mut().zip(slice) {
+            *b = if v < t { 1.0 } else { 0.0 };
+        }
+    }))
+}
+
+/// Checks the metric's settings.
+pub(crate) fn check(params: &TemporalParams) -> Result<(), AnalysisError> {
     if !(params.alpha > 0.0 && params.alpha <= 1.0) {
         return Err(AnalysisError::Parameter {
             name: "alpha",
@@ -81,27 +98,39 @@ pub fn fast_temporal_metric(
             expected: "at least 1",
         });
     }
-    let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
-    let s = w * h;
-    let slices = mask.slices();
-    let blur = GaussianBlur::new(params.sigma);
+    Ok(())
+}
+
+/// FAST's stratified thresholds: (i + u_i) / count with the metric's seed.
+fn stratified_thresholds(params: &TemporalParams) -> Vec<f32> {
     let mut rng = SplitMix64::new(params.seed, 0x7E3);
-    let ts: Vec<f32> = (0..params.thresholds)
+    (0..params.thresholds)
         .map(|i| ((i as f64 + rng.next_f64()) / params.thresholds as f64) as f32)
-        .collect();
+        .collect()
+}
+
+/// The metric's pipeline for any family of binary integrands: `fill(i, frame, out)` writes
+/// integrand i's indicator image of `frame`; each is blurred, EMA-accumulated, and the
+/// per-frame spatial variances are averaged over the family.
+pub(crate) fn curve(
+    w: usize,
+    h: usize,
+    params: &TemporalParams,
+    count: usize,
+    fill: impl Fn(usize, usize, &mut [f32]) + Sync,
+) -> TemporalCurve {
+    let s = w * h;
+    let blur = GaussianBlur::new(params.sigma);
     let alpha = params.alpha as f32;
     let frames = params.frames;
-    let per_threshold: Vec<Vec<f64>> = ts
-        .par_iter()
+    let per_integrand: Vec<Vec<f64>> = (0..count)
+        .into_par_iter()
         .map_init(
             || (vec![0f32; s], vec![0f32; s], vec![0f32; s], Vec::new()),
-            |(bin, blurred, ema, tmp), &t| {
+            |(bin, blurred, ema, tmp), i| {
                 let mut var = Vec::with_capacity(frames);
                 for f in 0..frames {
-                    let slice = &mask.values()[(f % slices) * s..][..s];
-                    for (b, &v) in bin.iter_mut().zip(slice) {
-                        *b = if v < t { 1.0 } else { 0.0 };
-                    }
+                    fill(i, f, bin);
                     blur.apply(bin, blurred, w, h, tmp);
                     if f == 0 {
                         ema.copy_from_slice(blurred);
@@ -123,11 +152,9 @@ pub fn fast_temporal_metric(
         )
         .collect();
     let per_frame = (0..frames)
-        .map(|f| {
-            (per_threshold.iter().map(|v| v[f]).sum::<f64>() / params.thresholds as f64).sqrt()
-        })
+        .map(|f| (per_integrand.iter().map(|v| v[f]).sum::<f64>() / count as f64).sqrt())
         .collect();
-    Ok(TemporalCurve { per_frame })
+    TemporalCurve { per_frame }
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! (the supplement's eq. 1). [`VoidAndClusterBuilder`] validates a configuration once;
 //! [`VoidAndCluster::generate`] ranks every cell. [`baselines`] holds the masks the paper
 //! compares against, [`sampling`] the ways renderers read masks, [`curves`] curve inversion
-//! of scalar masks into 2-D vectors.
+//! of scalar masks into 2-D vectors, [`swap`] vector-valued masks by swap optimization.
 //!
 //! ```
 //! use stbn_core::{AxisGroups, Silent, VoidAndClusterBuilder};
@@ -32,6 +32,7 @@ mod ranks;
 pub mod rng;
 pub mod sampling;
 mod shape;
+pub mod swap;
 pub mod vac;
 mod vector_mask;
 

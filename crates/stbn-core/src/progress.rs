@@ -48,6 +48,17 @@ pub enum Event<'a> {
         /// One entry per cell.
         ranks: &'a [u32],
     },
+    /// An optimizer's error-against-run-time point (swap optimization).
+    Checkpoint {
+        /// Time since the start.
+        elapsed: Duration,
+        /// Swaps proposed so far.
+        swaps: u64,
+        /// Swaps accepted so far.
+        accepted: u64,
+        /// Energy now.
+        energy: f64,
+    },
     /// The run ended successfully.
     Finished {
         /// Wall time of the run.

@@ -230,7 +230,7 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
 }
 
 fn load_manifest(dir: &Path, m: &Manifest, channel: usize) -> Result<LoadedMask, IoError> {
-    if m.channels > 1 {
+    if m.is_vector() {
         return crate::vectors::load_vector_channel(dir, m, channel);
     }
     let files: Vec<PathBuf> = m.files.iter().map(|f| dir.join(f)).collect();

@@ -19,4 +19,6 @@ pub use png::{
     numbered_slices, read_gray_png, read_png_channel, write_gray_png, write_rgb_png, write_rgba_png,
 };
 pub use samples::{LoadedMask, Samples};
-pub use vectors::{decode_unorm8, encode_unorm8, load_vectors, write_vectors};
+pub use vectors::{
+    decode_unorm8, encode_unorm8, load_vectors, write_vectors, write_vectors_with_alpha,
+};

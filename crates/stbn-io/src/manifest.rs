@@ -66,6 +66,12 @@ pub struct Manifest {
 }
 
 impl Manifest {
+    /// Whether the files hold vector values in [−1, 1] (RGBA PNGs or (…, C) float arrays)
+    /// rather than scalar values in [0, 1).
+    pub fn is_vector(&self) -> bool {
+        self.channels > 1 || self.kind == "vec1"
+    }
+
     /// Writes the manifest atomically.
     pub fn write(&self, path: &Path) -> Result<(), IoError> {
         let text = serde_json::to_string_pretty(self)

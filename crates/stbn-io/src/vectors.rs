@@ -21,12 +21,25 @@ pub fn decode_unorm8(u: u8) -> f32 {
     (u as f32 + 0.5) / 256.0 * 2.0 - 1.0
 }
 
-/// Writes `mask` into `dir` as `png8` (RGBA per slice) or `npy-f32`; returns the file names.
+/// Writes `mask` into `dir` as `png8` (RGBA per slice, alpha 255) or `npy-f32`; returns the
+/// file names.
 pub fn write_vectors(
     dir: &Path,
     stem: &str,
     mask: &VectorMask,
     format: Format,
+) -> Result<Vec<String>, IoError> {
+    write_vectors_with_alpha(dir, stem, mask, format, None)
+}
+
+/// [`write_vectors`] with an alpha byte per cell for the PNGs (e.g. the normalized pdf of each
+/// value, as NVIDIA stores it); ignored by `npy-f32` and for 4-channel masks.
+pub fn write_vectors_with_alpha(
+    dir: &Path,
+    stem: &str,
+    mask: &VectorMask,
+    format: Format,
+    alpha: Option<&[u8]>,
 ) -> Result<Vec<String>, IoError> {
     std::fs::create_dir_all(dir).map_err(|e| IoError::io(dir, e))?;
     let dims = mask.dims();
@@ -45,7 +58,7 @@ pub fn write_vectors(
                         px[k] = encode_unorm8(x);
                     }
                     if c < 4 {
-                        px[3] = 255;
+                        px[3] = alpha.map_or(255, |a| a[z * s + p]);
                     }
                 }
                 let name = format!("{stem}_{z}.png");
@@ -79,7 +92,7 @@ pub fn write_vectors(
 pub fn load_vectors(path: &Path) -> Result<VectorMask, IoError> {
     let (dir, m) = manifest_of(path)?;
     let c = m.channels;
-    if c < 2 {
+    if !m.is_vector() {
         return Err(IoError::format(
             dir.join(crate::MANIFEST_NAME),
             format!("manifest describes a mask of {c} channel(s); expected a vector mask"),
@@ -169,7 +182,13 @@ pub(crate) fn load_vector_channel(
         "png8" => load_slices(dir, &files, Some(&m.shape), channel),
         "npy-f32" => {
             let (dims, values) = read_vector_npy(dir, &files)?;
-            let c = dims[0];
+            let c = m.channels;
+            if dims[0] != c {
+                return Err(IoError::geometry(
+                    dir,
+                    format!("npy holds {} channels but the manifest says {c}", dims[0]),
+                ));
+            }
             let scalar = VectorMask::new(&dims[1..], c, values)
                 .map_err(IoError::from)?
                 .channel(channel);

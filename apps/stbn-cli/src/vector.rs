@@ -1,0 +1,235 @@
+//! `stbn generate --kind vec1…vec4|circle|sphere|hemisphere|image`: vector masks by swap
+//! optimization, with an error-against-run-time trace and half-space quality scores.
+
+use std::time::{Duration, Instant};
+
+use stbn_analysis::{
+    TemporalParams, halfspace_low_frequency_ratios, halfspace_monte_carlo,
+    halfspace_temporal_metric,
+};
+use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
+use stbn_core::{AxisGroups, VectorMask};
+use stbn_io::{Format, Manifest};
+
+use crate::args::GenerateArgs;
+use crate::baseline::finish;
+use crate::error::{CliError, input, output};
+use crate::generate::{numbers, output_format, report};
+use crate::progress::Bar;
+use crate::quality::{fmt, fmt_temporal};
+
+/// NVIDIA's vec2 2Dx1D 64×64×16 result, run over 64 frames (issue 4).
+mod nvidia_vec2 {
+    pub const HALFSPACE_TEMPORAL: f64 = 0.0103;
+}
+
+/// The density for `--kind image`, from `--importance`.
+pub fn image_space(args: &GenerateArgs) -> Result<SampleSpace, CliError> {
+    let path = args.importance.as_ref().ok_or_else(|| {
+        CliError::Usage(
+            "--kind image needs --importance IMAGE.png (its luminance is the density)".into(),
+        )
+    })?;
+    let (w, h, samples) = stbn_io::read_gray_png(path).map_err(input)?;
+    let lum: Vec<f32> = match samples {
+        stbn_io::Samples::U8(v) => v.iter().map(|&b| b as f32).collect(),
+        stbn_io::Samples::U16(v) => v.iter().map(|&b| b as f32).collect(),
+        _ => unreachable!("PNG samples are u8 or u16"),
+    };
+    let map = ImportanceMap::new(w, h, &lum)
+        .map_err(|e| CliError::Usage(format!("--importance {}: {e}", path.display())))?;
+    Ok(SampleSpace::Image(map))
+}
+
+/// "5s", "300ms", "2.5" (seconds).
+fn duration(text: &str) -> Result<Duration, CliError> {
+    let t = text.trim();
+    let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
+        (n, 1e-3)
+    } else if let Some(n) = t.strip_suffix('s') {
+        (n, 1.0)
+    } else if let Some(n) = t.strip_suffix("min") {
+        (n, 60.0)
+    } else {
+        (t, 1.0)
+    };
+    num.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite() && *v > 0.0 && *v * scale < 1e7)
+        .map(|v| Duration::from_secs_f64(v * scale))
+        .ok_or_else(|| {
+            CliError::Usage(format!(
+                "--time-budget '{text}' is invalid; expected a duration like 5s, 300ms or 2.5"
+            ))
+        })
+}
+
+fn distance(text: &str) -> Result<Distance, CliError> {
+    Ok(match text.trim().to_ascii_lowercase().as_str() {
+        "l1" => Distance::L1,
+        "l2" => Distance::L2,
+        "linf" => Distance::LInf,
+        "negdot" => Distance::NegDot,
+        other => {
+            return Err(CliError::Usage(format!(
+                "--distance '{other}'; expected l1, l2, linf or negdot"
+            )));
+        }
+    })
+}
+
+pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
+    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+    let mut b = SwapOptimizerBuilder::new(&dims, space)
+        .sigma(&numbers("sigma", &args.sigma)?)
+        .value_sigma(args.value_sigma)
+        .distance(distance(&args.distance)?)
+        .seed(args.seed)
+        .stratified_time(args.stratified_time)
+        .scope(if args.within_slice {
+            SwapScope::WithinSlice
+        } else {
+            SwapScope::Anywhere
+        });
+    if let Some(g) = &args.groups {
+        b = b.groups(AxisGroups::parse(g)?);
+    }
+    if let Some(t) = &args.time_budget {
+        b = b.time_budget(duration(t)?);
+    }
+    if let Some(n) = args.swaps {
+        b = b.max_swaps(n);
+    }
+    if let Some(e) = args.energy_target {
+        b = b.energy_target(e);
+    }
+    let opt = b.build()?;
+    let format = output_format(args)?;
+    if !matches!(format, Format::Png8 | Format::NpyF32) {
+        return Err(CliError::Usage(format!(
+            "--format {}: vector masks are written as png8 (RGBA) or npy-f32",
+            format.name()
+        )));
+    }
+    let mut bar = Bar::new(args.quiet);
+    let start = Instant::now();
+    let out = opt.optimize(&mut bar)?;
+    bar.finish();
+    let secs = start.elapsed().as_secs_f64();
+    let last = *out.trace.last().expect("at least the final checkpoint");
+    let space = opt.space();
+    let shape = opt.shape();
+    outln!(
+        "generated {} {} {} by swap optimization in {secs:.3} s: {} swaps proposed, {} accepted, energy {:.6e} → {:.6e}",
+        shape.size_string(),
+        space.name(),
+        opt.groups(),
+        last.proposed,
+        last.accepted,
+        out.trace[0].energy,
+        last.energy
+    );
+    if let Some(path) = &args.trace {
+        let mut csv = String::from("elapsed_s,swaps,accepted,energy\n");
+        for c in &out.trace {
+            csv += &format!(
+                "{:.6},{},{},{:.9e}\n",
+                c.elapsed.as_secs_f64(),
+                c.proposed,
+                c.accepted,
+                c.energy
+            );
+        }
+        stbn_io::write_bytes_atomic(path, csv.as_bytes()).map_err(output)?;
+        outln!(
+            "wrote {} checkpoints to {}",
+            out.trace.len(),
+            path.display()
+        );
+    }
+    let alpha: Vec<u8> = out
+        .mask
+        .values()
+        .chunks(space.dim())
+        .map(|v| (space.normalized_pdf(v) * 255.0).round().clamp(0.0, 255.0) as u8)
+        .collect();
+    let stem = format!(
+        "stbn_{}_{}_{}",
+        space.name(),
+        opt.groups(),
+        shape.size_string()
+    );
+    let files =
+        stbn_io::write_vectors_with_alpha(&args.out, &stem, &out.mask, format, Some(&alpha))
+            .map_err(output)?;
+    let manifest = Manifest {
+        manifest_version: 1,
+        kind: space.name(),
+        channels: space.dim(),
+        shape: shape.dims().to_vec(),
+        format: format.name().into(),
+        files,
+        values: match format {
+            Format::Png8 => {
+                "RGBA8: floor((v*0.5+0.5)*256) per component, unused 0, A = normalized pdf"
+            }
+            _ => "f32 components, shape (..., Z, Y, X, C)",
+        }
+        .into(),
+        groups: opt.groups().to_string(),
+        sigma: opt.sigma().to_vec(),
+        toroidal: shape.toroidal().to_vec(),
+        seed: opt.seed(),
+        algorithm: format!(
+            "swap optimization: value sigma {}, distance {}, {} swaps proposed, {} accepted{}",
+            opt.value_sigma(),
+            opt.distance().name(),
+            last.proposed,
+            last.accepted,
+            if args.stratified_time {
+                ", stratified over time"
+            } else {
+                ""
+            }
+        ),
+        crate_version: env!("CARGO_PKG_VERSION").into(),
+        wall_time_s: secs,
+        ..Manifest::default()
+    };
+    finish(args, &manifest)?;
+    if !args.no_report {
+        vector_report(&out.mask, space);
+    }
+    Ok(())
+}
+
+/// Half-space scores (FAST's way of judging vector noise) and each channel's scalar scores.
+pub fn vector_report(mask: &VectorMask, space: &SampleSpace) {
+    let unit = space.is_unit();
+    let t = halfspace_temporal_metric(mask, unit, &TemporalParams::default())
+        .ok()
+        .map(|c| c.score());
+    let (xy, z) = halfspace_low_frequency_ratios(mask, unit, 64, 0);
+    let mc = halfspace_monte_carlo(mask, unit, 64, &[4, 16], 1.0, 0).ok();
+    outln!("half-space integrands                   this mask   NVIDIA vec2 64x64x16");
+    outln!(
+        "  FAST temporal metric (256, last 32)   {:>9}   {:.4}",
+        fmt_temporal(t),
+        nvidia_vec2::HALFSPACE_TEMPORAL
+    );
+    outln!(
+        "  MC RMSE, blurred, k 4 / k 16         {:>9} / {}",
+        fmt(mc.as_ref().map(|m| m[0])),
+        fmt(mc.as_ref().map(|m| m[1]))
+    );
+    outln!(
+        "  XY / Z low-frequency ratio           {:>9} / {}",
+        fmt(xy),
+        fmt(z)
+    );
+    for c in 0..mask.channels() {
+        outln!("channel {c} on its own");
+        report(&mask.channel(c).quantized_u8());
+    }
+}

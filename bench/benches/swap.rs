@@ -1,0 +1,73 @@
+//! Error against run time of the vec2 swap optimizer (issue 4): for each time budget, the
+//! swaps done, the energy, and the half-space and per-channel quality scores, run over 64
+//! frames. `cargo bench --manifest-path bench/Cargo.toml --bench swap [64x64x16|128x128x64]`
+//! Writes the plot to docs/swap-quality-vs-time.png.
+
+use std::time::Duration;
+
+use stbn_analysis::plot::{self, LinePlot, Series};
+use stbn_analysis::{
+    TemporalParams, fast_temporal_metric, halfspace_low_frequency_ratios, halfspace_temporal_metric,
+    xy_low_frequency_ratio, z_low_frequency_ratio,
+};
+use stbn_core::Silent;
+use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
+
+fn main() {
+    let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let budgets = [0.1, 0.3, 1.0, 3.0, 10.0];
+    let mut series = Vec::new();
+    println!("| size | budget s | swaps | accepted | energy | half-space FAST | half-space XY LF | half-space Z LF | ch0 FAST | ch0 XY LF | ch0 Z LF |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for dims in [[64usize, 64, 16], [128, 128, 64]] {
+        let size = format!("{}x{}x{}", dims[0], dims[1], dims[2]);
+        if !filter.is_empty() && !filter.iter().any(|f| size.contains(f.as_str())) {
+            continue;
+        }
+        let mut pts = Vec::new();
+        for &b in &budgets {
+            let out = SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2))
+                .seed(0)
+                .time_budget(Duration::from_secs_f64(b))
+                .build()
+                .unwrap()
+                .optimize(&mut Silent)
+                .unwrap();
+            let last = out.trace.last().unwrap();
+            let p = TemporalParams::default();
+            let hs = halfspace_temporal_metric(&out.mask, false, &p).unwrap().score();
+            let (hxy, hz) = halfspace_low_frequency_ratios(&out.mask, false, 64, 0);
+            let ch = out.mask.channel(0).quantized_u8();
+            let cf = fast_temporal_metric(&ch, &p).unwrap().score();
+            println!(
+                "| {size} | {b} | {} | {} | {:.5e} | {hs:.5} | {:.4} | {:.4} | {cf:.5} | {:.4} | {:.4} |",
+                last.proposed,
+                last.accepted,
+                last.energy,
+                hxy.unwrap_or(f64::NAN),
+                hz.unwrap_or(f64::NAN),
+                xy_low_frequency_ratio(&ch).unwrap_or(f64::NAN),
+                z_low_frequency_ratio(&ch).unwrap_or(f64::NAN),
+            );
+            pts.push((last.elapsed.as_secs_f64(), hs));
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+        series.push(Series::new(format!("vec2 {size}"), &x, &y));
+    }
+    if !series.is_empty() {
+        let img = plot::lines(&LinePlot {
+            title: "vec2 swap optimizer: half-space temporal metric against run time".into(),
+            x_label: "seconds (initial STBN channels included)".into(),
+            y_label: "half-space FAST metric (last 32 of 64 frames)".into(),
+            log_x: true,
+            log_y: false,
+            series,
+        })
+        .unwrap();
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/swap-quality-vs-time.png");
+        stbn_io::write_rgb_png(&path, img.width as usize, img.height as usize, &img.data).unwrap();
+        println!();
+        println!("plot: {}", path.display());
+    }
+}

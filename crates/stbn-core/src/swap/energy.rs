@@ -1,0 +1,490 @@
+//! The energy of a vector mask (design notes §4, restricted to axis groups as in §2):
+//!
+//! E = Σ_{p ≠ q} w(p, q) · exp(−D(v_p, v_q)^e / σ_s²)
+//!
+//! - w(p, q) is the scalar generator's kernel: for cells that differ only along the axes of
+//!   one group, w = weight_g · exp(−Σ_a Δ_a² / (2σ_a²)) (unnormalized, NVIDIA's cutoff per
+//!   axis); 0 for every other pair. Stored as f32 (the fixed-point table over its scale).
+//! - D is the value distance: L1, L2, L∞, or 1 − a·b for "negative dot" (0 for equal unit
+//!   vectors, 2 for opposite ones; negated dot shifted to be ≥ 0 so that larger means more
+//!   different on every component).
+//! - e = d/2 for d-component values (Georgiev & Fajardo 2016), or 1 when turned off.
+//!
+//! Ordered pairs, so every unordered pair counts twice. A swap changes only the terms of its
+//! two cells: [`Energy::swap_delta`] sums over their kernel windows.
+
+use crate::kernel::Kernel;
+use crate::{CoreError, Shape};
+
+/// How far apart two values are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Distance {
+    /// Σ |a_i − b_i|.
+    L1,
+    /// Euclidean.
+    L2,
+    /// max |a_i − b_i|.
+    LInf,
+    /// 1 − a·b (for unit vectors).
+    NegDot,
+}
+
+impl Distance {
+    /// Name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Distance::L1 => "l1",
+            Distance::L2 => "l2",
+            Distance::LInf => "linf",
+            Distance::NegDot => "negdot",
+        }
+    }
+
+    /// The distance between `a` and `b` (same length).
+    #[inline]
+    pub fn between(self, a: &[f32], b: &[f32]) -> f32 {
+        match self {
+            Distance::L1 => a.iter().zip(b).map(|(x, y)| (x - y).abs()).sum(),
+            Distance::L2 => a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x - y) * (x - y))
+                .sum::<f32>()
+                .sqrt(),
+            Distance::LInf => a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f32::max),
+            Distance::NegDot => (1.0 - a.iter().zip(b).map(|(x, y)| x * y).sum::<f32>()).max(0.0),
+        }
+    }
+}
+
+/// One neighbour offset of a kernel window.
+#[derive(Debug, Clone, Copy)]
+struct Offset {
+    group: u8,
+    /// Offsets along the group's axes (at most 4 axes per group here).
+    d: [i16; 4],
+    w: f32,
+}
+
+/// Entries of the value-term table.
+const TABLE: usize = 1 << 14;
+
+/// Energy of vector values on a shape, with its kernel windows.
+#[derive(Debug, Clone)]
+pub struct Energy {
+    /// exp(−u/σ_s²) for u = D^e in [0, max D^e], linearly interpolated: smooth in u, so the
+    /// interpolation error is tiny.
+    table: Vec<f32>,
+    table_scale: f32,
+    /// Flat index deltas of every offset, valid for cells whose window does not wrap.
+    flat: Vec<isize>,
+    /// Per axis, the largest |offset| of any window: cells at least this far from both ends
+    /// of every axis take the flat path.
+    reach: Vec<usize>,
+    /// Per axis, the flat index change of offset o at coordinate c:
+    /// `wrap[a][c · (2·reach + 1) + o + reach]`, or `isize::MIN` off a non-toroidal edge.
+    wrap: Vec<Vec<isize>>,
+    dims: Vec<usize>,
+    groups: Vec<Vec<usize>>,
+    offsets: Vec<Offset>,
+    dim: usize,
+    distance: Distance,
+    exponent: f32,
+    inv_sigma2: f32,
+}
+
+impl Energy {
+    /// The energy for `dim`-component values; `kernel` gives the position weights.
+    pub fn new(
+        shape: &Shape,
+        groups: &[Vec<usize>],
+        kernel: &Kernel,
+        dim: usize,
+        distance: Distance,
+        value_sigma: f64,
+        g_and_f_exponent: bool,
+    ) -> Result<Self, CoreError> {
+        if !(value_sigma.is_finite() && value_sigma > 0.0) {
+            return Err(CoreError::InvalidParameter(format!(
+                "value sigma {value_sigma}; expected a finite number > 0"
+            )));
+        }
+        if groups.iter().any(|g| g.len() > 4) {
+            return Err(CoreError::InvalidParameter(
+                "swap optimization supports groups of at most 4 axes".into(),
+            ));
+        }
+        let scale = kernel.scale as f32;
+        let mut offsets = Vec::new();
+        for (gi, gk) in kernel.groups.iter().enumerate() {
+            for (i, &t) in gk.table.iter().enumerate() {
+                if t == 0 {
+                    continue;
+                }
+                let mut rest = i;
+                let mut d = [0i16; 4];
+                for (k, r) in gk.ranges.iter().enumerate() {
+                    d[k] = (r.lo + (rest % r.len()) as i32) as i16;
+                    rest /= r.len();
+                }
+                offsets.push(Offset {
+                    group: gi as u8,
+                    d,
+                    w: t as f32 / scale,
+                });
+            }
+        }
+        let strides = shape.strides();
+        let mut reach = vec![0usize; shape.ndim()];
+        let flat: Vec<isize> = offsets
+            .iter()
+            .map(|o| {
+                let mut f = 0isize;
+                for (k, &a) in groups[o.group as usize].iter().enumerate() {
+                    f += o.d[k] as isize * strides[a] as isize;
+                    reach[a] = reach[a].max(o.d[k].unsigned_abs() as usize);
+                }
+                f
+            })
+            .collect();
+        let wrap: Vec<Vec<isize>> = (0..shape.ndim())
+            .map(|a| {
+                let (n, r) = (shape.dims()[a] as isize, reach[a] as isize);
+                let mut t = Vec::with_capacity((n * (2 * r + 1)) as usize);
+                for c in 0..n {
+                    for o in -r..=r {
+                        let mut x = c + o;
+                        if x < 0 || x >= n {
+                            if !shape.toroidal()[a] {
+                                t.push(isize::MIN);
+                                continue;
+                            }
+                            x = x.rem_euclid(n);
+                        }
+                        t.push((x - c) * strides[a] as isize);
+                    }
+                }
+                t
+            })
+            .collect();
+        let exponent = if g_and_f_exponent {
+            dim as f32 / 2.0
+        } else {
+            1.0
+        };
+        let inv_sigma2 = (1.0 / (value_sigma * value_sigma)) as f32;
+        // Largest distance for values in [−1, 1]^dim (unit vectors are inside too).
+        let max_d = match distance {
+            Distance::L1 => 2.0 * dim as f64,
+            Distance::L2 => 2.0 * (dim as f64).sqrt(),
+            Distance::LInf | Distance::NegDot => 2.0,
+        };
+        let max_u = max_d.powf(exponent as f64);
+        let table_scale = ((TABLE - 2) as f64 / max_u) as f32;
+        let table: Vec<f32> = (0..TABLE)
+            .map(|i| (-(i as f64 / table_scale as f64) * inv_sigma2 as f64).exp() as f32)
+            .collect();
+        Ok(Self {
+            table,
+            table_scale,
+            flat,
+            reach,
+            wrap,
+            dims: shape.dims().to_vec(),
+            groups: groups.to_vec(),
+            offsets,
+            dim,
+            distance,
+            exponent,
+            inv_sigma2,
+        })
+    }
+
+    /// Neighbours in one window.
+    pub fn window_len(&self) -> usize {
+        self.offsets.len()
+    }
+
+    /// The value term exp(−D^e / σ_s²), with the exponential from a table of 16384 samples
+    /// (linear interpolation, error below 1e-6 at σ_s = 1); the same function everywhere, so
+    /// energies and swap deltas agree.
+    #[inline]
+    pub fn value_term(&self, a: &[f32], b: &[f32]) -> f32 {
+        let d = self.distance.between(a, b);
+        let u = if self.exponent == 1.0 {
+            d
+        } else if self.exponent == 0.5 {
+            d.sqrt()
+        } else if self.exponent == 1.5 {
+            d * d.sqrt()
+        } else if self.exponent == 2.0 {
+            d * d
+        } else {
+            d.powf(self.exponent)
+        };
+        let x = u * self.table_scale;
+        let i = (x as usize).min(TABLE - 2);
+        let f = (x - i as f32).min(1.0);
+        self.table[i] + f * (self.table[i + 1] - self.table[i])
+    }
+
+    /// [`Self::value_term`] on fixed-size values (the hot path).
+    #[inline(always)]
+    fn term<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
+        let mut d = 0f32;
+        match self.distance {
+            Distance::L1 => {
+                for k in 0..D {
+                    d += (a[k] - b[k]).abs();
+                }
+            }
+            Distance::L2 => {
+                for k in 0..D {
+                    d += (a[k] - b[k]) * (a[k] - b[k]);
+                }
+                d = d.sqrt();
+            }
+            Distance::LInf => {
+                for k in 0..D {
+                    d = d.max((a[k] - b[k]).abs());
+                }
+            }
+            Distance::NegDot => {
+                let mut dot = 0f32;
+                for k in 0..D {
+                    dot += a[k] * b[k];
+                }
+                d = (1.0 - dot).max(0.0);
+            }
+        }
+        let u = if self.exponent == 1.0 {
+            d
+        } else if self.exponent == 0.5 {
+            d.sqrt()
+        } else if self.exponent == 1.5 {
+            d * d.sqrt()
+        } else if self.exponent == 2.0 {
+            d * d
+        } else {
+            d.powf(self.exponent)
+        };
+        let x = u * self.table_scale;
+        let i = (x as usize).min(TABLE - 2);
+        let f = (x - i as f32).min(1.0);
+        let (t0, t1) = (self.table[i], self.table[i + 1]);
+        t0 + f * (t1 - t0)
+    }
+
+    /// Total energy of fixed-size values.
+    pub fn total_of<const D: usize>(&self, values: &[[f32; D]]) -> f64 {
+        let mut coords = vec![0usize; self.dims.len()];
+        let mut e = 0f64;
+        for (p, vp) in values.iter().enumerate() {
+            let mut s = 0f32;
+            self.for_window(p, &mut coords, |r, w| {
+                s += w * self.term(vp, &values[r]);
+            });
+            e += s as f64;
+        }
+        e
+    }
+
+    /// Energy change if cells `p` and `q` exchanged their (fixed-size) values.
+    #[inline]
+    pub fn delta_of<const D: usize>(
+        &self,
+        values: &[[f32; D]],
+        p: usize,
+        q: usize,
+        coords: &mut [usize],
+    ) -> f64 {
+        let (vp, vq) = (values[p], values[q]);
+        let mut delta = 0f32;
+        self.for_window(p, coords, |r, w| {
+            if r != q {
+                let vr = &values[r];
+                delta += w * (self.term(&vq, vr) - self.term(&vp, vr));
+            }
+        });
+        self.for_window(q, coords, |r, w| {
+            if r != p {
+                let vr = &values[r];
+                delta += w * (self.term(&vp, vr) - self.term(&vq, vr));
+            }
+        });
+        2.0 * delta as f64
+    }
+
+    /// Σ w·f(v, v_r) over the window of `cell` without `skip`, in f64; each (cell, w, w·f) is
+    /// pushed to `buf`. Returns the sum and the weight of `skip` if it is in the window.
+    #[inline]
+    pub fn window_sum<const D: usize>(
+        &self,
+        values: &[[f32; D]],
+        cell: usize,
+        v: &[f32; D],
+        skip: usize,
+        coords: &mut [usize],
+        buf: &mut Vec<(usize, f32, f32)>,
+    ) -> (f64, f32) {
+        buf.clear();
+        let mut sum = 0f32;
+        let mut w_skip = 0f32;
+        self.for_window(cell, coords, |r, w| {
+            if r == skip {
+                w_skip = w;
+            } else {
+                let t = w * self.term(v, &values[r]);
+                sum += t;
+                buf.push((r, w, t));
+            }
+        });
+        (sum as f64, w_skip)
+    }
+
+    /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum).
+    pub fn local_energies<const D: usize>(&self, values: &[[f32; D]]) -> Vec<f64> {
+        let mut coords = vec![0usize; self.dims.len()];
+        values
+            .iter()
+            .enumerate()
+            .map(|(p, vp)| {
+                let mut s = 0f32;
+                self.for_window(p, &mut coords, |r, w| s += w * self.term(vp, &values[r]));
+                s as f64
+            })
+            .collect()
+    }
+
+    /// [`Self::term`] for the optimizer.
+    #[inline]
+    pub(crate) fn pair<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
+        self.term(a, b)
+    }
+
+    /// The value term computed directly (the table's reference).
+    pub fn value_term_exact(&self, a: &[f32], b: &[f32]) -> f64 {
+        let d = self.distance.between(a, b) as f64;
+        (-(d.powf(self.exponent as f64)) * self.inv_sigma2 as f64).exp()
+    }
+
+    /// Calls `f(neighbour, weight)` for every cell in the window of `cell`.
+    #[inline]
+    fn for_window(&self, cell: usize, coords: &mut [usize], mut f: impl FnMut(usize, f32)) {
+        let mut rest = cell;
+        let mut inside = true;
+        for ((c, &n), &r) in coords.iter_mut().zip(&self.dims).zip(&self.reach) {
+            *c = rest % n;
+            rest /= n;
+            inside &= *c >= r && *c + r < n;
+        }
+        if inside {
+            for (o, &d) in self.offsets.iter().zip(&self.flat) {
+                f((cell as isize + d) as usize, o.w);
+            }
+            return;
+        }
+        'next: for o in &self.offsets {
+            let mut idx = cell as isize;
+            for (k, &a) in self.groups[o.group as usize].iter().enumerate() {
+                let r = self.reach[a] as isize;
+                let w =
+                    self.wrap[a][(coords[a] as isize * (2 * r + 1) + o.d[k] as isize + r) as usize];
+                if w == isize::MIN {
+                    continue 'next;
+                }
+                idx += w;
+            }
+            f(idx as usize, o.w);
+        }
+    }
+
+    /// Total energy of `values` (cells × dim, channel fastest), in f64.
+    pub fn total(&self, values: &[f32]) -> f64 {
+        match self.dim {
+            1 => self.total_of(&as_arrays::<1>(values)),
+            2 => self.total_of(&as_arrays::<2>(values)),
+            3 => self.total_of(&as_arrays::<3>(values)),
+            _ => self.total_of(&as_arrays::<4>(values)),
+        }
+    }
+
+    /// Energy change if the values of cells `p` and `q` were exchanged (copies the values:
+    /// for tests and one-off use; the optimizer keeps fixed-size values).
+    pub fn swap_delta(&self, values: &[f32], p: usize, q: usize, coords: &mut [usize]) -> f64 {
+        match self.dim {
+            1 => self.delta_of(&as_arrays::<1>(values), p, q, coords),
+            2 => self.delta_of(&as_arrays::<2>(values), p, q, coords),
+            3 => self.delta_of(&as_arrays::<3>(values), p, q, coords),
+            _ => self.delta_of(&as_arrays::<4>(values), p, q, coords),
+        }
+    }
+}
+
+/// Values of `D` components, channel fastest, as arrays.
+pub fn as_arrays<const D: usize>(values: &[f32]) -> Vec<[f32; D]> {
+    values
+        .chunks_exact(D)
+        .map(|c| std::array::from_fn(|k| c[k]))
+        .collect()
+}
+
+/// Brute-force energy over all pairs, for tests: the same definition with no windows.
+pub fn reference_total(
+    shape: &Shape,
+    groups: &[Vec<usize>],
+    kernel: &Kernel,
+    energy: &Energy,
+    values: &[f32],
+) -> f64 {
+    let n = shape.cells();
+    let d = energy.dim;
+    let (mut cp, mut cq) = (vec![0; shape.ndim()], vec![0; shape.ndim()]);
+    let mut e = 0f64;
+    for p in 0..n {
+        shape.coords(p, &mut cp);
+        for q in 0..n {
+            if p == q {
+                continue;
+            }
+            shape.coords(q, &mut cq);
+            // The one group the pair differs in, if any.
+            let differ: Vec<usize> = (0..shape.ndim()).filter(|&a| cp[a] != cq[a]).collect();
+            let Some((gi, g)) = groups
+                .iter()
+                .enumerate()
+                .find(|(_, g)| differ.iter().all(|a| g.contains(a)))
+            else {
+                continue;
+            };
+            let off: Vec<i32> = g
+                .iter()
+                .map(|&a| {
+                    let n = shape.dims()[a] as i32;
+                    let mut o = cq[a] as i32 - cp[a] as i32;
+                    if shape.toroidal()[a] {
+                        o = o.rem_euclid(n);
+                        let r = &kernel.groups[gi].ranges[g.iter().position(|&x| x == a).unwrap()];
+                        if o > r.hi {
+                            o -= n;
+                        }
+                    }
+                    o
+                })
+                .collect();
+            if let Some(i) = kernel.groups[gi].index(&off) {
+                let w = kernel.groups[gi].table[i] as f64 / kernel.scale as f64;
+                if w > 0.0 {
+                    e += w * energy
+                        .value_term(&values[p * d..(p + 1) * d], &values[q * d..(q + 1) * d])
+                        as f64;
+                }
+            }
+        }
+    }
+    e
+}

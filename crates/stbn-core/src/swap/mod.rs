@@ -1,0 +1,14 @@
+//! Vector-valued masks by swap optimization (design notes §4): values drawn from a sample
+//! space, then pairs of cells exchanged whenever that lowers the energy of [`Energy`].
+//! Quality grows with the swaps spent, so the optimizer reports (elapsed, swaps, energy)
+//! checkpoints and stops on a swap count, a time budget or an energy target.
+
+mod energy;
+mod optimizer;
+mod space;
+
+pub use energy::{Distance, Energy, reference_total};
+pub use optimizer::{
+    Annealing, Checkpoint, Init, SwapOptimizer, SwapOptimizerBuilder, SwapOutcome, SwapScope,
+};
+pub use space::{ImportanceMap, SampleSpace};

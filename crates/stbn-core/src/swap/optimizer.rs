@@ -1,0 +1,689 @@
+//! The swap optimizer: a validated configuration, and the loop that proposes, scores and
+//! accepts swaps.
+
+use std::time::{Duration, Instant};
+
+use super::{Distance, Energy, SampleSpace};
+use crate::kernel::{Kernel, Truncation};
+use crate::progress::proceed;
+use crate::rng::SplitMix64;
+use crate::{AxisGroups, CoreError, Event, Observer, Shape, VectorMask, default_groups};
+
+/// Which pairs are proposed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SwapScope {
+    /// Any two cells of the volume (NVIDIA's generator).
+    Anywhere,
+    /// Two cells of the same XY slice: every slice keeps its initial values (and their
+    /// stratification).
+    WithinSlice,
+}
+
+/// Where the values start.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Init {
+    /// Stratified per slice, in random order (NVIDIA's start).
+    Stratified,
+    /// From a scalar STBN mask of the same shape: the rank picks the value, through the
+    /// sample space's one parameter or a Hilbert curve over its two (supplement §4.5), with
+    /// a seeded jitter. Already blue in space and time, so swaps start from good quality.
+    /// Spaces of more than two parameters fall back to `Stratified`.
+    Stbn,
+    /// For vecN: each component from its own scalar STBN mask (seeds derived from the seed),
+    /// so every channel is scalar STBN on its own; the swaps then work on the joint values.
+    StbnChannels,
+}
+
+/// Simulated annealing: accept a worse swap with probability exp(−ΔE / T), T falling
+/// geometrically from `start` by `decay` per swap.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Annealing {
+    /// Initial temperature, in energy units.
+    pub start: f64,
+    /// Factor per proposed swap (e.g. 0.999999).
+    pub decay: f64,
+}
+
+/// One point of the error-against-run-time trace.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Checkpoint {
+    /// Time since the optimization started (initial values and energy included).
+    pub elapsed: Duration,
+    /// Swaps proposed so far.
+    pub proposed: u64,
+    /// Swaps accepted so far.
+    pub accepted: u64,
+    /// Energy now.
+    pub energy: f64,
+}
+
+/// What an optimization returns.
+#[derive(Debug, Clone)]
+pub struct SwapOutcome {
+    /// The optimized values.
+    pub mask: VectorMask,
+    /// Checkpoints from the start to the end.
+    pub trace: Vec<Checkpoint>,
+}
+
+/// Collects settings; [`SwapOptimizerBuilder::build`] checks them.
+#[derive(Debug, Clone)]
+pub struct SwapOptimizerBuilder {
+    dims: Vec<usize>,
+    space: SampleSpace,
+    groups: Option<AxisGroups>,
+    sigma: Vec<f64>,
+    value_sigma: f64,
+    distance: Distance,
+    exponent: bool,
+    seed: u64,
+    scope: SwapScope,
+    stratified_time: bool,
+    max_swaps: Option<u64>,
+    time_budget: Option<Duration>,
+    energy_target: Option<f64>,
+    annealing: Option<Annealing>,
+    checkpoint_every: Duration,
+    init: Option<Init>,
+}
+
+/// A checked swap-optimization configuration.
+#[derive(Debug, Clone)]
+pub struct SwapOptimizer {
+    shape: Shape,
+    groups: AxisGroups,
+    space: SampleSpace,
+    energy: Energy,
+    seed: u64,
+    scope: SwapScope,
+    stratified_time: bool,
+    max_swaps: Option<u64>,
+    time_budget: Option<Duration>,
+    energy_target: Option<f64>,
+    annealing: Option<Annealing>,
+    checkpoint_every: Duration,
+    sigma: Vec<f64>,
+    value_sigma: f64,
+    distance: Distance,
+    init: Init,
+}
+
+/// Default σ of the value term.
+pub const DEFAULT_VALUE_SIGMA: f64 = 1.0;
+
+impl SwapOptimizerBuilder {
+    /// Values from `space` on a mask of axis sizes `dims`, with every default: σ 1.9, value σ
+    /// 1, L2 distance with the d/2 exponent, swaps anywhere, 0.001·N² swaps at most (NVIDIA's
+    /// count), seed 0.
+    pub fn new(dims: &[usize], space: SampleSpace) -> Self {
+        Self {
+            dims: dims.to_vec(),
+            space,
+            groups: None,
+            sigma: vec![crate::DEFAULT_SIGMA],
+            value_sigma: DEFAULT_VALUE_SIGMA,
+            distance: Distance::L2,
+            exponent: true,
+            seed: 0,
+            scope: SwapScope::Anywhere,
+            stratified_time: false,
+            max_swaps: None,
+            time_budget: None,
+            energy_target: None,
+            annealing: None,
+            checkpoint_every: Duration::from_millis(50),
+            init: None,
+        }
+    }
+
+    /// Initial values (default: [`Init::Stbn`] where the space allows and the values are not
+    /// stratified over time, else [`Init::Stratified`]).
+    pub fn init(mut self, init: Init) -> Self {
+        self.init = Some(init);
+        self
+    }
+
+    /// Axis groups (default by axis count, as for void and cluster).
+    pub fn groups(mut self, groups: AxisGroups) -> Self {
+        self.groups = Some(groups);
+        self
+    }
+
+    /// One σ for every axis, or one per axis.
+    pub fn sigma(mut self, sigma: &[f64]) -> Self {
+        self.sigma = sigma.to_vec();
+        self
+    }
+
+    /// σ of the value term.
+    pub fn value_sigma(mut self, s: f64) -> Self {
+        self.value_sigma = s;
+        self
+    }
+
+    /// Value distance.
+    pub fn distance(mut self, d: Distance) -> Self {
+        self.distance = d;
+        self
+    }
+
+    /// Use Georgiev & Fajardo's |Δv|^{d/2} (default) or plain |Δv|.
+    pub fn exponent(mut self, on: bool) -> Self {
+        self.exponent = on;
+        self
+    }
+
+    /// Seed of the initial values and of the swap proposals.
+    pub fn seed(mut self, seed: u64) -> Self {
+        self.seed = seed;
+        self
+    }
+
+    /// Which pairs are proposed.
+    pub fn scope(mut self, scope: SwapScope) -> Self {
+        self.scope = scope;
+        self
+    }
+
+    /// Supplement §4.3: no energy between slices, each pixel's values stratified over time,
+    /// and a swap rejected if it makes the temporal histogram of either pixel worse.
+    pub fn stratified_time(mut self, on: bool) -> Self {
+        self.stratified_time = on;
+        self
+    }
+
+    /// Stop after this many proposed swaps.
+    pub fn max_swaps(mut self, n: u64) -> Self {
+        self.max_swaps = Some(n);
+        self
+    }
+
+    /// Stop after this much wall time.
+    pub fn time_budget(mut self, t: Duration) -> Self {
+        self.time_budget = Some(t);
+        self
+    }
+
+    /// Stop once the energy is at or below this.
+    pub fn energy_target(mut self, e: f64) -> Self {
+        self.energy_target = Some(e);
+        self
+    }
+
+    /// Accept some worse swaps early on.
+    pub fn annealing(mut self, a: Annealing) -> Self {
+        self.annealing = Some(a);
+        self
+    }
+
+    /// How often a checkpoint is recorded and reported.
+    pub fn checkpoint_every(mut self, t: Duration) -> Self {
+        self.checkpoint_every = t;
+        self
+    }
+
+    /// Checks every setting and builds the kernel.
+    pub fn build(self) -> Result<SwapOptimizer, CoreError> {
+        let shape = Shape::new(&self.dims)?;
+        let nd = shape.ndim();
+        let groups = self.groups.unwrap_or_else(|| default_groups(nd));
+        groups.check_axes(nd)?;
+        let sigma = match self.sigma.len() {
+            1 => vec![self.sigma[0]; nd],
+            n if n == nd => self.sigma.clone(),
+            n => return Err(CoreError::SigmaCount { given: n, axes: nd }),
+        };
+        for (a, &s) in sigma.iter().enumerate() {
+            if !(s.is_finite() && s > 0.0) {
+                return Err(CoreError::InvalidSigma {
+                    axis: crate::axis_name(a),
+                    value: s,
+                });
+            }
+        }
+        if let SampleSpace::Uniform(d) = self.space
+            && !(1..=4).contains(&d)
+        {
+            return Err(CoreError::InvalidParameter(format!(
+                "vec{d}; expected vec1 to vec4"
+            )));
+        }
+        if self.stratified_time && matches!(self.space, SampleSpace::Image(_)) {
+            return Err(CoreError::InvalidParameter(
+                "stratified over time is not available for importance-sampled images".into(),
+            ));
+        }
+        if self.distance == Distance::NegDot && !self.space.is_unit() {
+            return Err(CoreError::InvalidParameter(
+                "the negative-dot distance needs unit vectors (circle, sphere, hemisphere)".into(),
+            ));
+        }
+        let axis_groups = groups.groups();
+        // Stratified over time: the spatial groups only (those without axis z and beyond).
+        let weights: Vec<f64> = axis_groups
+            .iter()
+            .map(|g| {
+                if self.stratified_time && g.iter().any(|&a| a >= 2) {
+                    0.0
+                } else {
+                    1.0
+                }
+            })
+            .collect();
+        if weights.iter().all(|&w| w == 0.0) {
+            return Err(CoreError::InvalidParameter(
+                "stratified over time needs a spatial group (x, y)".into(),
+            ));
+        }
+        // Zero-weight groups are dropped from the kernel rather than given weight 0.
+        let kept: Vec<Vec<usize>> = axis_groups
+            .iter()
+            .zip(&weights)
+            .filter(|(_, w)| **w > 0.0)
+            .map(|(g, _)| g.clone())
+            .collect();
+        let ones = vec![1.0; kept.len()];
+        let kernel = Kernel::build(&shape, &kept, &sigma, &ones, Truncation::default())?;
+        let energy = Energy::new(
+            &shape,
+            &kept,
+            &kernel,
+            self.space.dim(),
+            self.distance,
+            self.value_sigma,
+            self.exponent,
+        )?;
+        if let Some(a) = self.annealing
+            && !(a.start.is_finite() && a.start > 0.0 && a.decay > 0.0 && a.decay <= 1.0)
+        {
+            return Err(CoreError::InvalidParameter(format!(
+                "annealing start {} decay {}; expected start > 0 and decay in (0, 1]",
+                a.start, a.decay
+            )));
+        }
+        let uniform = matches!(self.space, SampleSpace::Uniform(_));
+        let init = match self.init {
+            _ if self.stratified_time => Init::Stratified,
+            Some(Init::StbnChannels) if !uniform => Init::Stratified,
+            Some(Init::Stbn) if self.space.params() > 2 => Init::Stratified,
+            Some(i) => i,
+            None if uniform => Init::StbnChannels,
+            None if self.space.params() <= 2 => Init::Stbn,
+            None => Init::Stratified,
+        };
+        Ok(SwapOptimizer {
+            shape,
+            groups,
+            space: self.space,
+            energy,
+            seed: self.seed,
+            scope: self.scope,
+            stratified_time: self.stratified_time,
+            max_swaps: self.max_swaps,
+            time_budget: self.time_budget,
+            energy_target: self.energy_target,
+            annealing: self.annealing,
+            checkpoint_every: self.checkpoint_every,
+            init,
+            sigma,
+            value_sigma: self.value_sigma,
+            distance: self.distance,
+        })
+    }
+}
+
+impl SwapOptimizer {
+    /// Shape of the mask.
+    pub fn shape(&self) -> &Shape {
+        &self.shape
+    }
+
+    /// Axis groups.
+    pub fn groups(&self) -> &AxisGroups {
+        &self.groups
+    }
+
+    /// The sample space.
+    pub fn space(&self) -> &SampleSpace {
+        &self.space
+    }
+
+    /// The energy function.
+    pub fn energy(&self) -> &Energy {
+        &self.energy
+    }
+
+    /// σ per axis.
+    pub fn sigma(&self) -> &[f64] {
+        &self.sigma
+    }
+
+    /// σ of the value term.
+    pub fn value_sigma(&self) -> f64 {
+        self.value_sigma
+    }
+
+    /// Value distance.
+    pub fn distance(&self) -> Distance {
+        self.distance
+    }
+
+    /// Seed.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The swap count used when no budget is given: 0.001·N², NVIDIA's.
+    pub fn default_swaps(&self) -> u64 {
+        let n = self.shape.cells() as u64;
+        (n.saturating_mul(n) / 1000).max(1)
+    }
+
+    /// How the values start.
+    pub fn init(&self) -> Init {
+        self.init
+    }
+
+    /// Initial values: from a scalar STBN mask, or stratified per slice (per pixel over time
+    /// when stratified over time); from the seed.
+    pub fn initial_values(&self) -> Vec<f32> {
+        let v = match self.init {
+            Init::Stbn => self.stbn_values(),
+            Init::StbnChannels => self.stbn_channel_values(),
+            Init::Stratified => return self.stratified_values(),
+        };
+        v.unwrap_or_else(|_| self.stratified_values())
+    }
+
+    fn scalar_ranks(&self, stream: u64) -> Result<crate::Ranks, CoreError> {
+        crate::VoidAndClusterBuilder::new(self.shape.dims())
+            .groups(self.groups.clone())
+            .sigma(&self.sigma)
+            .seed(SplitMix64::new(self.seed, 0x5A_1000 + stream).next_u64())
+            .build()?
+            .generate(&mut crate::Silent)
+    }
+
+    fn stbn_channel_values(&self) -> Result<Vec<f32>, CoreError> {
+        let d = self.space.dim();
+        let n = self.shape.cells();
+        let mut out = vec![0f32; n * d];
+        let mut rng = SplitMix64::new(self.seed, 0x5A_0004);
+        for c in 0..d {
+            let ranks = self.scalar_ranks(c as u64)?;
+            for (i, &r) in ranks.as_slice().iter().enumerate() {
+                let t = (r as f64 + rng.next_f64()) / n as f64;
+                out[i * d + c] = (2.0 * t - 1.0) as f32;
+            }
+        }
+        Ok(out)
+    }
+
+    fn stbn_values(&self) -> Result<Vec<f32>, CoreError> {
+        let ranks = self.scalar_ranks(0)?;
+        let n = self.shape.cells() as f64;
+        let mut rng = SplitMix64::new(self.seed, 0x5A_0003);
+        let k = self.space.params();
+        let order = ((n.log2() / 2.0).ceil() as u32).clamp(1, 12);
+        let side = (1u64 << order) as f64;
+        let cells = (1u64 << (2 * order)) as f64;
+        let mut out = Vec::with_capacity(self.shape.cells() * self.space.dim());
+        let mut u = [0f64; 2];
+        for &r in ranks.as_slice() {
+            let t = (r as f64 + rng.next_f64()) / n;
+            if k == 1 {
+                u[0] = t;
+            } else {
+                let d = ((t * cells) as u64).min(cells as u64 - 1);
+                let (x, y) = crate::curves::Curve::Hilbert.point(d, order);
+                u = [
+                    (x as f64 + rng.next_f64()) / side,
+                    (y as f64 + rng.next_f64()) / side,
+                ];
+            }
+            self.space.warp_params(&u[..k], &mut out);
+        }
+        Ok(out)
+    }
+
+    fn stratified_values(&self) -> Vec<f32> {
+        let d = self.space.dim();
+        let n = self.shape.cells();
+        let s = self.shape.slice_cells();
+        let slices = n / s;
+        let mut rng = SplitMix64::new(self.seed, 0x5A_0001);
+        if self.stratified_time {
+            // Each pixel's sequence over the slices is one stratified set.
+            let mut v = vec![0f32; n * d];
+            for p in 0..s {
+                let seq = self.space.stratified_first(slices, &mut rng);
+                for z in 0..slices {
+                    v[(z * s + p) * d..(z * s + p + 1) * d]
+                        .copy_from_slice(&seq[z * d..(z + 1) * d]);
+                }
+            }
+            v
+        } else {
+            (0..slices)
+                .flat_map(|_| self.space.stratified(s, &mut rng))
+                .collect()
+        }
+    }
+
+    /// Runs until a budget is spent (swap count, time, energy target; without a swap count
+    /// or time budget at most 0.001·N² swaps) or the observer cancels. Checkpoints go to the observer as
+    /// [`Event::Checkpoint`] and into the outcome. Deterministic for a seed: one thread, one
+    /// random stream, so a swap budget gives the same bytes everywhere, and a time budget
+    /// gives a prefix of that same sequence.
+    pub fn optimize(&self, observer: &mut dyn Observer) -> Result<SwapOutcome, CoreError> {
+        match self.space.dim() {
+            1 => self.run::<1>(observer),
+            2 => self.run::<2>(observer),
+            3 => self.run::<3>(observer),
+            _ => self.run::<4>(observer),
+        }
+    }
+
+    fn run<const D: usize>(&self, observer: &mut dyn Observer) -> Result<SwapOutcome, CoreError> {
+        let start = Instant::now();
+        let n = self.shape.cells();
+        let d = D;
+        let s = self.shape.slice_cells();
+        // Without a swap count or a time budget, NVIDIA's 0.001·N² swaps bound the run (an
+        // energy target alone could be out of reach).
+        let max_swaps = match (self.max_swaps, self.time_budget) {
+            (Some(m), _) => m,
+            (None, None) => self.default_swaps(),
+            (None, Some(_)) => u64::MAX,
+        };
+        let total = if max_swaps == u64::MAX { 0 } else { max_swaps };
+        proceed(observer.event(Event::Started { total }))?;
+        let mut values: Vec<[f32; D]> = super::energy::as_arrays(&self.initial_values());
+        // Each cell's energy, so a proposal needs only the new values' terms.
+        let mut local = self.energy.local_energies(&values);
+        let mut energy: f64 = local.iter().sum();
+        let (mut buf_p, mut buf_q) = (Vec::new(), Vec::new());
+        let mut strata = Strata::new(self, &values);
+        let mut rng = SplitMix64::new(self.seed, 0x5A_0002);
+        let mut coords = vec![0usize; self.shape.ndim()];
+        let mut trace = Vec::new();
+        let (mut proposed, mut accepted) = (0u64, 0u64);
+        let mut temperature = self.annealing.map(|a| a.start);
+        let mut next_checkpoint = Duration::ZERO;
+        let slices = (n / s) as u64;
+        loop {
+            if proposed % 256 == 0 || proposed >= max_swaps {
+                let elapsed = start.elapsed();
+                let done = proposed >= max_swaps
+                    || self.time_budget.is_some_and(|t| elapsed >= t)
+                    || self.energy_target.is_some_and(|e| energy <= e)
+                    || n < 2;
+                if elapsed >= next_checkpoint || done {
+                    let c = Checkpoint {
+                        elapsed,
+                        proposed,
+                        accepted,
+                        energy,
+                    };
+                    trace.push(c);
+                    proceed(observer.event(Event::Checkpoint {
+                        elapsed,
+                        swaps: proposed,
+                        accepted,
+                        energy,
+                    }))?;
+                    proceed(observer.event(Event::Progress {
+                        done: proposed.min(total),
+                        total,
+                    }))?;
+                    next_checkpoint = elapsed + self.checkpoint_every;
+                }
+                if done {
+                    break;
+                }
+            }
+            proposed += 1;
+            let p = rng.below(n as u64) as usize;
+            let q = match (self.scope, self.stratified_time) {
+                // Stratified over time: another slice, any pixel (the histograms decide).
+                (_, true) if slices > 1 => {
+                    let z = rng.below(slices) as usize;
+                    z * s + rng.below(s as u64) as usize
+                }
+                (SwapScope::WithinSlice, _) => (p / s) * s + rng.below(s as u64) as usize,
+                _ => rng.below(n as u64) as usize,
+            };
+            if p == q || values[p] == values[q] {
+                continue;
+            }
+            if let Some(st) = &strata
+                && !st.allows(&values, p, q)
+            {
+                continue;
+            }
+            let e = &self.energy;
+            let (vp, vq) = (values[p], values[q]);
+            let (a, wpq) = e.window_sum(&values, p, &vq, q, &mut coords, &mut buf_p);
+            let (b, _) = e.window_sum(&values, q, &vp, p, &mut coords, &mut buf_q);
+            let pair = (wpq * e.pair(&vp, &vq)) as f64;
+            let delta = 2.0 * ((a - (local[p] - pair)) + (b - (local[q] - pair)));
+            let accept =
+                delta < 0.0 || temperature.is_some_and(|t| rng.next_f64() < (-delta / t).exp());
+            if let (Some(t), Some(a)) = (temperature.as_mut(), self.annealing) {
+                *t *= a.decay;
+            }
+            if accept {
+                // Neighbours lose their term with the old value and gain the new one.
+                for &(r, w, t) in &buf_p {
+                    local[r] += (t - w * e.pair(&vp, &values[r])) as f64;
+                }
+                for &(r, w, t) in &buf_q {
+                    local[r] += (t - w * e.pair(&vq, &values[r])) as f64;
+                }
+                local[p] = a + pair;
+                local[q] = b + pair;
+                values.swap(p, q);
+                if let Some(st) = &mut strata {
+                    st.swapped(&values, p, q);
+                }
+                energy += delta;
+                accepted += 1;
+            }
+        }
+        proceed(observer.event(Event::Finished {
+            elapsed: start.elapsed(),
+        }))?;
+        Ok(SwapOutcome {
+            mask: VectorMask::new(self.shape.dims(), d, values.into_iter().flatten().collect())?,
+            trace,
+        })
+    }
+}
+
+/// Per-pixel temporal histograms for stratification over time: the slices' count of strata
+/// of the value space, each pixel ideally visiting each once.
+struct Strata {
+    s: usize,
+    bins: usize,
+    /// counts[pixel * bins + stratum]
+    counts: Vec<u16>,
+    space: SampleSpace,
+}
+
+impl Strata {
+    fn new<const D: usize>(opt: &SwapOptimizer, values: &[[f32; D]]) -> Option<Self> {
+        if !opt.stratified_time {
+            return None;
+        }
+        let s = opt.shape.slice_cells();
+        let bins = (opt.shape.cells() / s).max(1);
+        let mut st = Self {
+            s,
+            bins,
+            counts: vec![0; s * bins],
+            space: opt.space.clone(),
+        };
+        for (i, v) in values.iter().enumerate() {
+            let b = st.bin(v);
+            st.counts[(i % s) * bins + b] += 1;
+        }
+        Some(st)
+    }
+
+    /// Stratum of a value: the first component's (or angle's) position in `bins` equal parts.
+    fn bin(&self, v: &[f32]) -> usize {
+        let t = match self.space {
+            SampleSpace::Circle => {
+                ((v[1] as f64).atan2(v[0] as f64) / std::f64::consts::TAU).rem_euclid(1.0)
+            }
+            SampleSpace::Sphere => ((v[2] as f64 + 1.0) / 2.0).clamp(0.0, 1.0),
+            SampleSpace::Hemisphere => (v[2] as f64 * v[2] as f64).clamp(0.0, 1.0),
+            _ => ((v[0] as f64 + 1.0) / 2.0).clamp(0.0, 1.0),
+        };
+        ((t * self.bins as f64) as usize).min(self.bins - 1)
+    }
+
+    /// Σ over the pixel's strata of (count − 1)²: 0 when perfectly stratified.
+    fn badness(&self, pixel: usize, extra: Option<(usize, usize)>) -> i64 {
+        let c = &self.counts[pixel * self.bins..(pixel + 1) * self.bins];
+        c.iter()
+            .enumerate()
+            .map(|(b, &k)| {
+                let mut k = k as i64;
+                if let Some((out, inn)) = extra {
+                    k += i64::from(b == inn) - i64::from(b == out);
+                }
+                (k - 1) * (k - 1)
+            })
+            .sum()
+    }
+
+    fn allows<const D: usize>(&self, values: &[[f32; D]], p: usize, q: usize) -> bool {
+        let (pp, pq) = (p % self.s, q % self.s);
+        if pp == pq {
+            return true;
+        }
+        let (bp, bq) = (self.bin(&values[p]), self.bin(&values[q]));
+        if bp == bq {
+            return true;
+        }
+        let before = self.badness(pp, None) + self.badness(pq, None);
+        let after = self.badness(pp, Some((bp, bq))) + self.badness(pq, Some((bq, bp)));
+        after <= before
+    }
+
+    /// Updates the histograms after `p` and `q` exchanged values.
+    fn swapped<const D: usize>(&mut self, values: &[[f32; D]], p: usize, q: usize) {
+        let (pp, pq) = (p % self.s, q % self.s);
+        if pp == pq {
+            return;
+        }
+        let now_p = self.bin(&values[p]);
+        let now_q = self.bin(&values[q]);
+        let b = self.bins;
+        self.counts[pp * b + now_q] -= 1;
+        self.counts[pp * b + now_p] += 1;
+        self.counts[pq * b + now_p] -= 1;
+        self.counts[pq * b + now_q] += 1;
+    }
+}
