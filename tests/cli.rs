@@ -165,7 +165,7 @@ const BAD: &[(&[&str], &str)] = &[
     ),
     (
         &["--kind", "morton", "--format", "png16"],
-        "png8 (RGBA) or npy-f32",
+        "png8 (RGBA), npy-f32 or exr",
     ),
 ];
 
@@ -501,6 +501,7 @@ fn vector_kinds_write_png_npy_manifest_and_trace() {
         ("circle", "png8"),
         ("hemisphere", "npy-f32"),
         ("vec1", "png8"),
+        ("sphere", "exr"),
     ] {
         let out = stbn(
             &[

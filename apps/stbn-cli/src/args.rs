@@ -89,7 +89,8 @@ pub struct GenerateArgs {
     /// Re-rank within each XY slice so every frame's histogram is exactly flat.
     #[arg(long)]
     pub per_slice: bool,
-    /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16.
+    /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16;
+    /// vector kinds: png8 (RGBA), npy-f32, exr.
     #[arg(long, default_value = "png8")]
     pub format: String,
     /// Output folder.

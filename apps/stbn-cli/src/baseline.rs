@@ -76,6 +76,12 @@ fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError>
     }
     let config = b.build()?;
     let format = output_format(args)?;
+    if format == stbn_io::Format::Exr {
+        return Err(CliError::Usage(
+            "--format exr is for vector masks; expected png8, png16, strip, strip16 or npy-*"
+                .into(),
+        ));
+    }
     if format == stbn_io::Format::NpyRanks {
         return Err(CliError::Usage(format!(
             "--format npy stores u32 ranks, which a {} mask does not have; expected npy-f32, npy-u8, npy-u16 or a PNG format",
@@ -159,9 +165,12 @@ fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError>
 
 fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     let (config, format) = configure(args)?;
-    if !matches!(format, stbn_io::Format::Png8 | stbn_io::Format::NpyF32) {
+    if !matches!(
+        format,
+        stbn_io::Format::Png8 | stbn_io::Format::NpyF32 | stbn_io::Format::Exr
+    ) {
         return Err(CliError::Usage(format!(
-            "--format {}: vector masks are written as png8 (RGBA) or npy-f32",
+            "--format {}: vector masks are written as png8 (RGBA), npy-f32 or exr",
             format.name()
         )));
     }
@@ -205,6 +214,7 @@ fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
         files,
         values: match format {
             stbn_io::Format::Png8 => "RGBA8: floor((v*0.5+0.5)*256) per component, B 0, A 255",
+            stbn_io::Format::Exr => "f32 components as EXR channels R, G, one file per slice",
             _ => "f32 components in [-1, 1], shape (..., Z, Y, X, C)",
         }
         .into(),

@@ -19,6 +19,11 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
 
 fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     let (config, format) = configure(args)?;
+    if format == Format::Exr {
+        return Err(CliError::Usage(
+            "--format exr is for vector masks (--kind vec2, …); expected png8, png16, strip, strip16 or npy*".into(),
+        ));
+    }
     let mut bar = Bar::new(args.quiet);
     let start = Instant::now();
     let ranks = config.generate(&mut bar)?;

@@ -106,9 +106,9 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
     }
     let opt = b.build()?;
     let format = output_format(args)?;
-    if !matches!(format, Format::Png8 | Format::NpyF32) {
+    if !matches!(format, Format::Png8 | Format::NpyF32 | Format::Exr) {
         return Err(CliError::Usage(format!(
-            "--format {}: vector masks are written as png8 (RGBA) or npy-f32",
+            "--format {}: vector masks are written as png8 (RGBA), npy-f32 or exr",
             format.name()
         )));
     }

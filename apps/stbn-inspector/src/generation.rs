@@ -32,17 +32,20 @@ pub enum GenKind {
     Ign,
     /// Bayer matrix.
     Bayer,
+    /// 2-D vectors by swap optimization (shown: channel 0).
+    Vec2,
 }
 
 impl GenKind {
     /// Every kind, in menu order.
-    pub const ALL: [GenKind; 6] = [
+    pub const ALL: [GenKind; 7] = [
         GenKind::Stbn,
         GenKind::White,
         GenKind::Independent2d,
         GenKind::Golden,
         GenKind::Ign,
         GenKind::Bayer,
+        GenKind::Vec2,
     ];
 
     /// Menu text.
@@ -54,12 +57,13 @@ impl GenKind {
             GenKind::Golden => "golden ratio",
             GenKind::Ign => "interleaved gradient noise",
             GenKind::Bayer => "Bayer",
+            GenKind::Vec2 => "vec2 (swap optimizer)",
         }
     }
 
     fn baseline(self) -> Option<BaselineKind> {
         Some(match self {
-            GenKind::Stbn => return None,
+            GenKind::Stbn | GenKind::Vec2 => return None,
             GenKind::White => BaselineKind::White,
             GenKind::Independent2d => BaselineKind::Independent2d,
             GenKind::Golden => BaselineKind::Golden,
@@ -75,11 +79,31 @@ pub enum Job {
     Stbn(stbn_core::VoidAndCluster),
     /// A baseline.
     Baseline(stbn_core::Baseline),
+    /// Swap optimization of vectors.
+    Swap(Box<stbn_core::swap::SwapOptimizer>),
 }
 
 /// Turns the panel's fields into a validated job (the message names what is wrong).
 pub fn configure(s: &GeneratorSettings) -> Result<Job, String> {
     let dims = stbn_core::parse_size(&s.size)?;
+    if s.kind == GenKind::Vec2 {
+        if !(s.time_budget > 0.0 && s.time_budget <= 3600.0) {
+            return Err(format!(
+                "time budget {} s; expected more than 0 and at most 3600",
+                s.time_budget
+            ));
+        }
+        return stbn_core::swap::SwapOptimizerBuilder::new(
+            &dims,
+            stbn_core::swap::SampleSpace::Uniform(2),
+        )
+        .sigma(&[s.sigma])
+        .seed(s.seed)
+        .time_budget(Duration::from_secs_f64(s.time_budget))
+        .build()
+        .map(|o| Job::Swap(Box::new(o)))
+        .map_err(|e| e.to_string());
+    }
     match s.kind.baseline() {
         None => {
             let mut b = VoidAndClusterBuilder::new(&dims)
@@ -106,7 +130,12 @@ enum Msg {
     Phase(Phase),
     Progress(u64, u64),
     Snapshot(Vec<u32>),
-    Done(Result<(ScalarMask, Option<Ranks>), CoreError>),
+    Checkpoint(f64, f64),
+    /// The result, and how long after Cancel the worker stopped (if it was cancelled).
+    Done(
+        Result<(ScalarMask, Option<Ranks>), CoreError>,
+        Option<Duration>,
+    ),
 }
 
 /// How the run stands, as the UI shows it.
@@ -138,6 +167,8 @@ pub struct Generation {
     pub total: u64,
     /// (seconds, fraction done) over time.
     pub curve: Vec<[f64; 2]>,
+    /// (seconds, energy) checkpoints of the swap optimizer: error against run time.
+    pub energy: Vec<[f64; 2]>,
     /// Latest ranks so far (void and cluster), for the live image.
     pub snapshot: Option<Vec<u32>>,
     /// Counts snapshots, so views know when to refresh.
@@ -148,8 +179,9 @@ pub struct Generation {
     pub elapsed: Option<Duration>,
     /// The result, taken by the app once.
     pub result: Option<(ScalarMask, Option<Ranks>)>,
-    /// When the cancel button was pressed.
-    cancel_requested: Option<Instant>,
+    /// When the cancel button was pressed (shared with the worker, which measures how long
+    /// it took to stop).
+    cancel_requested: Arc<std::sync::Mutex<Option<Instant>>>,
     /// How long cancelling took, once it did.
     pub cancel_latency: Option<Duration>,
 }
@@ -191,7 +223,10 @@ impl Observer for ChannelObserver {
                 self.last_snapshot = Instant::now();
                 self.send(Msg::Snapshot(ranks.to_vec()), false);
             }
-            Event::Finished { .. } | Event::Checkpoint { .. } => {}
+            Event::Checkpoint {
+                elapsed, energy, ..
+            } => self.send(Msg::Checkpoint(elapsed.as_secs_f64(), energy), false),
+            Event::Finished { .. } => {}
         }
         if self.cancel.load(Ordering::Relaxed) {
             Flow::Cancel
@@ -213,6 +248,7 @@ impl Generation {
         let dims = match &job {
             Job::Stbn(c) => c.shape().dims().to_vec(),
             Job::Baseline(b) => b.shape().dims().to_vec(),
+            Job::Swap(o) => o.shape().dims().to_vec(),
         };
         let mut obs = ChannelObserver {
             tx: tx.clone(),
@@ -221,6 +257,8 @@ impl Generation {
             last_snapshot: Instant::now() - SNAPSHOT_EVERY,
             last_repaint: Instant::now(),
         };
+        let cancel_requested = Arc::new(std::sync::Mutex::new(None::<Instant>));
+        let requested = cancel_requested.clone();
         let thread = std::thread::Builder::new()
             .name("stbn-generate".into())
             .spawn(move || {
@@ -229,8 +267,10 @@ impl Generation {
                         .generate(&mut obs)
                         .map(|r| (ScalarMask::from_ranks(&r), Some(r))),
                     Job::Baseline(b) => b.generate(&mut obs).map(|m| (m, None)),
+                    Job::Swap(o) => o.optimize(&mut obs).map(|r| (r.mask.channel(0), None)),
                 };
-                let _ = tx.send(Msg::Done(result));
+                let latency = requested.lock().ok().and_then(|t| t.map(|t| t.elapsed()));
+                let _ = tx.send(Msg::Done(result, latency));
                 repaint();
             })
             .expect("spawning a thread");
@@ -244,12 +284,13 @@ impl Generation {
             done: 0,
             total: 0,
             curve: vec![[0.0, 0.0]],
+            energy: Vec::new(),
             snapshot: None,
             snapshot_version: 0,
             status: LiveStatus::Running,
             elapsed: None,
             result: None,
-            cancel_requested: None,
+            cancel_requested,
             cancel_latency: None,
         }
     }
@@ -257,8 +298,10 @@ impl Generation {
     /// Asks the worker to stop at its next event.
     pub fn cancel(&mut self) {
         if self.status == LiveStatus::Running {
+            if let Ok(mut t) = self.cancel_requested.lock() {
+                *t = Some(Instant::now());
+            }
             self.cancel.store(true, Ordering::Relaxed);
-            self.cancel_requested = Some(Instant::now());
         }
     }
 
@@ -294,11 +337,12 @@ impl Generation {
                     let f = done as f64 / total.max(1) as f64;
                     self.curve.push([self.started.elapsed().as_secs_f64(), f]);
                 }
+                Msg::Checkpoint(t, e) => self.energy.push([t, e]),
                 Msg::Snapshot(r) => {
                     self.snapshot = Some(r);
                     self.snapshot_version += 1;
                 }
-                Msg::Done(r) => {
+                Msg::Done(r, latency) => {
                     self.elapsed = Some(self.started.elapsed());
                     self.status = match r {
                         Ok(res) => {
@@ -308,7 +352,7 @@ impl Generation {
                             LiveStatus::Finished
                         }
                         Err(CoreError::Cancelled) => {
-                            self.cancel_latency = self.cancel_requested.map(|t| t.elapsed());
+                            self.cancel_latency = latency;
                             LiveStatus::Cancelled
                         }
                         Err(e) => LiveStatus::Failed(e.to_string()),

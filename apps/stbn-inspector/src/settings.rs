@@ -100,6 +100,8 @@ pub struct GeneratorSettings {
     pub seed: u64,
     /// Initial pattern density (STBN).
     pub density: f64,
+    /// Wall-time budget of the swap optimizer, seconds.
+    pub time_budget: f64,
 }
 
 impl Default for GeneratorSettings {
@@ -111,6 +113,7 @@ impl Default for GeneratorSettings {
             sigma: stbn_core::DEFAULT_SIGMA,
             seed: 0,
             density: stbn_core::DEFAULT_DENSITY,
+            time_budget: 2.0,
         }
     }
 }

@@ -158,3 +158,19 @@ fn a_corrupt_file_shows_an_error_instead_of_crashing() {
     assert!(h.state().error().unwrap().contains("size 0"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_swap_optimizer_runs_to_its_time_budget_and_plots_its_energy() {
+    let mut settings = Settings::default();
+    settings.generator.kind = GenKind::Vec2;
+    settings.generator.size = "16x16x4".into();
+    settings.generator.time_budget = 0.3;
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("time budget s");
+    h.get_by_label("Start").click();
+    step_until(&mut h, Duration::from_secs(20), |a| a.mask_dims().is_some());
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Finished));
+    h.get_by_label("energy against seconds (error against run time)");
+    h.get_by_label("showing x×y at z 0");
+}

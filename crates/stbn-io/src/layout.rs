@@ -30,10 +30,12 @@ pub enum Format {
     NpyU8,
     /// `.npy` of 16-bit values.
     NpyU16,
+    /// One float OpenEXR per XY slice (vector masks).
+    Exr,
 }
 
 /// Every format name, for help and error messages.
-pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy, npy-f32, npy-u8, npy-u16";
+pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy, npy-f32, npy-u8, npy-u16, exr";
 
 impl FromStr for Format {
     type Err = String;
@@ -47,6 +49,7 @@ impl FromStr for Format {
             "npy-f32" => Format::NpyF32,
             "npy-u8" => Format::NpyU8,
             "npy-u16" => Format::NpyU16,
+            "exr" => Format::Exr,
             other => {
                 return Err(format!(
                     "unknown format '{other}'; expected one of {FORMAT_NAMES}"
@@ -68,6 +71,7 @@ impl Format {
             Format::NpyF32 => "npy-f32",
             Format::NpyU8 => "npy-u8",
             Format::NpyU16 => "npy-u16",
+            Format::Exr => "exr",
         }
     }
 
@@ -77,7 +81,7 @@ impl Format {
             Format::Png8 | Format::Strip8 | Format::NpyU8 => "floor(rank*256/levels)",
             Format::Png16 | Format::Strip16 | Format::NpyU16 => "floor(rank*65536/levels)",
             Format::NpyRanks => "rank",
-            Format::NpyF32 => "(rank+0.5)/levels",
+            Format::NpyF32 | Format::Exr => "(rank+0.5)/levels",
         }
     }
 
@@ -86,7 +90,7 @@ impl Format {
             Format::Png8 | Format::Strip8 | Format::NpyU8 => Samples::U8(ranks.to_u8()),
             Format::Png16 | Format::Strip16 | Format::NpyU16 => Samples::U16(ranks.to_u16()),
             Format::NpyRanks => Samples::U32(ranks.as_slice().to_vec()),
-            Format::NpyF32 => Samples::F32(ranks.to_f32()),
+            Format::NpyF32 | Format::Exr => Samples::F32(ranks.to_f32()),
         }
     }
 }
@@ -99,6 +103,7 @@ pub fn write_ranks(
     ranks: &Ranks,
     format: Format,
 ) -> Result<Vec<String>, IoError> {
+    refuse_exr(dir, format)?;
     write_samples(
         dir,
         stem,
@@ -106,6 +111,16 @@ pub fn write_ranks(
         &format.samples(ranks),
         format,
     )
+}
+
+fn refuse_exr(dir: &Path, format: Format) -> Result<(), IoError> {
+    if format == Format::Exr {
+        return Err(IoError::format(
+            dir,
+            "exr is written for vector masks; scalar masks use png8, png16, strip, strip16 or npy*",
+        ));
+    }
+    Ok(())
 }
 
 /// Writes a mask of values in [0, 1) (baselines): 8-bit formats store ⌊v·256⌋, 16-bit
@@ -116,6 +131,7 @@ pub fn write_values(
     mask: &ScalarMask,
     format: Format,
 ) -> Result<Vec<String>, IoError> {
+    refuse_exr(dir, format)?;
     let quantize = |levels: f32| {
         mask.values()
             .iter()
@@ -128,7 +144,7 @@ pub fn write_values(
         Format::Png16 | Format::Strip16 | Format::NpyU16 => {
             Samples::U16(quantize(65536.0).map(|v| v as u16).collect())
         }
-        Format::NpyF32 => Samples::F32(mask.values().to_vec()),
+        Format::NpyF32 | Format::Exr => Samples::F32(mask.values().to_vec()),
         Format::NpyRanks => {
             return Err(IoError::format(
                 dir,
@@ -144,7 +160,7 @@ pub fn values_rule(format: Format) -> &'static str {
     match format {
         Format::Png8 | Format::Strip8 | Format::NpyU8 => "floor(value*256)",
         Format::Png16 | Format::Strip16 | Format::NpyU16 => "floor(value*65536)",
-        Format::NpyF32 | Format::NpyRanks => "value",
+        Format::NpyF32 | Format::NpyRanks | Format::Exr => "value",
     }
 }
 

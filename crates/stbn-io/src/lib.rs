@@ -3,6 +3,7 @@
 
 mod atomic;
 mod error;
+mod exr;
 mod layout;
 mod manifest;
 mod npy;
@@ -12,6 +13,7 @@ mod vectors;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
 pub use error::IoError;
+pub use exr::{read_exr, write_exr};
 pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_ranks, write_values};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, write_npy};

@@ -1,6 +1,6 @@
 //! Vector masks on disk: RGBA PNG per slice with NVIDIA's encoding
-//! (u8 = ⌊(v·0.5 + 0.5)·256⌋, unused channels 0, alpha 255 unless a 4th channel exists) and
-//! float `.npy` of shape (…, Z, Y, X, C).
+//! (u8 = ⌊(v·0.5 + 0.5)·256⌋, unused channels 0, alpha 255 unless a 4th channel exists),
+//! float `.npy` of shape (…, Z, Y, X, C), and a float OpenEXR per slice.
 
 use std::path::{Path, PathBuf};
 
@@ -67,6 +67,24 @@ pub fn write_vectors_with_alpha(
             }
             Ok(names)
         }
+        Format::Exr => {
+            let (w, h) = (dims[0], dims.get(1).copied().unwrap_or(1));
+            let s = w * h;
+            let slices = dims.iter().product::<usize>() / s;
+            let mut names = Vec::with_capacity(slices);
+            for z in 0..slices {
+                let name = format!("{stem}_{z}.exr");
+                crate::exr::write_exr(
+                    &dir.join(&name),
+                    w,
+                    h,
+                    c,
+                    &mask.values()[z * s * c..(z + 1) * s * c],
+                )?;
+                names.push(name);
+            }
+            Ok(names)
+        }
         Format::NpyF32 => {
             let name = format!("{stem}.npy");
             let mut npy_dims = vec![c];
@@ -81,7 +99,7 @@ pub fn write_vectors_with_alpha(
         other => Err(IoError::format(
             dir,
             format!(
-                "vector masks are written as png8 (RGBA) or npy-f32, not {}",
+                "vector masks are written as png8 (RGBA), npy-f32 or exr, not {}",
                 other.name()
             ),
         )),
@@ -114,6 +132,7 @@ pub fn load_vectors(path: &Path) -> Result<VectorMask, IoError> {
             }
             v
         }
+        "exr" => read_vector_exr(&dir, &files, &m.shape, c)?,
         "npy-f32" => {
             let (dims, values) = read_vector_npy(&dir, &files)?;
             if dims[0] != c || dims[1..] != m.shape[..] {
@@ -130,11 +149,43 @@ pub fn load_vectors(path: &Path) -> Result<VectorMask, IoError> {
         other => {
             return Err(IoError::format(
                 &dir,
-                format!("vector masks are stored as png8 or npy-f32, not {other}"),
+                format!("vector masks are stored as png8, npy-f32 or exr, not {other}"),
             ));
         }
     };
     VectorMask::new(&m.shape, c, values).map_err(IoError::from)
+}
+
+/// The slices of an EXR vector mask, checked against the manifest's shape and channels.
+fn read_vector_exr(
+    dir: &Path,
+    files: &[PathBuf],
+    shape: &[usize],
+    c: usize,
+) -> Result<Vec<f32>, IoError> {
+    let (w, h) = (shape[0], shape.get(1).copied().unwrap_or(1));
+    let slices = shape.iter().product::<usize>() / (w * h);
+    if files.len() != slices {
+        return Err(IoError::geometry(
+            dir,
+            format!(
+                "manifest lists {} EXR files for {slices} slices",
+                files.len()
+            ),
+        ));
+    }
+    let mut v = Vec::with_capacity(w * h * c * slices);
+    for f in files {
+        let (fw, fh, fc, px) = crate::exr::read_exr(f)?;
+        if (fw, fh, fc) != (w, h, c) {
+            return Err(IoError::geometry(
+                f,
+                format!("slice is {fw}x{fh} with {fc} channels; expected {w}x{h} with {c}"),
+            ));
+        }
+        v.extend(px);
+    }
+    Ok(v)
 }
 
 fn manifest_of(path: &Path) -> Result<(PathBuf, Manifest), IoError> {
@@ -180,6 +231,16 @@ pub(crate) fn load_vector_channel(
     let files: Vec<PathBuf> = m.files.iter().map(|f| dir.join(f)).collect();
     match m.format.as_str() {
         "png8" => load_slices(dir, &files, Some(&m.shape), channel),
+        "exr" => {
+            let values = read_vector_exr(dir, &files, &m.shape, m.channels)?;
+            let scalar = VectorMask::new(&m.shape, m.channels, values)
+                .map_err(IoError::from)?
+                .channel(channel);
+            Ok(LoadedMask {
+                dims: m.shape.clone(),
+                samples: Samples::F32(scalar.values().to_vec()),
+            })
+        }
         "npy-f32" => {
             let (dims, values) = read_vector_npy(dir, &files)?;
             let c = m.channels;
@@ -201,7 +262,7 @@ pub(crate) fn load_vector_channel(
         }
         other => Err(IoError::format(
             dir,
-            format!("vector masks are stored as png8 or npy-f32, not {other}"),
+            format!("vector masks are stored as png8, npy-f32 or exr, not {other}"),
         )),
     }
 }

@@ -57,6 +57,7 @@ fn every_format_round_trips() {
             Format::Png16 | Format::Strip16 | Format::NpyU16 => Samples::U16(ranks.to_u16()),
             Format::NpyRanks => Samples::U32(ranks.as_slice().to_vec()),
             Format::NpyF32 => Samples::F32(ranks.to_f32()),
+            Format::Exr => unreachable!("not a scalar format"),
         };
         assert_eq!(back.samples, want, "{format:?}");
         // The files alone (no manifest) also load.
@@ -200,7 +201,7 @@ fn vector_masks_round_trip_as_rgba_png_and_float_npy() {
         .map(|i| ((i * 7) % 60) as f32 / 30.0 - 1.0)
         .collect();
     let mask = VectorMask::new(&dims, 2, vals.clone()).unwrap();
-    for format in [Format::Png8, Format::NpyF32] {
+    for format in [Format::Png8, Format::NpyF32, Format::Exr] {
         let dir = temp(&format!("vec-{}", format.name()));
         let files = write_vectors(&dir, "v", &mask, format).unwrap();
         let mut m = manifest(&dims, format, files);

@@ -67,6 +67,16 @@ fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
                 .labelled_by(l.id);
                 ui.end_row();
             }
+            if g.kind == GenKind::Vec2 {
+                let l = ui.label("time budget s");
+                ui.add(
+                    egui::DragValue::new(&mut g.time_budget)
+                        .range(0.1..=3600.0)
+                        .speed(0.1),
+                )
+                .labelled_by(l.id);
+                ui.end_row();
+            }
             let l = ui.label("σ");
             ui.add(
                 egui::DragValue::new(&mut g.sigma)
@@ -126,6 +136,18 @@ fn status(app: &mut Inspector, ui: &mut egui::Ui) {
             "stopped {:.0} ms after Cancel",
             l.as_secs_f64() * 1e3
         ));
+    }
+    if !g.energy.is_empty() {
+        ui.label("energy against seconds (error against run time)");
+        Plot::new("energy-curve")
+            .height(140.0)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                p.line(Line::new("energy", g.energy.clone()));
+            });
+        return;
     }
     ui.label("fraction done against seconds");
     Plot::new("progress-curve")
