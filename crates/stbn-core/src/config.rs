@@ -106,19 +106,7 @@ impl VoidAndClusterBuilder {
             None => default_groups(nd),
         };
         groups.check_axes(nd)?;
-        let sigma = match self.sigma.len() {
-            1 => vec![self.sigma[0]; nd],
-            n if n == nd => self.sigma.clone(),
-            n => return Err(CoreError::SigmaCount { given: n, axes: nd }),
-        };
-        for (a, &s) in sigma.iter().enumerate() {
-            if !(s.is_finite() && s > 0.0) {
-                return Err(CoreError::InvalidSigma {
-                    axis: crate::axis_name(a),
-                    value: s,
-                });
-            }
-        }
+        let sigma = crate::config::sigma_per_axis(&self.sigma, nd)?;
         let weights = self.weights.unwrap_or_else(|| vec![1.0; groups.len()]);
         if weights.len() != groups.len() || weights.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
             return Err(CoreError::InvalidWeights(format!(
@@ -157,6 +145,24 @@ impl VoidAndClusterBuilder {
             kernel,
         })
     }
+}
+
+/// One σ for every axis or one per axis, expanded to one per axis and checked (finite, > 0).
+pub(crate) fn sigma_per_axis(sigma: &[f64], nd: usize) -> Result<Vec<f64>, CoreError> {
+    let sigma = match sigma.len() {
+        1 => vec![sigma[0]; nd],
+        n if n == nd => sigma.to_vec(),
+        n => return Err(CoreError::SigmaCount { given: n, axes: nd }),
+    };
+    for (a, &s) in sigma.iter().enumerate() {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(CoreError::InvalidSigma {
+                axis: crate::axis_name(a),
+                value: s,
+            });
+        }
+    }
+    Ok(sigma)
 }
 
 /// The usual groups for a shape of `ndim` axes: 2D, 2Dx1D, 2Dx1Dx1D, else one group.

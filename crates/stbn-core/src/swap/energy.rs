@@ -281,16 +281,7 @@ impl Energy {
 
     /// Total energy of fixed-size values.
     pub fn total_of<const D: usize>(&self, values: &[[f32; D]]) -> f64 {
-        let mut coords = vec![0usize; self.dims.len()];
-        let mut e = 0f64;
-        for (p, vp) in values.iter().enumerate() {
-            let mut s = 0f32;
-            self.for_window(p, &mut coords, |r, w| {
-                s += w * self.term(vp, &values[r]);
-            });
-            e += s as f64;
-        }
-        e
+        self.local_energies(values).iter().sum()
     }
 
     /// Energy change if cells `p` and `q` exchanged their (fixed-size) values.

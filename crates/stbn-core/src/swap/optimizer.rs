@@ -228,19 +228,7 @@ impl SwapOptimizerBuilder {
         let nd = shape.ndim();
         let groups = self.groups.unwrap_or_else(|| default_groups(nd));
         groups.check_axes(nd)?;
-        let sigma = match self.sigma.len() {
-            1 => vec![self.sigma[0]; nd],
-            n if n == nd => self.sigma.clone(),
-            n => return Err(CoreError::SigmaCount { given: n, axes: nd }),
-        };
-        for (a, &s) in sigma.iter().enumerate() {
-            if !(s.is_finite() && s > 0.0) {
-                return Err(CoreError::InvalidSigma {
-                    axis: crate::axis_name(a),
-                    value: s,
-                });
-            }
-        }
+        let sigma = crate::config::sigma_per_axis(&self.sigma, nd)?;
         if let SampleSpace::Uniform(d) = self.space
             && !(1..=4).contains(&d)
         {
