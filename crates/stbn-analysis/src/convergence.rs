@@ -254,7 +254,7 @@ pub fn ema(
             let mut meter = Meter::new(&c.blur, w, h);
             for (i, &k) in c.frames.iter().enumerate() {
                 let mut m = k - pos;
-                while m > 0 && pos % z != 0 {
+                while m > 0 && !pos.is_multiple_of(z) {
                     step(&mut e, pos % z);
                     pos += 1;
                     m -= 1;

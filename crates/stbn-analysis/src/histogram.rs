@@ -86,7 +86,7 @@ pub fn is_flat(counts: &[u64]) -> bool {
     let (min, max) = counts
         .iter()
         .fold((u64::MAX, 0), |(lo, hi), &c| (lo.min(c), hi.max(c)));
-    let slack = u64::from(total % counts.len() as u64 != 0);
+    let slack = u64::from(!total.is_multiple_of(counts.len() as u64));
     max - min <= slack
 }
 

@@ -32,7 +32,7 @@ impl HalfSpaces {
         let normals: Vec<f32> = match dim {
             1 => (0..count)
                 .map(|i| {
-                    if (i + rng.below(2) as usize) % 2 == 0 {
+                    if (i + rng.below(2) as usize).is_multiple_of(2) {
                         1.0
                     } else {
                         -1.0

@@ -72,7 +72,7 @@ pub fn axis_range(size: usize, toroidal: bool, sigma: f64, truncation: Truncatio
         }
     } as i32;
     // On an even toroidal axis, offsets -size/2 and +size/2 are the same cell: keep one.
-    let lo = if toroidal && size % 2 == 0 && r as usize == size / 2 && r > 0 {
+    let lo = if toroidal && size.is_multiple_of(2) && r as usize == size / 2 && r > 0 {
         -r + 1
     } else {
         -r

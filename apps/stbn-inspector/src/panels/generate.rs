@@ -99,10 +99,9 @@ fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
         if ui
             .add_enabled(running, egui::Button::new("Cancel"))
             .clicked()
+            && let Some(g) = &mut app.generation
         {
-            if let Some(g) = &mut app.generation {
-                g.cancel();
-            }
+            g.cancel();
         }
     });
 }

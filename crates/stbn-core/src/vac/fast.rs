@@ -1,202 +1,239 @@
 //! The fast generator: incremental fixed-point energies, a tournament tree per search.
+//!
+//! Every cell has one 32-bit word, `on << 31 | energy`. The void search reads the words as
+//! they are, the cluster search reads their complement ([`super::tree`]), so relaxation keeps
+//! one array and two trees, and each phase afterwards takes its own copy. The loops run
+//! through [`dispatch`], compiled for AVX-512 or AVX2 where the CPU has them
+//! ([`super::simd`]); the ranks are the same on every path.
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
-use super::tree::{FANOUT, MinTree};
-use super::window::Window;
-use super::{cluster_key, initial_cells, relax_limit, tie_keys, void_key};
-use crate::kernel::MAX_ENERGY;
+use super::simd::{Isa, Job, Portable, dispatch};
+use super::tree::{Cells, FLAG, LEAF, MinTree};
+use super::window::{SLACK, Scratch, Window};
+use super::{initial_cells, relax_limit, tie_keys};
 use crate::progress::proceed;
 use crate::{CoreError, Event, Observer, Phase, RankDomain, Ranks, VoidAndCluster};
 
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
 
-/// Leaf blocks touched by one step, each listed once (an epoch stamp per block).
-struct DirtyBlocks {
-    list: Vec<u32>,
-    stamp: Vec<u32>,
-    epoch: u32,
+/// Cell words, starting on a cache line (so a leaf block covers whole lines), followed by
+/// [`SLACK`] spare zero words for the window's padded rows.
+struct Words {
+    buf: Vec<u32>,
+    off: usize,
+    cells: usize,
 }
 
-impl DirtyBlocks {
-    fn new(cells: usize) -> Self {
-        Self {
-            list: Vec::with_capacity(256),
-            stamp: vec![0; cells.div_ceil(FANOUT)],
-            epoch: 0,
-        }
+impl Words {
+    fn zeroed(cells: usize) -> Self {
+        let buf = vec![0u32; cells + SLACK + 16];
+        let misalign = buf.as_ptr() as usize % 64;
+        let off = ((64 - misalign) % 64) / 4;
+        Self { buf, off, cells }
     }
 
-    /// Starts a new step with an empty list.
-    fn begin(&mut self) {
-        if self.epoch == u32::MAX {
-            self.stamp.iter_mut().for_each(|s| *s = 0);
-            self.epoch = 0;
-        }
-        self.epoch += 1;
-        self.list.clear();
+    fn copy(&self) -> Self {
+        let mut w = Self::zeroed(self.cells);
+        w.all_mut().copy_from_slice(self.all());
+        w
+    }
+
+    /// The cells and the spare words.
+    #[inline(always)]
+    fn all(&self) -> &[u32] {
+        &self.buf[self.off..self.off + self.cells + SLACK]
     }
 
     #[inline(always)]
-    fn mark(&mut self, b: usize) {
-        if self.stamp[b] != self.epoch {
-            self.stamp[b] = self.epoch;
-            self.list.push(b as u32);
-        }
+    fn all_mut(&mut self) -> &mut [u32] {
+        &mut self.buf[self.off..self.off + self.cells + SLACK]
     }
 }
 
-/// Energies and on/off state during relaxation, where cells move both ways.
-struct State<'a> {
+/// The blocks a window update touched (`touched`) and those among them whose tree winner
+/// changed energy (`dirty`). A block may be listed twice; repairing it again is a no-op.
+struct Marks {
+    touched: Vec<u32>,
+    dirty: Vec<u32>,
+}
+
+impl Marks {
+    fn new() -> Self {
+        Self {
+            touched: Vec::with_capacity(256),
+            dirty: Vec::with_capacity(256),
+        }
+    }
+
+    /// Marks every block of the run `s..e` as touched, and as dirty if `grow`'s winner of
+    /// the block lies in the run.
+    #[inline(always)]
+    fn run<const TOUCHED: bool>(&mut self, grow: &MinTree, s: usize, e: usize) {
+        for b in s / LEAF..=(e - 1) / LEAF {
+            if TOUCHED {
+                self.touched.push(b as u32);
+            }
+            let a = grow.block_arg(b);
+            if a >= s && a < e {
+                self.dirty.push(b as u32);
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn clear(&mut self) {
+        self.touched.clear();
+        self.dirty.clear();
+    }
+}
+
+/// Relaxation: one array of words, both trees, cells moving both ways.
+struct Relax<'a, I> {
+    isa: I,
     win: &'a Window,
     tie: &'a [u32],
-    f: Vec<u32>,
-    on: Vec<bool>,
-    dirty: DirtyBlocks,
+    words: Words,
+    voids: MinTree,
+    clusters: MinTree,
+    scratch: Scratch,
+    marks: Marks,
 }
 
-impl<'a> State<'a> {
-    fn new(win: &'a Window, tie: &'a [u32], f: Vec<u32>, on: Vec<bool>) -> Self {
-        let dirty = DirtyBlocks::new(f.len());
+impl<'a, I: Isa> Relax<'a, I> {
+    #[inline(always)]
+    fn new(isa: I, win: &'a Window, tie: &'a [u32], words: Words) -> Self {
+        let at = Cells {
+            words: words.all(),
+            tie,
+        };
+        let n = words.cells;
         Self {
+            isa,
             win,
             tie,
-            f,
-            on,
-            dirty,
+            voids: MinTree::build(isa, n, 0, at),
+            clusters: MinTree::build(isa, n, u32::MAX, at),
+            words,
+            scratch: win.scratch(),
+            marks: Marks::new(),
         }
     }
 
-    /// Turns `cell` on (`ON`) or off, updating energies and collecting every leaf block
-    /// touched.
+    /// Turns `cell` on (`ON`) or off and repairs both trees: turning on only raises void
+    /// keys and lowers cluster keys, turning off the reverse.
+    #[inline(always)]
     fn toggle<const ON: bool>(&mut self, cell: usize) {
-        self.on[cell] = ON;
-        let dirty = &mut self.dirty;
-        dirty.begin();
-        dirty.mark(cell / FANOUT);
-        self.win.apply::<ON, u32>(&mut self.f, cell, |s, e| {
-            for b in s / FANOUT..=(e - 1) / FANOUT {
-                dirty.mark(b);
-            }
-        });
-    }
-
-    fn void_tree(&self) -> MinTree {
-        MinTree::build(self.f.len(), |i| self.void_key(i))
-    }
-
-    fn cluster_tree(&self) -> MinTree {
-        MinTree::build(self.f.len(), |i| self.cluster_key(i))
-    }
-
-    #[inline(always)]
-    fn void_key(&self, i: usize) -> u64 {
-        if self.on[i] {
-            u64::MAX
+        let words = self.words.all_mut();
+        if ON {
+            words[cell] |= FLAG;
         } else {
-            void_key(self.f[i], self.tie[i])
+            words[cell] &= !FLAG;
         }
-    }
-
-    #[inline(always)]
-    fn cluster_key(&self, i: usize) -> u64 {
-        if self.on[i] {
-            cluster_key(self.f[i], self.tie[i])
+        let (grow, shrink) = if ON {
+            (&mut self.voids, &mut self.clusters)
         } else {
-            u64::MAX
+            (&mut self.clusters, &mut self.voids)
+        };
+        let marks = &mut self.marks;
+        marks.clear();
+        let grow_ref = &*grow;
+        self.win
+            .apply::<ON>(self.isa, words, cell, &mut self.scratch, |s, e| {
+                marks.run::<true>(grow_ref, s, e)
+            });
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        for &b in &marks.dirty {
+            grow.refresh_grown(self.isa, b as usize, at);
         }
-    }
-
-    /// Repairs both relaxation trees after a toggle.
-    fn refresh(&self, voids: &mut MinTree, clusters: &mut MinTree) {
-        let void_key = |i: usize| self.void_key(i);
-        let cluster_key = |i: usize| self.cluster_key(i);
-        for &b in &self.dirty.list {
-            voids.refresh(b as usize, &void_key, false);
-            clusters.refresh(b as usize, &cluster_key, false);
+        for &b in &marks.touched {
+            shrink.refresh_shrunk(self.isa, b as usize, at);
         }
     }
 }
 
-/// Flag bit of packed keys: set for cells that are no longer candidates.
-const TAKEN: u64 = 1 << 63;
-
-/// One monotone search of phases 1–3 over packed keys `flag | e << 32 | t`, where `e` is the
-/// energy (voids) or `MAX_ENERGY − energy` (clusters) and `t` the tie key (voids) or its
-/// complement (clusters). Every step only adds kernel weights to `e`, so keys only grow and
-/// the tree repairs only blocks whose winner was touched.
-struct Search<'a> {
+/// One monotone search of phases 1–3 on its own copy of the words: the void search
+/// (`CLUSTER = false`) turns the largest void on, the cluster search turns the tightest
+/// cluster off. Either way the search's keys only grow, so the tree repairs only blocks
+/// whose winner was touched.
+struct Search<'a, I, const CLUSTER: bool> {
+    isa: I,
     win: &'a Window,
-    keys: Vec<u64>,
+    tie: &'a [u32],
+    words: Words,
     tree: MinTree,
-    dirty: DirtyBlocks,
+    scratch: Scratch,
+    marks: Marks,
 }
 
-impl<'a> Search<'a> {
-    /// Largest voids among off cells.
-    fn voids(win: &'a Window, f: &[u32], on: &[bool], tie: &[u32]) -> Self {
-        let keys = (0..f.len())
-            .map(|i| void_key(f[i], tie[i]) | if on[i] { TAKEN } else { 0 })
-            .collect();
-        Self::new(win, keys)
-    }
-
-    /// Tightest clusters among on cells.
-    fn clusters(win: &'a Window, f: &[u32], on: &[bool], tie: &[u32]) -> Self {
-        let keys = (0..f.len())
-            .map(|i| {
-                let e = MAX_ENERGY - f[i] as u64;
-                (e << 32) | (!tie[i]) as u64 | if on[i] { 0 } else { TAKEN }
-            })
-            .collect();
-        Self::new(win, keys)
-    }
-
-    fn new(win: &'a Window, keys: Vec<u64>) -> Self {
-        let tree = MinTree::build(keys.len(), |i| keys[i]);
-        let dirty = DirtyBlocks::new(keys.len());
+impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
+    #[inline(always)]
+    fn new(isa: I, win: &'a Window, tie: &'a [u32], words: Words, tree: MinTree) -> Self {
         Self {
+            isa,
             win,
-            keys,
+            tie,
+            words,
             tree,
-            dirty,
+            scratch: win.scratch(),
+            marks: Marks::new(),
         }
     }
 
-    /// The best candidate.
-    #[inline]
-    fn best(&self) -> usize {
-        self.tree.root().1
+    /// The best candidate, if any.
+    #[inline(always)]
+    fn best(&self) -> Option<usize> {
+        let (key, v) = self.tree.root();
+        (key != u32::MAX).then_some(v)
     }
 
-    /// Removes `cell` from the candidates and adds its kernel to its window.
+    /// Turns `cell` on (void search) or off (cluster search) and repairs the tree.
+    #[inline(always)]
     fn take(&mut self, cell: usize) {
-        self.keys[cell] |= TAKEN;
-        let (dirty, tree) = (&mut self.dirty, &self.tree);
-        dirty.begin();
-        dirty.mark(cell / FANOUT);
-        self.win.apply::<true, u64>(&mut self.keys, cell, |s, e| {
-            for b in s / FANOUT..=(e - 1) / FANOUT {
-                let a = tree.block_arg(b);
-                if a >= s && a < e {
-                    dirty.mark(b);
-                }
-            }
-        });
-        for &b in &self.dirty.list {
-            self.tree.refresh_keys(b as usize, &self.keys, true);
+        let words = self.words.all_mut();
+        let marks = &mut self.marks;
+        marks.clear();
+        let tree = &self.tree;
+        let mark = |s: usize, e: usize| marks.run::<false>(tree, s, e);
+        if CLUSTER {
+            words[cell] &= !FLAG;
+            self.win
+                .apply::<false>(self.isa, words, cell, &mut self.scratch, mark);
+        } else {
+            words[cell] |= FLAG;
+            self.win
+                .apply::<true>(self.isa, words, cell, &mut self.scratch, mark);
+        }
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        for &b in &self.marks.dirty {
+            self.tree.refresh_grown(self.isa, b as usize, at);
         }
     }
 
-    /// Adds `offset[i]` to the energy part of every key, then rebuilds the tree.
-    fn shift(&mut self, offset: impl Fn(usize) -> u32) {
-        for (i, k) in self.keys.iter_mut().enumerate() {
-            *k += (offset(i) as u64) << 32;
+    /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.
+    fn shift(&mut self, offset: &[u32]) {
+        let n = self.words.cells;
+        for (w, &o) in self.words.all_mut()[..n].iter_mut().zip(offset) {
+            *w += o;
         }
-        let keys = &self.keys;
-        self.tree = MinTree::build(keys.len(), |i| keys[i]);
+        let flip = if CLUSTER { u32::MAX } else { 0 };
+        self.tree = MinTree::build(
+            self.isa,
+            n,
+            flip,
+            Cells {
+                words: self.words.all(),
+                tie: self.tie,
+            },
+        );
     }
 }
 
@@ -218,42 +255,43 @@ impl VoidAndCluster {
         let win = Window::new(&self.shape, &self.kernel);
         let tie = tie_keys(n, self.seed);
         let ones = self.initial_ones();
-        let mut st = State::new(&win, &tie, vec![0; n], vec![false; n]);
-        for c in initial_cells(n, ones, self.seed) {
-            st.on[c as usize] = true;
-            win.apply::<true, u32>(&mut st.f, c as usize, |_, _| {});
-        }
-
-        // Relaxation: both searches at once, energies going both ways.
-        {
-            let mut voids = st.void_tree();
-            let mut clusters = st.cluster_tree();
-            for step in 0..relax_limit(n) {
-                if step % REPORT_EVERY == REPORT_EVERY - 1 {
-                    proceed(observer.event(Event::Progress { done: 0, total }))?;
-                }
-                let (_, c) = clusters.root();
-                st.toggle::<false>(c);
-                st.refresh(&mut voids, &mut clusters);
-                let (_, v) = voids.root();
-                if v == c {
-                    st.toggle::<true>(c);
-                    break;
-                }
-                st.toggle::<true>(v);
-                st.refresh(&mut voids, &mut clusters);
-            }
-        }
+        let relax = dispatch(Relaxation {
+            config: self,
+            win: &win,
+            tie: &tie,
+            ones,
+            observer: &mut *observer,
+        })?;
 
         let mut ranks = vec![u32::MAX; n];
         let cancel = AtomicBool::new(false);
         let removed = AtomicU64::new(0);
-        let clusters = Search::clusters(&win, &st.f, &st.on, &tie);
-        let voids = Search::voids(&win, &st.f, &st.on, &tie);
-        drop(st);
+        let (words, voids, clusters) = relax;
+        let cluster_words = words.copy();
         let result = std::thread::scope(|s| {
-            let phase1 = s.spawn(|| remove_clusters(clusters, ones, &cancel, &removed));
-            let r = self.fill_voids(voids, &mut ranks, ones, observer, &cancel, &removed);
+            let phase1 = s.spawn(|| {
+                dispatch(RemoveClusters {
+                    win: &win,
+                    tie: &tie,
+                    words: cluster_words,
+                    tree: clusters,
+                    ones,
+                    cancel: &cancel,
+                    removed: &removed,
+                })
+            });
+            let r = dispatch(FillVoids {
+                config: self,
+                win: &win,
+                tie: &tie,
+                words,
+                tree: voids,
+                ranks: &mut ranks,
+                ones,
+                observer,
+                cancel: &cancel,
+                removed: &removed,
+            });
             if r.is_err() {
                 cancel.store(true, Ordering::Relaxed);
             }
@@ -271,10 +309,48 @@ impl VoidAndCluster {
         Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
     }
 
-    /// Phases 2 and 3 on the calling thread.
-    fn fill_voids(
+    /// The initial pattern, relaxed by moving the tightest cluster to the largest void until
+    /// the move would undo itself.
+    #[inline(always)]
+    fn relax<I: Isa>(
         &self,
-        mut search: Search<'_>,
+        isa: I,
+        win: &Window,
+        tie: &[u32],
+        ones: usize,
+        observer: &mut dyn Observer,
+    ) -> Result<(Words, MinTree, MinTree), CoreError> {
+        let n = tie.len();
+        let total = n as u64;
+        let mut words = Words::zeroed(n);
+        let mut scratch = win.scratch();
+        for c in initial_cells(n, ones, self.seed) {
+            let all = words.all_mut();
+            all[c as usize] |= FLAG;
+            win.apply::<true>(isa, all, c as usize, &mut scratch, |_, _| {});
+        }
+        let mut st = Relax::new(isa, win, tie, words);
+        for step in 0..relax_limit(n) {
+            if step % REPORT_EVERY == REPORT_EVERY - 1 {
+                proceed(observer.event(Event::Progress { done: 0, total }))?;
+            }
+            let (_, c) = st.clusters.root();
+            st.toggle::<false>(c);
+            let (_, v) = st.voids.root();
+            if v == c {
+                st.toggle::<true>(c);
+                break;
+            }
+            st.toggle::<true>(v);
+        }
+        Ok((st.words, st.voids, st.clusters))
+    }
+
+    /// Phases 2 and 3 on the calling thread.
+    #[inline(always)]
+    fn fill_voids<I: Isa>(
+        &self,
+        mut search: Search<'_, I, false>,
         ranks: &mut [u32],
         ones: usize,
         observer: &mut dyn Observer,
@@ -294,12 +370,10 @@ impl VoidAndCluster {
                 if non_toroidal {
                     // The tightest cluster of off cells maximizes Total − F: shift every energy
                     // by (max Total − Total) so the same min-search finds it.
-                    let mut totals = vec![0u32; n];
-                    for q in 0..n {
-                        search.win.apply::<true, u32>(&mut totals, q, |_, _| {});
-                    }
+                    let totals = incremental_energy_all(search.win, n);
                     let tmax = totals.iter().copied().max().unwrap_or(0);
-                    search.shift(|i| tmax - totals[i]);
+                    let offset: Vec<u32> = totals.iter().map(|&t| tmax - t).collect();
+                    search.shift(&offset);
                 }
             }
             if rank % REPORT_EVERY == 0 {
@@ -312,7 +386,7 @@ impl VoidAndCluster {
                     proceed(observer.event(Event::Snapshot { ranks }))?;
                 }
             }
-            let v = search.best();
+            let v = search.best().expect("a candidate remains while ranks do");
             ranks[v] = rank as u32;
             search.take(v);
         }
@@ -321,8 +395,9 @@ impl VoidAndCluster {
 }
 
 /// Phase 1: removal order of the initial pattern's cells, or `None` if cancelled.
-fn remove_clusters(
-    mut search: Search<'_>,
+#[inline(always)]
+fn remove_clusters<I: Isa>(
+    mut search: Search<'_, I, true>,
     ones: usize,
     cancel: &AtomicBool,
     removed: &AtomicU64,
@@ -335,7 +410,7 @@ fn remove_clusters(
             }
             removed.store(k as u64, Ordering::Relaxed);
         }
-        let c = search.best();
+        let c = search.best().expect("a candidate remains while ranks do");
         order.push(c as u32);
         search.take(c);
     }
@@ -343,13 +418,126 @@ fn remove_clusters(
     Some(order)
 }
 
+/// [`VoidAndCluster::relax`] as a [`Job`].
+struct Relaxation<'s> {
+    config: &'s VoidAndCluster,
+    win: &'s Window,
+    tie: &'s [u32],
+    ones: usize,
+    observer: &'s mut dyn Observer,
+}
+
+impl Job for Relaxation<'_> {
+    type Out = Result<(Words, MinTree, MinTree), CoreError>;
+    #[inline(always)]
+    fn run<I: Isa>(self, isa: I) -> Self::Out {
+        self.config
+            .relax(isa, self.win, self.tie, self.ones, self.observer)
+    }
+}
+
+/// [`VoidAndCluster::fill_voids`] as a [`Job`].
+struct FillVoids<'s> {
+    config: &'s VoidAndCluster,
+    win: &'s Window,
+    tie: &'s [u32],
+    words: Words,
+    tree: MinTree,
+    ranks: &'s mut [u32],
+    ones: usize,
+    observer: &'s mut dyn Observer,
+    cancel: &'s AtomicBool,
+    removed: &'s AtomicU64,
+}
+
+impl Job for FillVoids<'_> {
+    type Out = Result<(), CoreError>;
+    #[inline(always)]
+    fn run<I: Isa>(self, isa: I) -> Self::Out {
+        self.config.fill_voids(
+            Search::new(isa, self.win, self.tie, self.words, self.tree),
+            self.ranks,
+            self.ones,
+            self.observer,
+            self.cancel,
+            self.removed,
+        )
+    }
+}
+
+/// [`remove_clusters`] as a [`Job`].
+struct RemoveClusters<'s> {
+    win: &'s Window,
+    tie: &'s [u32],
+    words: Words,
+    tree: MinTree,
+    ones: usize,
+    cancel: &'s AtomicBool,
+    removed: &'s AtomicU64,
+}
+
+impl Job for RemoveClusters<'_> {
+    type Out = Option<Vec<u32>>;
+    #[inline(always)]
+    fn run<I: Isa>(self, isa: I) -> Self::Out {
+        let search = Search::new(isa, self.win, self.tie, self.words, self.tree);
+        remove_clusters(search, self.ones, self.cancel, self.removed)
+    }
+}
+
+/// Energy of every cell with every cell on (the total phase 3 needs on non-toroidal axes).
+fn incremental_energy_all(win: &Window, n: usize) -> Vec<u32> {
+    let mut f = Words::zeroed(n);
+    let mut scratch = win.scratch();
+    for q in 0..n {
+        win.apply::<true>(Portable, f.all_mut(), q, &mut scratch, |_, _| {});
+    }
+    f.all()[..n].to_vec()
+}
+
 /// Energies after turning on `cells` one at a time through the incremental window update
 /// (for drift checks against [`super::reference::energy_field`]).
 pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> {
     let win = Window::new(&config.shape, &config.kernel);
-    let mut f = vec![0u32; config.shape.cells()];
+    let n = config.shape.cells();
+    let mut f = Words::zeroed(n);
+    let mut scratch = win.scratch();
     for &c in cells {
-        win.apply::<true, u32>(&mut f, c, |_, _| {});
+        win.apply::<true>(Portable, f.all_mut(), c, &mut scratch, |_, _| {});
     }
-    f
+    f.all()[..n].to_vec()
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::Ordering;
+
+    use crate::vac::simd::FORCE_PORTABLE;
+    use crate::{AxisGroups, Silent, VoidAndClusterBuilder};
+
+    /// The vector loops and the portable ones rank every cell the same. (Other tests that
+    /// run meanwhile may take the portable path too; their results are the same either way.)
+    #[test]
+    fn portable_and_vector_loops_agree() {
+        for (dims, groups) in [
+            (&[37usize, 29][..], "2D"),
+            (&[24, 20, 9][..], "2Dx1D"),
+            (&[12, 10, 4, 3][..], "2Dx2D"),
+        ] {
+            let cfg = VoidAndClusterBuilder::new(dims)
+                .groups(AxisGroups::parse(groups).unwrap())
+                .seed(9)
+                .build()
+                .unwrap();
+            let fast = cfg.generate(&mut Silent).unwrap();
+            FORCE_PORTABLE.store(true, Ordering::Relaxed);
+            let portable = cfg.generate(&mut Silent);
+            FORCE_PORTABLE.store(false, Ordering::Relaxed);
+            assert_eq!(
+                fast.as_slice(),
+                portable.unwrap().as_slice(),
+                "{groups} {dims:?}"
+            );
+        }
+    }
 }

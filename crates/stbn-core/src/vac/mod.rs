@@ -15,6 +15,7 @@
 
 mod fast;
 pub mod reference;
+mod simd;
 mod tree;
 mod window;
 

@@ -1,17 +1,36 @@
-//! A 16-ary tournament tree over per-cell `u64` keys, answering "which cell has the
-//! smallest key" in O(1) and repairing itself after a few cells change.
+//! A 16-ary tournament tree answering "which candidate cell has the smallest key" in O(1)
+//! and repairing itself after a few cells change.
 //!
-//! Keys pack `energy << 32 | tie` so that they are unique; cells that are not candidates
-//! carry `u64::MAX`. Each node stores its minimum key and the cell holding it, so a repair
-//! stops as soon as a node's answer is unchanged, and, when keys only grow (every phase of
-//! void and cluster), as soon as the changed child was not the node's winner.
+//! Cells hold 32-bit words `flag << 31 | energy`. A tree reads them through `flip` (0 or
+//! all ones): the key of cell `i` is `word[i] ^ flip`, a cell is a candidate when its key
+//! is below 2^31, and equal keys are ordered by the cell's seeded tie key `tie[i] ^ flip`.
+//! With `flip = 0` the winner is the off cell of least energy (the largest void); with all
+//! ones it is the on cell of greatest energy (the tightest cluster), so one array of words
+//! serves both searches. A leaf covers one block of [`LEAF`] words, whole cache lines.
+//!
+//! Nodes store their winner's key (`u32::MAX` if they have no candidate) and cell. Tie keys
+//! are read only when two keys are equal, which is rare, so a repair touches the words and
+//! the tree but not the tie array. A repair stops as soon as a node's answer is unchanged;
+//! when keys only grew, as soon as the changed child was not the node's winner; when keys
+//! only shrank, as soon as the new key does not beat the node's.
 
-/// Fan-out of every level, and cells per leaf block.
-pub(crate) const FANOUT: usize = 16;
+use super::simd::{Isa, LANES};
 
+/// Fan-out of the levels above the leaves.
+const FANOUT: usize = LANES;
+
+/// Cells per leaf block. Large blocks mean fewer of them are touched by an update and
+/// fewer whose winner changes, for a little more work per rescan.
+pub(crate) const LEAF: usize = 64;
+
+/// Bit 31 of a cell's word: the cell is on.
+pub(crate) const FLAG: u32 = 1 << 31;
+
+/// One tree level: winner key and winner cell per node, padded to whole blocks of
+/// [`FANOUT`] with nodes that have no candidate.
 #[derive(Debug, Clone)]
 struct Level {
-    key: Vec<u64>,
+    key: Vec<u32>,
     arg: Vec<u32>,
 }
 
@@ -19,62 +38,72 @@ struct Level {
 #[derive(Debug, Clone)]
 pub(crate) struct MinTree {
     cells: usize,
+    flip: u32,
     levels: Vec<Level>,
 }
 
+/// The cells' words and tie keys, as a tree reads them.
+#[derive(Clone, Copy)]
+pub(crate) struct Cells<'a> {
+    /// One word per cell (at least `cells` of them).
+    pub(crate) words: &'a [u32],
+    /// One tie key per cell.
+    pub(crate) tie: &'a [u32],
+}
+
 impl MinTree {
-    /// Builds the tree over `cells` keys.
-    pub(crate) fn build(cells: usize, key: impl Fn(usize) -> u64) -> Self {
-        let blocks = cells.div_ceil(FANOUT);
+    /// Builds the tree over the first `cells` words.
+    pub(crate) fn build(isa: impl Isa, cells: usize, flip: u32, at: Cells<'_>) -> Self {
+        let blocks = cells.div_ceil(LEAF);
         let mut l0 = Level {
-            key: vec![u64::MAX; blocks],
-            arg: vec![0; blocks],
+            key: vec![u32::MAX; blocks.next_multiple_of(FANOUT)],
+            arg: vec![0; blocks.next_multiple_of(FANOUT)],
         };
         for b in 0..blocks {
-            let (k, a) = scan_cells(b, cells, &key);
+            let (k, a) = scan_block(isa, at, flip, cells, b);
             l0.key[b] = k;
             l0.arg[b] = a;
         }
         let mut levels = vec![l0];
-        while levels.last().map(|l| l.key.len()).unwrap_or(1) > 1 {
+        let mut nodes = blocks;
+        while nodes > 1 {
             let below = levels.last().expect("non-empty");
-            let n = below.key.len().div_ceil(FANOUT);
+            nodes = nodes.div_ceil(FANOUT);
             let mut up = Level {
-                key: vec![u64::MAX; n],
-                arg: vec![0; n],
+                key: vec![u32::MAX; nodes.next_multiple_of(FANOUT)],
+                arg: vec![0; nodes.next_multiple_of(FANOUT)],
             };
-            for p in 0..n {
-                let (k, a) = scan_level(below, p);
+            for p in 0..nodes {
+                let (k, a) = scan_level(isa, below, p, flip, at.tie);
                 up.key[p] = k;
                 up.arg[p] = a;
             }
             levels.push(up);
         }
-        Self { cells, levels }
+        Self {
+            cells,
+            flip,
+            levels,
+        }
     }
 
     /// The smallest key and its cell.
-    #[inline]
-    pub(crate) fn root(&self) -> (u64, usize) {
+    #[inline(always)]
+    pub(crate) fn root(&self) -> (u32, usize) {
         let top = self.levels.last().expect("non-empty");
         (top.key[0], top.arg[0] as usize)
     }
 
     /// The cell that wins leaf block `b`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn block_arg(&self, b: usize) -> usize {
         self.levels[0].arg[b] as usize
     }
 
-    /// Rescans leaf block `b` and repairs the path to the root. With `grow_only`, keys are
-    /// known never to have decreased since the last repair.
-    pub(crate) fn refresh(&mut self, b: usize, key: &impl Fn(usize) -> u64, grow_only: bool) {
-        let (k, a) = scan_cells(b, self.cells, key);
-        self.set_leaf(b, k, a, grow_only);
-    }
-
-    #[inline]
-    fn set_leaf(&mut self, b: usize, k: u64, a: u32, grow_only: bool) {
+    /// Rescans leaf block `b`, whose keys have only grown since the last repair.
+    #[inline(always)]
+    pub(crate) fn refresh_grown(&mut self, isa: impl Isa, b: usize, at: Cells<'_>) {
+        let (k, a) = scan_block(isa, at, self.flip, self.cells, b);
         let l0 = &mut self.levels[0];
         if l0.key[b] == k && l0.arg[b] == a {
             return;
@@ -88,10 +117,10 @@ impl MinTree {
             let (lower, upper) = self.levels.split_at_mut(lv);
             let below = &lower[lv - 1];
             let node = &mut upper[0];
-            if grow_only && node.arg[p] != old_arg {
+            if node.arg[p] != old_arg {
                 return;
             }
-            let (k, a) = scan_level(below, p);
+            let (k, a) = scan_level(isa, below, p, self.flip, at.tie);
             if node.key[p] == k && node.arg[p] == a {
                 return;
             }
@@ -102,78 +131,178 @@ impl MinTree {
         }
     }
 
-    /// [`MinTree::refresh`] for keys stored in one slice.
-    #[inline]
-    pub(crate) fn refresh_keys(&mut self, b: usize, keys: &[u64], grow_only: bool) {
-        let start = b * FANOUT;
-        let end = (start + FANOUT).min(keys.len());
-        let block = &keys[start..end];
-        let best = block.iter().copied().min().unwrap_or(u64::MAX);
-        let at = block.iter().position(|&k| k == best).unwrap_or(0);
-        self.set_leaf(b, best, (start + at) as u32, grow_only);
-    }
-}
-
-#[inline]
-fn scan_cells(b: usize, cells: usize, key: &impl Fn(usize) -> u64) -> (u64, u32) {
-    let start = b * FANOUT;
-    let end = (start + FANOUT).min(cells);
-    let mut best = u64::MAX;
-    let mut arg = start;
-    for i in start..end {
-        let k = key(i);
-        if k < best {
-            best = k;
-            arg = i;
+    /// Rescans leaf block `b`, whose keys have only shrunk since the last repair.
+    #[inline(always)]
+    pub(crate) fn refresh_shrunk(&mut self, isa: impl Isa, b: usize, at: Cells<'_>) {
+        let (k, a) = scan_block(isa, at, self.flip, self.cells, b);
+        let mut idx = b;
+        for level in &mut self.levels {
+            let (old_k, old_a) = (level.key[idx], level.arg[idx]);
+            let beats = k < old_k
+                || (k == old_k
+                    && k != u32::MAX
+                    && a != old_a
+                    && before(at.tie, self.flip, a, old_a));
+            if !beats {
+                return;
+            }
+            level.key[idx] = k;
+            level.arg[idx] = a;
+            idx /= FANOUT;
         }
     }
-    (best, arg as u32)
 }
 
-#[inline]
-fn scan_level(below: &Level, p: usize) -> (u64, u32) {
+/// The smallest key among the cells of leaf block `b`, and its cell.
+#[inline(always)]
+fn scan_block(isa: impl Isa, at: Cells<'_>, flip: u32, cells: usize, b: usize) -> (u32, u32) {
+    let start = b * LEAF;
+    if start + LEAF > cells {
+        return scan_tail(at, flip, cells, start);
+    }
+    let words: &[u32; LEAF] = at.words[start..start + LEAF]
+        .try_into()
+        .expect("a whole block");
+    let (best, i) = winner(isa.min_and_hits(words, flip), |i| at.tie[start + i] ^ flip);
+    (best, (start + i) as u32)
+}
+
+/// The smallest key and its position from [`Isa::min_and_hits`], equal keys ordered by
+/// `tie(position)`; keys of `FLAG` and above (no candidate) all read as `u32::MAX`.
+#[inline(always)]
+fn winner((best, hits): (u32, u64), tie: impl Fn(usize) -> u32) -> (u32, usize) {
+    if best >= FLAG {
+        return (u32::MAX, 0);
+    }
+    let at = if hits & (hits - 1) == 0 {
+        hits.trailing_zeros() as usize
+    } else {
+        tie_break(hits, tie)
+    };
+    (best, at)
+}
+
+/// Among the positions flagged in `hits` (equal keys), the one with the smallest tie key.
+#[cold]
+#[inline(never)]
+fn tie_break(mut hits: u64, tie: impl Fn(usize) -> u32) -> usize {
+    let mut best = (u32::MAX, 0);
+    while hits != 0 {
+        let i = hits.trailing_zeros() as usize;
+        hits &= hits - 1;
+        best = best.min((tie(i), i));
+    }
+    best.1
+}
+
+/// Whether cell `a` beats cell `b` on an equal key.
+#[cold]
+#[inline(never)]
+fn before(tie: &[u32], flip: u32, a: u32, b: u32) -> bool {
+    (tie[a as usize] ^ flip) < (tie[b as usize] ^ flip)
+}
+
+/// [`scan_block`] for the last, partial block.
+#[cold]
+#[inline(never)]
+fn scan_tail(at: Cells<'_>, flip: u32, cells: usize, start: usize) -> (u32, u32) {
+    let mut keys = [u32::MAX; LEAF];
+    for (k, &w) in keys.iter_mut().zip(&at.words[start..cells]) {
+        *k = w ^ flip;
+    }
+    let (best, i) = winner(super::simd::Portable.min_and_hits(&keys, 0), |i| {
+        at.tie[start + i] ^ flip
+    });
+    (best, (start + i) as u32)
+}
+
+/// The winner among the children of node `p` of the level above `below`.
+#[inline(always)]
+fn scan_level(isa: impl Isa, below: &Level, p: usize, flip: u32, tie: &[u32]) -> (u32, u32) {
     let start = p * FANOUT;
-    let end = (start + FANOUT).min(below.key.len());
-    let keys = &below.key[start..end];
-    let mut best = u64::MAX;
-    let mut at = 0;
-    for (i, &k) in keys.iter().enumerate() {
-        if k < best {
-            best = k;
-            at = i;
-        }
-    }
-    (best, below.arg[start + at])
+    let keys: &[u32; FANOUT] = below.key[start..start + FANOUT]
+        .try_into()
+        .expect("levels are padded to whole blocks");
+    let args = &below.arg[start..start + FANOUT];
+    let (best, i) = winner(isa.min_and_hits(keys, 0), |i| tie[args[i] as usize] ^ flip);
+    (best, args[i])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::rng::SplitMix64;
+    use crate::vac::simd::Portable;
+
+    /// The smallest `(key, tie)` by brute force, as the tree should report it.
+    fn brute(words: &[u32], tie: &[u32], flip: u32) -> (u32, usize) {
+        (0..words.len())
+            .filter(|&i| words[i] ^ flip < FLAG)
+            .map(|i| (words[i] ^ flip, tie[i] ^ flip, i))
+            .min()
+            .map(|(k, _, i)| (k, i))
+            .unwrap_or((u32::MAX, 0))
+    }
 
     #[test]
-    fn tracks_the_minimum_under_random_updates() {
-        let n = 1000;
-        let mut rng = SplitMix64::new(1, 0);
-        let mut keys: Vec<u64> = (0..n).map(|i| (rng.below(50) << 32) | i as u64).collect();
-        let mut tree = {
-            let k = keys.clone();
-            MinTree::build(n, move |i| k[i])
-        };
-        for step in 0..3000 {
-            let grow_only = step % 2 == 0;
-            let i = rng.below(n as u64) as usize;
-            let old = keys[i] >> 32;
-            let new = if grow_only {
-                old + rng.below(5)
-            } else {
-                rng.below(60)
-            };
-            keys[i] = (new << 32) | i as u64;
-            let k = keys.clone();
-            tree.refresh(i / FANOUT, &move |j| k[j], grow_only);
-            let want = keys.iter().enumerate().min_by_key(|(_, k)| **k).unwrap();
-            assert_eq!(tree.root(), (*want.1, want.0), "step {step}");
+    fn tracks_the_minimum_under_growing_and_shrinking_keys() {
+        for (n, flip) in [
+            (1000, 0),
+            (1000, u32::MAX),
+            (37, 0),
+            (16 * 16 * 16 + 3, u32::MAX),
+        ] {
+            let mut rng = SplitMix64::new(n as u64, flip as u64);
+            // Few distinct energies, so equal keys inside a block are common.
+            let mut words: Vec<u32> = (0..n)
+                .map(|_| rng.below(8) as u32 | if rng.below(3) == 0 { FLAG } else { 0 })
+                .collect();
+            let tie = crate::rng::permutation(n, 5, 0);
+            let mut tree = MinTree::build(
+                Portable,
+                n,
+                flip,
+                Cells {
+                    words: &words,
+                    tie: &tie,
+                },
+            );
+            for step in 0..3000 {
+                let grow = step % 2 == 0;
+                // A few cells of one block change the same way, as a window update does.
+                let b = rng.below(n.div_ceil(LEAF) as u64) as usize;
+                for _ in 0..3 {
+                    let i = (b * LEAF + rng.below(LEAF as u64) as usize).min(n - 1);
+                    let key = words[i] ^ flip;
+                    let new = if grow {
+                        key.saturating_add(rng.below(3) as u32)
+                            | if rng.below(8) == 0 { FLAG } else { 0 }
+                    } else if key >= FLAG && rng.below(2) == 0 {
+                        rng.below(8) as u32
+                    } else {
+                        key.saturating_sub(rng.below(2) as u32)
+                    };
+                    let new = if grow { new.max(key) } else { new.min(key) };
+                    words[i] = new ^ flip;
+                }
+                let at = Cells {
+                    words: &words,
+                    tie: &tie,
+                };
+                let b = b.min((n - 1) / LEAF);
+                if grow {
+                    tree.refresh_grown(Portable, b, at);
+                } else {
+                    tree.refresh_shrunk(Portable, b, at);
+                }
+                let want = brute(&words, &tie, flip);
+                let got = tree.root();
+                if want.0 == u32::MAX {
+                    assert_eq!(got.0, u32::MAX, "n {n} step {step}");
+                } else {
+                    assert_eq!(got, want, "n {n} flip {flip} step {step}");
+                }
+            }
         }
     }
 }

@@ -1,28 +1,45 @@
 //! The kernel laid out for fast updates: per group, rows of contiguous x offsets.
 //!
-//! Turning a cell on adds its kernel to the energy of every cell in its window; each row is
-//! one to three contiguous runs of memory (the middle, and the parts that wrap around a
-//! toroidal x axis), so the inner loop is a plain slice addition.
+//! Turning a cell on adds its kernel to the energy of every cell in its window. Each row is
+//! one contiguous run of memory, or two or three where it wraps around a toroidal x axis.
+//! An update first lists its runs, prefetching their cache lines, then adds them. Where the
+//! window stays inside the shape, rows sit at fixed offsets from the centre; only windows
+//! that cross an edge take the slower wrapping path. Row weights are zero-padded to a
+//! multiple of [`LANES`] so that an unwrapped row is added as whole vectors; the padding
+//! adds 0 to the cells after the row, which changes nothing, so energy arrays carry
+//! [`SLACK`] spare cells at their end.
 
+use super::simd::{Isa, LANES};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
 
+/// Spare cells every energy array needs after its last cell.
+pub(crate) const SLACK: usize = LANES;
+
+/// Marks a coordinate that falls off a non-toroidal axis.
+const OFF_AXIS: isize = isize::MIN;
+
 #[derive(Debug, Clone)]
 struct Row {
-    /// Offset per axis (0 for x and for axes outside the group).
-    offs: [i32; MAX_AXES],
-    /// Start of this row's weights in the group's pool.
+    /// Offset along each of the group's non-x axes, as an index into that axis's table.
+    at: [u32; MAX_AXES],
+    /// Memory offset of the row from the centre's row, when no axis wraps.
+    off: isize,
+    /// Start of this row's weights in the pool.
     start: usize,
 }
 
 #[derive(Debug, Clone)]
 struct GroupRows {
+    /// The group's axes other than x.
+    axes: Vec<usize>,
     /// Whether the group contains x; if not, each row is a single cell at the centre's x.
     has_x: bool,
-    x_lo: i32,
+    x_lo: isize,
     x_len: usize,
+    /// `x_len` rounded up to a multiple of [`LANES`]: the length of a row in the pool.
+    x_pad: usize,
     rows: Vec<Row>,
-    pool: Vec<u32>,
 }
 
 /// The update window of a kernel on a shape.
@@ -32,8 +49,37 @@ pub(crate) struct Window {
     dims: [usize; MAX_AXES],
     strides: [usize; MAX_AXES],
     toroidal: [bool; MAX_AXES],
+    /// Smallest offset and number of offsets kept along each axis.
+    span: [(isize, usize); MAX_AXES],
+    /// Where each axis's part of [`Scratch::delta`] starts.
+    delta_at: [usize; MAX_AXES],
     groups: Vec<GroupRows>,
-    self_term: u32,
+    /// The self term (at [`SELF_TERM`]), then every row's weights.
+    pool: Vec<u32>,
+}
+
+/// Where the self term sits in the pool.
+const SELF_TERM: usize = 0;
+
+/// One contiguous piece of an update.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    /// First cell.
+    start: usize,
+    /// Cells changed.
+    len: usize,
+    /// First weight in the pool.
+    w: usize,
+    /// Cells to add as whole vectors (a multiple of [`LANES`]), or 0 to add exactly `len`.
+    lanes: usize,
+}
+
+/// Per-centre memory offsets along each axis and the update's runs, reused from one
+/// update to the next.
+#[derive(Debug, Clone)]
+pub(crate) struct Scratch {
+    delta: Vec<isize>,
+    runs: Vec<Run>,
 }
 
 impl Window {
@@ -47,50 +93,75 @@ impl Window {
             strides[a] = s;
             toroidal[a] = shape.toroidal()[a];
         }
+        // An axis's kept offsets depend on the axis alone, not on the group.
+        let mut span = [(0isize, 1usize); MAX_AXES];
+        for g in &kernel.groups {
+            for (&a, r) in g.axes.iter().zip(&g.ranges) {
+                span[a] = (r.lo as isize, r.len());
+            }
+        }
+        let mut delta_at = [0; MAX_AXES];
+        let mut at = 0;
+        for a in 0..ndim {
+            delta_at[a] = at;
+            at += span[a].1;
+        }
+        let mut pool = vec![kernel.self_term];
         let groups = kernel
             .groups
             .iter()
             .map(|g| {
                 let xpos = g.axes.iter().position(|&a| a == 0);
                 let (x_lo, x_len) = match xpos {
-                    Some(p) => (g.ranges[p].lo, g.ranges[p].len()),
+                    Some(p) => (g.ranges[p].lo as isize, g.ranges[p].len()),
                     None => (0, 1),
                 };
+                let x_pad = x_len.div_ceil(LANES) * LANES;
+                let others: Vec<usize> = (0..g.axes.len()).filter(|&k| Some(k) != xpos).collect();
                 let mut rows = Vec::new();
-                let mut pool = Vec::new();
                 let n_rows = g.table.len() / x_len;
                 let mut d = vec![0i32; g.axes.len()];
                 for r in 0..n_rows {
                     // Offsets of the non-x group axes for this row.
                     let mut rest = r;
-                    let mut offs = [0i32; MAX_AXES];
+                    let mut row_at = [0u32; MAX_AXES];
                     for (k, range) in g.ranges.iter().enumerate() {
                         if Some(k) == xpos {
                             continue;
                         }
                         d[k] = range.lo + (rest % range.len()) as i32;
                         rest /= range.len();
-                        offs[g.axes[k]] = d[k];
+                    }
+                    let mut off = 0isize;
+                    for (j, &k) in others.iter().enumerate() {
+                        row_at[j] = (d[k] - g.ranges[k].lo) as u32;
+                        off += d[k] as isize * strides[g.axes[k]] as isize;
                     }
                     let start = pool.len();
                     for xi in 0..x_len {
                         if let Some(p) = xpos {
-                            d[p] = x_lo + xi as i32;
+                            d[p] = x_lo as i32 + xi as i32;
                         }
                         pool.push(g.table[g.index(&d).expect("offset inside the box")]);
                     }
                     if pool[start..].iter().all(|&w| w == 0) {
                         pool.truncate(start);
                     } else {
-                        rows.push(Row { offs, start });
+                        pool.resize(start + x_pad, 0);
+                        rows.push(Row {
+                            at: row_at,
+                            off,
+                            start,
+                        });
                     }
                 }
                 GroupRows {
+                    axes: others.iter().map(|&k| g.axes[k]).collect(),
                     has_x: xpos.is_some(),
                     x_lo,
                     x_len,
+                    x_pad,
                     rows,
-                    pool,
                 }
             })
             .collect();
@@ -99,81 +170,290 @@ impl Window {
             dims,
             strides,
             toroidal,
+            span,
+            delta_at,
             groups,
-            self_term: kernel.self_term,
+            pool,
         }
     }
 
-    /// Adds (`ADD`) or subtracts the kernel centred on `center` to `f`, calling
-    /// `touched(start, end)` for every run of cells changed.
-    #[inline]
-    pub(crate) fn apply<const ADD: bool, T: Energy>(
-        &self,
-        f: &mut [T],
-        center: usize,
-        mut touched: impl FnMut(usize, usize),
-    ) {
+    /// Coordinates of cell `i`.
+    #[inline(always)]
+    fn coords(&self, i: usize) -> [isize; MAX_AXES] {
         let mut c = [0isize; MAX_AXES];
-        let mut rest = center;
+        let mut rest = i;
         for (a, slot) in c.iter_mut().enumerate().take(self.ndim) {
             *slot = (rest % self.dims[a]) as isize;
             rest /= self.dims[a];
         }
-        f[center] = f[center].op::<ADD>(self.self_term);
-        touched(center, center + 1);
-        let nx = self.dims[0] as isize;
+        c
+    }
+
+    /// Scratch space for [`Window::apply`].
+    pub(crate) fn scratch(&self) -> Scratch {
+        let len = (0..self.ndim).map(|a| self.span[a].1).sum();
+        let rows = self.groups.iter().map(|g| g.rows.len()).sum::<usize>();
+        Scratch {
+            delta: vec![0; len],
+            // A row is at most three runs.
+            runs: Vec::with_capacity(3 * rows),
+        }
+    }
+
+    /// Adds (`ADD`) or subtracts the kernel centred on `center` to the low 31 bits of `f`,
+    /// calling `touched(start, end)` for every run of cells changed. `f` holds the shape's
+    /// cells followed by at least [`SLACK`] spare ones.
+    #[inline(always)]
+    pub(crate) fn apply<const ADD: bool>(
+        &self,
+        isa: impl Isa,
+        f: &mut [u32],
+        center: usize,
+        scratch: &mut Scratch,
+        touched: impl FnMut(usize, usize),
+    ) {
+        scratch.runs.clear();
+        self.plan(isa, f, center, &self.coords(center), scratch);
+        self.execute::<ADD>(isa, f, scratch, touched);
+    }
+
+    /// Applies the runs [`Window::plan`] listed, calling `touched(start, end)` for each.
+    #[inline(always)]
+    fn execute<const ADD: bool>(
+        &self,
+        isa: impl Isa,
+        f: &mut [u32],
+        scratch: &Scratch,
+        mut touched: impl FnMut(usize, usize),
+    ) {
+        for r in &scratch.runs {
+            if r.lanes > 0 {
+                isa.add_lanes::<ADD>(
+                    &mut f[r.start..r.start + r.lanes],
+                    &self.pool[r.w..][..r.lanes],
+                );
+            } else {
+                add_run::<ADD>(&mut f[r.start..r.start + r.len], &self.pool[r.w..][..r.len]);
+            }
+            touched(r.start, r.start + r.len);
+        }
+    }
+
+    /// Lists the runs of the update centred on `center` (at coordinates `c`) in
+    /// `scratch.runs`, asking the CPU to fetch each run's cache lines meanwhile, so that the
+    /// update's cache misses overlap instead of following one another.
+    #[inline(always)]
+    fn plan(
+        &self,
+        isa: impl Isa,
+        f: &[u32],
+        center: usize,
+        c: &[isize; MAX_AXES],
+        scratch: &mut Scratch,
+    ) {
+        let runs = &mut scratch.runs;
+        let mut push = |run: Run| {
+            isa.prefetch(&f[run.start]);
+            if run.len > 1 {
+                isa.prefetch(&f[run.start + run.len - 1]);
+            }
+            runs.push(run);
+        };
+        push(Run {
+            start: center,
+            len: 1,
+            w: SELF_TERM,
+            lanes: 0,
+        });
+        let mut wraps = false;
         for g in &self.groups {
-            'rows: for row in &g.rows {
-                let mut base = 0usize;
-                #[allow(clippy::needless_range_loop)] // four parallel per-axis arrays
-                for a in 1..self.ndim {
-                    let n = self.dims[a] as isize;
-                    let mut p = c[a] + row.offs[a] as isize;
+            if !self.rows_fixed(g, c) {
+                wraps = true;
+                continue;
+            }
+            // No axis of the group but x leaves the shape: rows are fixed offsets.
+            let center = center as isize;
+            if !g.has_x {
+                for row in &g.rows {
+                    push(Run {
+                        start: (center + row.off) as usize,
+                        len: 1,
+                        w: row.start,
+                        lanes: 0,
+                    });
+                }
+                continue;
+            }
+            let nx = self.dims[0] as isize;
+            let x0 = c[0] + g.x_lo;
+            let x1 = x0 + g.x_len as isize; // exclusive
+            if x0 >= 0 && x1 <= nx {
+                for row in &g.rows {
+                    push(Run {
+                        start: (center + g.x_lo + row.off) as usize,
+                        len: g.x_len,
+                        w: row.start,
+                        lanes: g.x_pad,
+                    });
+                }
+                continue;
+            }
+            // Rows cross the x edge: the same pieces (start from the row's x = 0, length,
+            // first weight) in every row.
+            let mut pieces = [(0isize, 0usize, 0usize); 3];
+            let mut count = 0;
+            let (m0, m1) = (x0.max(0), x1.min(nx));
+            if m1 > m0 {
+                pieces[count] = (m0, (m1 - m0) as usize, (m0 - x0) as usize);
+                count += 1;
+            }
+            if self.toroidal[0] && x0 < 0 {
+                pieces[count] = (nx + x0, (-x0) as usize, 0);
+                count += 1;
+            }
+            if self.toroidal[0] && x1 > nx {
+                pieces[count] = (0, (x1 - nx) as usize, (nx - x0) as usize);
+                count += 1;
+            }
+            for row in &g.rows {
+                let row0 = center - c[0] + row.off;
+                for &(x, len, w) in &pieces[..count] {
+                    push(Run {
+                        start: (row0 + x) as usize,
+                        len,
+                        w: row.start + w,
+                        lanes: 0,
+                    });
+                }
+            }
+        }
+        if wraps {
+            self.plan_wrapping(isa, f, center, c, scratch);
+        }
+    }
+
+    /// Whether the window of group `g` centred at `c` stays inside the shape on every
+    /// group axis but x, so that its rows sit at fixed offsets from the centre.
+    #[inline(always)]
+    fn rows_fixed(&self, g: &GroupRows, c: &[isize; MAX_AXES]) -> bool {
+        g.axes.iter().all(|&a| {
+            let (lo, len) = self.span[a];
+            c[a] + lo >= 0 && c[a] + lo + len as isize <= self.dims[a] as isize
+        })
+    }
+
+    /// [`Window::plan`] for the groups whose window leaves the shape on some axis.
+    #[cold]
+    #[inline(never)]
+    fn plan_wrapping(
+        &self,
+        isa: impl Isa,
+        f: &[u32],
+        center: usize,
+        c: &[isize; MAX_AXES],
+        scratch: &mut Scratch,
+    ) {
+        // Memory offset of every kept coordinate along each axis of the groups planned
+        // here, relative to the centre.
+        let mut needed = 0u32;
+        for g in self.groups.iter().filter(|g| !self.rows_fixed(g, c)) {
+            needed |= g.axes.iter().fold(0, |m, &a| m | 1 << a);
+        }
+        #[allow(clippy::needless_range_loop)] // five parallel per-axis arrays
+        for a in 1..self.ndim {
+            if needed & (1 << a) == 0 {
+                continue;
+            }
+            let n = self.dims[a] as isize;
+            let (lo, len) = self.span[a];
+            let stride = self.strides[a] as isize;
+            let out = &mut scratch.delta[self.delta_at[a]..][..len];
+            for (k, slot) in out.iter_mut().enumerate() {
+                let d = lo + k as isize;
+                let mut p = c[a] + d;
+                *slot = if p >= 0 && p < n {
+                    d * stride
+                } else if !self.toroidal[a] {
+                    OFF_AXIS
+                } else {
                     if p < 0 {
-                        if !self.toroidal[a] {
-                            continue 'rows;
-                        }
                         p += n;
-                    } else if p >= n {
-                        if !self.toroidal[a] {
-                            continue 'rows;
-                        }
+                    } else {
                         p -= n;
                     }
-                    base += p as usize * self.strides[a];
+                    (p - c[a]) * stride
+                };
+            }
+        }
+        let runs = &mut scratch.runs;
+        let mut push = |run: Run| {
+            isa.prefetch(&f[run.start]);
+            runs.push(run);
+        };
+        let nx = self.dims[0] as isize;
+        let delta = &scratch.delta;
+        for g in &self.groups {
+            if self.rows_fixed(g, c) {
+                continue; // planned by the caller
+            }
+            'rows: for row in &g.rows {
+                let mut base = center as isize;
+                for (j, &a) in g.axes.iter().enumerate() {
+                    let d = delta[self.delta_at[a] + row.at[j] as usize];
+                    if d == OFF_AXIS {
+                        continue 'rows;
+                    }
+                    base += d;
                 }
-                let w = &g.pool[row.start..row.start + g.x_len];
                 if !g.has_x {
-                    let i = base + c[0] as usize;
-                    f[i] = f[i].op::<ADD>(w[0]);
-                    touched(i, i + 1);
+                    push(Run {
+                        start: base as usize,
+                        len: 1,
+                        w: row.start,
+                        lanes: 0,
+                    });
                     continue;
                 }
-                let x0 = c[0] + g.x_lo as isize;
+                let x0 = c[0] + g.x_lo;
                 let x1 = x0 + g.x_len as isize; // exclusive
+                let row0 = base - c[0]; // the row's cell at x = 0
+                if x0 >= 0 && x1 <= nx {
+                    push(Run {
+                        start: (row0 + x0) as usize,
+                        len: g.x_len,
+                        w: row.start,
+                        lanes: g.x_pad,
+                    });
+                    continue;
+                }
                 // Middle part, inside the axis.
                 let m0 = x0.max(0);
                 let m1 = x1.min(nx);
                 if m1 > m0 {
-                    let s = base + m0 as usize;
-                    let len = (m1 - m0) as usize;
-                    add_run::<ADD, T>(&mut f[s..s + len], &w[(m0 - x0) as usize..][..len]);
-                    touched(s, s + len);
+                    push(Run {
+                        start: (row0 + m0) as usize,
+                        len: (m1 - m0) as usize,
+                        w: row.start + (m0 - x0) as usize,
+                        lanes: 0,
+                    });
                 }
                 if self.toroidal[0] {
+                    let row0 = row0 as usize;
                     if x0 < 0 {
-                        let len = (-x0) as usize;
-                        let s = base + (nx + x0) as usize;
-                        add_run::<ADD, T>(&mut f[s..s + len], &w[..len]);
-                        touched(s, s + len);
+                        push(Run {
+                            start: row0 + (nx + x0) as usize,
+                            len: (-x0) as usize,
+                            w: row.start,
+                            lanes: 0,
+                        });
                     }
                     if x1 > nx {
-                        let len = (x1 - nx) as usize;
-                        add_run::<ADD, T>(
-                            &mut f[base..base + len],
-                            &w[(nx - x0) as usize..][..len],
-                        );
-                        touched(base, base + len);
+                        push(Run {
+                            start: row0,
+                            len: (x1 - nx) as usize,
+                            w: row.start + (nx - x0) as usize,
+                            lanes: 0,
+                        });
                     }
                 }
             }
@@ -181,39 +461,18 @@ impl Window {
     }
 }
 
-/// A per-cell value that kernel weights are added to.
-pub(crate) trait Energy: Copy {
-    /// `self ± w`.
-    fn op<const ADD: bool>(self, w: u32) -> Self;
-}
-
-impl Energy for u32 {
-    #[inline(always)]
-    fn op<const ADD: bool>(self, w: u32) -> Self {
-        if ADD {
-            self.wrapping_add(w)
-        } else {
-            self.wrapping_sub(w)
-        }
-    }
-}
-
-/// Packed search keys hold the energy (or its complement) in bits 32..63.
-impl Energy for u64 {
-    #[inline(always)]
-    fn op<const ADD: bool>(self, w: u32) -> Self {
-        let w = (w as u64) << 32;
-        if ADD {
-            self.wrapping_add(w)
-        } else {
-            self.wrapping_sub(w)
-        }
+#[inline(always)]
+fn op<const ADD: bool>(v: u32, w: u32) -> u32 {
+    if ADD {
+        v.wrapping_add(w)
+    } else {
+        v.wrapping_sub(w)
     }
 }
 
 #[inline(always)]
-fn add_run<const ADD: bool, T: Energy>(dst: &mut [T], w: &[u32]) {
+fn add_run<const ADD: bool>(dst: &mut [u32], w: &[u32]) {
     for (d, &k) in dst.iter_mut().zip(w) {
-        *d = d.op::<ADD>(k);
+        *d = op::<ADD>(*d, k);
     }
 }
