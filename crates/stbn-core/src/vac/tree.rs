@@ -1,5 +1,5 @@
-//! A 16-ary tournament tree answering "which candidate cell has the smallest key" in O(1)
-//! and repairing itself after a few cells change.
+//! A tournament tree (64-cell leaves, 32-way above) answering "which candidate cell has
+//! the smallest key" in O(1) and repairing itself after a few cells change.
 //!
 //! Cells hold 32-bit words `flag << 31 | energy`. A tree reads them through `flip` (0 or
 //! all ones): the key of cell `i` is `word[i] ^ flip`, a cell is a candidate when its key
@@ -14,10 +14,11 @@
 //! when keys only grew, as soon as the changed child was not the node's winner; when keys
 //! only shrank, as soon as the new key does not beat the node's.
 
-use super::simd::{Isa, LANES};
+use super::simd::Isa;
 
-/// Fan-out of the levels above the leaves.
-const FANOUT: usize = LANES;
+/// Fan-out of the levels above the leaves (two vectors per scan; four levels for a
+/// million cells).
+const FANOUT: usize = 32;
 
 /// Cells per leaf block. Large blocks mean fewer of them are touched by an update and
 /// fewer whose winner changes, for a little more work per rescan.
