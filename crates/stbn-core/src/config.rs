@@ -9,10 +9,10 @@ pub const DEFAULT_SIGMA: f64 = 1.9;
 pub const DEFAULT_DENSITY: f64 = 0.1;
 /// Default memory limit for one run: 8 GiB.
 pub const DEFAULT_MEMORY_LIMIT: u64 = 8 << 30;
-/// Bytes the fast generator needs per cell at its peak: energies and on/off state of the
-/// relaxed pattern, packed keys of the two concurrent searches, tie keys, tree levels and the
-/// returned ranks (31.4 measured by the benchmark's counting allocator).
-pub const BYTES_PER_CELL: u64 = 32;
+/// Bytes the fast generator needs per cell at its peak: the cell words of the two
+/// concurrent searches, tie keys, tree levels and the returned ranks (16.7 measured by the
+/// benchmark's counting allocator for a million cells, 19.3 for 4096).
+pub const BYTES_PER_CELL: u64 = 20;
 
 /// Collects settings; [`VoidAndClusterBuilder::build`] checks them all once.
 #[derive(Debug, Clone)]
