@@ -7,12 +7,14 @@
 //! [`Avx2`] where the CPU has it and with [`Portable`] elsewhere. Both do the same integer
 //! arithmetic, so the ranks never depend on the machine.
 
+#[cfg_attr(not(target_arch = "x86_64"), allow(unused_imports))]
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Words per vector step: one leaf block, one padded row piece.
 pub(crate) const LANES: usize = 16;
 
 /// Set by tests to run the portable loops even where AVX2 is available.
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 pub(crate) static FORCE_PORTABLE: AtomicBool = AtomicBool::new(false);
 
 /// The vector operations of the hot loops.
