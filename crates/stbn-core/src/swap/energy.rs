@@ -214,7 +214,12 @@ impl Energy {
     /// energies and swap deltas agree.
     #[inline]
     pub fn value_term(&self, a: &[f32], b: &[f32]) -> f32 {
-        let d = self.distance.between(a, b);
+        self.term_of_distance(self.distance.between(a, b))
+    }
+
+    /// exp(−d^e / σ_s²) for a value distance `d`, from the table.
+    #[inline(always)]
+    fn term_of_distance(&self, d: f32) -> f32 {
         let u = if self.exponent == 1.0 {
             d
         } else if self.exponent == 0.5 {
@@ -261,22 +266,7 @@ impl Energy {
                 d = (1.0 - dot).max(0.0);
             }
         }
-        let u = if self.exponent == 1.0 {
-            d
-        } else if self.exponent == 0.5 {
-            d.sqrt()
-        } else if self.exponent == 1.5 {
-            d * d.sqrt()
-        } else if self.exponent == 2.0 {
-            d * d
-        } else {
-            d.powf(self.exponent)
-        };
-        let x = u * self.table_scale;
-        let i = (x as usize).min(TABLE - 2);
-        let f = (x - i as f32).min(1.0);
-        let (t0, t1) = (self.table[i], self.table[i + 1]);
-        t0 + f * (t1 - t0)
+        self.term_of_distance(d)
     }
 
     /// Total energy of fixed-size values.
