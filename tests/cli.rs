@@ -434,65 +434,6 @@ fn every_kind_works_with_defaults_and_round_trips_through_stbn_io() {
 }
 
 #[test]
-fn sparse_experiment_writes_its_table_plot_and_json() {
-    let dir = temp("sparse");
-    let out = stbn(
-        &[
-            "experiment",
-            "sparse",
-            "--size",
-            "32x32x8",
-            "--frames",
-            "16",
-            "--importance",
-            "constant:0.125",
-            "--out",
-            "s",
-        ],
-        &dir,
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
-    for name in ["STBN", "white", "indep2d", "golden"] {
-        assert!(text.contains(&format!("| {name} |")), "{text}");
-    }
-    let j: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("s/sparse.json")).unwrap()).unwrap();
-    let stbn_cov = j["masks"]["STBN"]["coverage"].as_array().unwrap();
-    let white_cov = j["masks"]["white"]["coverage"].as_array().unwrap();
-    assert_eq!(stbn_cov.len(), 16);
-    assert!(stbn_cov[7].as_f64().unwrap() > white_cov[7].as_f64().unwrap());
-    assert!(
-        std::fs::read(dir.join("s/sparse_coverage.png"))
-            .unwrap()
-            .starts_with(b"\x89PNG")
-    );
-    for (args, want) in [
-        (&["--importance", "constant:2"][..], "constant:2"),
-        (&["--importance", "nope.png"], "nope.png"),
-        (&["--importance", "lines"], "expected radial"),
-        (&["--size", "32x32"], "needs frames"),
-        (&["--frames", "0"], "--frames 0"),
-    ] {
-        let mut full = vec!["experiment", "sparse", "--out", "never"];
-        if !args.contains(&"--size") {
-            full.extend_from_slice(&["--size", "16x16x4"]);
-        }
-        full.extend_from_slice(args);
-        let o = stbn(&full, &dir);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(want), "{args:?}: {err}");
-        assert!(!dir.join("never").exists());
-    }
-    std::fs::remove_dir_all(&dir).unwrap();
-}
-
-#[test]
 fn vector_kinds_write_png_npy_manifest_and_trace() {
     let dir = temp("vectors");
     for (kind, fmt) in [

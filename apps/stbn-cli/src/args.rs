@@ -20,36 +20,8 @@ pub enum Command {
     Analyze(AnalyzeArgs),
     /// Print quality scores of several masks side by side.
     Compare(CompareArgs),
-    /// Experiments of the paper's supplement.
-    #[command(subcommand)]
-    Experiment(Experiment),
-}
-
-#[derive(Debug, Subcommand)]
-pub enum Experiment {
-    /// Sparse sampling (supplement fig. 16): pixels covered over frames when frame k samples
-    /// p iff importance(p) > mask(p, k), for STBN, white noise, independent 2D and golden ratio.
-    Sparse(SparseArgs),
-}
-
-#[derive(Debug, Args)]
-pub struct SparseArgs {
-    /// Mask size, x first; every mask of the comparison is generated at this size.
-    #[arg(long, default_value = "128x128x64")]
-    pub size: String,
-    /// Importance map: radial (0.3 at the centre down to 0.02), constant:F, or a gray PNG of
-    /// the slice size (0–255 → 0–1).
-    #[arg(long, default_value = "radial")]
-    pub importance: String,
-    /// Frames to run (masks loop past their last slice).
-    #[arg(long, default_value_t = 64)]
-    pub frames: usize,
-    /// Seed of every generated mask.
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Folder for sparse.json and sparse_coverage.png.
-    #[arg(long, default_value = "stbn-sparse")]
-    pub out: PathBuf,
+    /// The supplement's rendering experiments: `list`, `all`, or one scene.
+    Experiment(Box<crate::experiment::ExperimentArgs>),
 }
 
 #[derive(Debug, Args)]

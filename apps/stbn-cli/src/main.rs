@@ -46,6 +46,6 @@ fn run(cli: args::Cli) -> Result<(), error::CliError> {
         args::Command::Generate(a) => generate::run(&a),
         args::Command::Analyze(a) => analyze::run(&a),
         args::Command::Compare(a) => compare::run(&a),
-        args::Command::Experiment(args::Experiment::Sparse(a)) => experiment::sparse(&a),
+        args::Command::Experiment(a) => experiment::run(&a),
     }
 }

@@ -61,13 +61,17 @@ pub struct LinePlot {
 /// Size of every figure.
 pub const SIZE: (u32, u32) = (800, 500);
 
-const COLOURS: [RGBColor; 6] = [
+const COLOURS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(255, 127, 14),
     RGBColor(148, 103, 189),
     RGBColor(90, 90, 90),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 fn register_font() -> Result<(), AnalysisError> {
@@ -226,6 +230,27 @@ fn tick(v: f64, log: bool) -> String {
     }
 }
 
+/// Figures side by side, top-aligned on white (e.g. the MC and EMA panels of one plot).
+pub fn side_by_side(images: &[Rgb]) -> Rgb {
+    let width: u32 = images.iter().map(|i| i.width).sum();
+    let height = images.iter().map(|i| i.height).max().unwrap_or(0);
+    let mut data = vec![255u8; (width * height * 3) as usize];
+    let mut x0 = 0usize;
+    for img in images {
+        let row = img.width as usize * 3;
+        for y in 0..img.height as usize {
+            let dst = (y * width as usize) * 3 + x0 * 3;
+            data[dst..dst + row].copy_from_slice(&img.data[y * row..(y + 1) * row]);
+        }
+        x0 += img.width as usize;
+    }
+    Rgb {
+        width,
+        height,
+        data,
+    }
+}
+
 /// A bar chart of `values` over equal bins of [x0, x1).
 pub fn bars(
     title: &str,
@@ -309,6 +334,9 @@ mod tests {
         }
         let img = bars("h", "v", "n", (0.0, 1.0), &[1.0, 3.0, 2.0]).unwrap();
         assert!(non_white(&img) > 10_000);
+        let two = side_by_side(&[img.clone(), img.clone()]);
+        assert_eq!((two.width, two.height), (2 * img.width, img.height));
+        assert_eq!(non_white(&two), 2 * non_white(&img));
     }
 
     #[test]

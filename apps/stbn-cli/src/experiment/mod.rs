@@ -1,0 +1,166 @@
+//! `stbn experiment`: the supplement's rendering experiments (stbn-scenes), their tables,
+//! report.json, strips and plots.
+
+mod inputs;
+mod output;
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use clap::{Args, ValueEnum};
+use stbn_scenes::{NoiseCache, Opacity, SceneConfig, SceneName, SceneReport, run_scene};
+
+use crate::error::CliError;
+use inputs::{ImageSize, ImportanceArg, NoiseArg};
+
+/// Which scene to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SceneArg {
+    /// Print every scene with what it reads and its default noises.
+    List,
+    /// Run every scene (each in its own folder under --out).
+    All,
+    /// Stochastic transparency (§3.1, figs 3-4).
+    Transparency,
+    /// RGB dithering to 1 bit per channel (§2.2, §3.2).
+    Dither,
+    /// G-buffer albedo at 2 bits through a denoiser (§3.5 fig. 8).
+    Albedo,
+    /// Golden ratio against STBN over time (§3.5 fig. 9).
+    GoldenStrobe,
+    /// Stratified over time against STBN (§4.3 fig. 12).
+    Stratified,
+    /// Point sets and sparse sampling (§4.4 figs 14, 16).
+    #[value(alias = "sparse")]
+    Points,
+}
+
+impl SceneArg {
+    fn scenes(self) -> Vec<SceneName> {
+        match self {
+            SceneArg::List | SceneArg::All => SceneName::ALL.to_vec(),
+            SceneArg::Transparency => vec![SceneName::Transparency],
+            SceneArg::Dither => vec![SceneName::Dither],
+            SceneArg::Albedo => vec![SceneName::Albedo],
+            SceneArg::GoldenStrobe => vec![SceneName::GoldenStrobe],
+            SceneArg::Stratified => vec![SceneName::Stratified],
+            SceneArg::Points => vec![SceneName::Points],
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct ExperimentArgs {
+    /// The scene: list, all, transparency, dither, albedo, golden-strobe, stratified, points.
+    #[arg(value_enum)]
+    pub scene: SceneArg,
+    /// Noises to compare, comma separated: white, indep2d, golden, golden-naive,
+    /// golden-mod or golden-mod:N, ign, bayer-offset, stbn, stbn-per-slice, stratified, or a mask file
+    /// or folder stbn-io reads (default: the scene's own list, see `list`).
+    #[arg(long, value_delimiter = ',', value_parser = inputs::parse_noise)]
+    pub noise: Vec<NoiseArg>,
+    /// Image size WxH; WxHxZ also sets --depth.
+    #[arg(long, default_value = "256x256", value_parser = inputs::parse_image_size)]
+    pub size: ImageSize,
+    /// Frames K (default 64; golden-strobe 128); MC to 1024 frames with --frames 1024.
+    #[arg(long)]
+    pub frames: Option<usize>,
+    /// Slices of the masks stbn makes (frames loop past the last).
+    #[arg(long, default_value_t = 64)]
+    pub depth: usize,
+    /// EMA weight of the newest frame, in (0, 1].
+    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
+    pub ema_alpha: f64,
+    /// σ in pixels of the blur before the blurred RMSE.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub blur_sigma: f64,
+    /// Seed of every mask.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Frame index of frame 1 (animated noises), e.g. 4294967296.
+    #[arg(long, default_value_t = 0)]
+    pub first_frame: u64,
+    /// Transparency's opacity: a number in [0, 1] or `gradient`.
+    #[arg(long, default_value = "0.9", value_parser = inputs::parse_opacity, allow_hyphen_values = true)]
+    pub alpha: Opacity,
+    /// Sparse sampling's importance map: radial, constant:F, or a gray PNG of the image size.
+    #[arg(long, default_value = "radial", value_parser = inputs::parse_importance)]
+    pub importance: ImportanceArg,
+    /// Swap-optimizer budget of the stratified noise, e.g. 3s or 500ms.
+    #[arg(long, default_value = "3s", value_parser = humantime::parse_duration)]
+    pub stratified_budget: Duration,
+    /// Output folder (`all`: one folder per scene inside it).
+    #[arg(long, default_value = "stbn-experiment")]
+    pub out: PathBuf,
+}
+
+pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
+    if args.scene == SceneArg::List {
+        output::print_list();
+        return Ok(());
+    }
+    let ImageSize {
+        width,
+        height,
+        depth,
+    } = args.size;
+    let mut builder = SceneConfig::builder(width, height)
+        .depth(depth.unwrap_or(args.depth))
+        .ema_alpha(args.ema_alpha)
+        .blur_sigma(args.blur_sigma)
+        .seed(args.seed)
+        .first_frame(args.first_frame)
+        .opacity(args.alpha)
+        .stratified_budget(args.stratified_budget);
+    if let Some(k) = args.frames {
+        builder = builder.frames(k);
+    }
+    if let Some(map) = inputs::importance_map(&args.importance, width, height)? {
+        builder = builder.importance(map);
+    }
+    let config = builder
+        .build()
+        .map_err(|e| CliError::Usage(e.to_string()))?;
+    if args.out.is_file() {
+        return Err(CliError::Usage(format!(
+            "--out {} is a file; expected a folder",
+            args.out.display()
+        )));
+    }
+    let files = inputs::load_noises(&args.noise)?;
+    let scenes = args.scene.scenes();
+    let mut cache = NoiseCache::default();
+    let mut reports: Vec<SceneReport> = Vec::new();
+    let start = Instant::now();
+    for &scene in &scenes {
+        let noises = inputs::noises_for(scene, &args.noise, &files)?;
+        eprintln!(
+            "running {} ({} noises, {} frames)…",
+            scene.name(),
+            noises.len(),
+            config.frames_or(scene.default_frames())
+        );
+        let report = run_scene(scene, &config, &noises, &mut cache).map_err(|e| match e {
+            stbn_scenes::SceneError::Analysis(_) => CliError::Failed(e.to_string()),
+            other => CliError::Usage(other.to_string()),
+        })?;
+        output::print_table(&report);
+        reports.push(report);
+    }
+    let nested = args.scene == SceneArg::All;
+    for r in &reports {
+        let dir = if nested {
+            args.out.join(&r.scene)
+        } else {
+            args.out.clone()
+        };
+        output::write_report(r, &dir)?;
+    }
+    outln!(
+        "{} scene(s) in {:.1} s; wrote {}",
+        reports.len(),
+        start.elapsed().as_secs_f64(),
+        args.out.display()
+    );
+    Ok(())
+}

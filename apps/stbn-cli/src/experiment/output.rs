@@ -1,0 +1,245 @@
+//! What `stbn experiment` prints and writes.
+
+use std::path::Path;
+
+use stbn_analysis::plot::{self, LinePlot, Series};
+use stbn_scenes::{Chart, Curve, NoiseReport, Picture, SceneName, SceneReport};
+
+use crate::error::{CliError, output};
+
+pub fn print_list() {
+    outln!("| scene | reads | default noises | what it shows |");
+    outln!("|---|---|---|---|");
+    for s in SceneName::ALL {
+        let reads: Vec<String> = s.reads().iter().map(ToString::to_string).collect();
+        outln!(
+            "| {} | {} | {} | {} |",
+            s.name(),
+            reads.join("; "),
+            s.default_noises().join(","),
+            s.description()
+        );
+    }
+}
+
+fn cell(c: &Curve, k: usize) -> String {
+    let (raw, blurred) = c.at(k);
+    format!("{raw:.4} / {blurred:.4}")
+}
+
+pub fn print_table(r: &SceneReport) {
+    let c = r.columns;
+    let denoise = r.noises.iter().any(|n| n.denoised.is_some());
+    outln!(
+        "\n{}: {}x{}, {} frames, EMA α {}, blur σ {} — RMSE raw / blurred",
+        r.scene,
+        r.size[0],
+        r.size[1],
+        r.frames,
+        r.ema_alpha,
+        r.blur_sigma
+    );
+    let mut head = format!(
+        "| noise | mask s | render ms/frame | frame 1 | MC {} | MC {} | MC {} | EMA {} |",
+        c.mc_short, c.mc_long, c.ema, c.ema
+    );
+    let mut rule = String::from("|---|---|---|---|---|---|---|---|");
+    if denoise {
+        head += &format!(" denoised {} |", c.ema);
+        rule += "---|";
+    }
+    outln!("{head}");
+    outln!("{rule}");
+    for n in &r.noises {
+        let mut row = format!(
+            "| {} | {:.2} | {:.2} | {} | {} | {} | {} | {} |",
+            n.name,
+            n.mask_seconds,
+            n.render_ms_per_frame,
+            cell(&n.frame, 1),
+            cell(&n.mc, c.mc_short),
+            cell(&n.mc, c.mc_long),
+            cell(&n.mc, c.ema),
+            cell(&n.ema, c.ema)
+        );
+        if let Some(d) = &n.denoised {
+            row += &format!(" {} |", cell(d, c.ema));
+        }
+        outln!("{row}");
+    }
+    if let Some(stbn_scenes::Extra::Strobe(s)) = &r.extra {
+        outln!(
+            "XY low-frequency ratio at frames {:?} | min / mean / max over all frames | EMA spike after the noise repeats:",
+            s.shown_frames
+        );
+        for n in &s.noises {
+            let at: Vec<String> = n
+                .at_shown_frames
+                .iter()
+                .map(|v| format!("{v:.4}"))
+                .collect();
+            let spike = n
+                .ema_spike
+                .map_or("run too short".into(), |s| format!("×{s:.3}"));
+            outln!(
+                "  {}: {} | {:.4} / {:.4} / {:.4} | {spike} after frame {}",
+                n.name,
+                at.join(" "),
+                n.min,
+                n.mean,
+                n.max,
+                n.seam
+            );
+        }
+    }
+    if let Some(stbn_scenes::Extra::Points(p)) = &r.extra {
+        outln!(
+            "point sets [mask < t], t = {:?}: XY / Z low-frequency ratios; sparse coverage after 1, 5, K frames:",
+            p.thresholds
+        );
+        for (ps, sp) in p
+            .point_sets
+            .iter()
+            .zip(p.sparse.iter().map(Some).chain(std::iter::repeat(None)))
+        {
+            let f = |v: &Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
+            let lf: Vec<String> = ps
+                .xy_low_frequency
+                .iter()
+                .zip(&ps.z_low_frequency)
+                .map(|(a, b)| format!("{} / {}", f(a), f(b)))
+                .collect();
+            let cov = sp.map_or(String::new(), |s| {
+                let at = |k: usize| {
+                    s.coverage
+                        .get(k.min(s.coverage.len()) - 1)
+                        .copied()
+                        .unwrap_or(0.0)
+                };
+                format!(
+                    " | coverage {:.3} {:.3} {:.3}",
+                    at(1),
+                    at(5),
+                    at(s.coverage.len())
+                )
+            });
+            outln!("  {}: {}{cov}", ps.name, lf.join(", "));
+        }
+    }
+}
+
+fn png(path: &Path, p: &Picture) -> Result<(), CliError> {
+    stbn_io::write_rgb_png(path, p.width, p.height, &p.rgb).map_err(output)
+}
+
+fn draw(path: &Path, img: &plot::Rgb) -> Result<(), CliError> {
+    stbn_io::write_rgb_png(path, img.width as usize, img.height as usize, &img.data).map_err(output)
+}
+
+fn failed(e: impl std::fmt::Display) -> CliError {
+    CliError::Failed(e.to_string())
+}
+
+fn curve_series(noises: &[NoiseReport], pick: impl Fn(&NoiseReport) -> &Curve) -> Vec<Series> {
+    noises
+        .iter()
+        .map(|n| {
+            let y = &pick(n).rmse_blurred;
+            let x: Vec<f64> = (1..=y.len()).map(|k| k as f64).collect();
+            Series::new(n.name.clone(), &x, y)
+        })
+        .collect()
+}
+
+fn chart_plot(c: &Chart) -> LinePlot {
+    LinePlot {
+        title: c.title.clone(),
+        x_label: c.x_label.clone(),
+        y_label: c.y_label.clone(),
+        log_x: c.log_x,
+        log_y: c.log_y,
+        series: c
+            .series
+            .iter()
+            .map(|(l, x, y)| Series::new(l.clone(), x, y))
+            .collect(),
+    }
+}
+
+/// report.json, a strip per noise, the truth, the RMSE-against-frames plot (MC and EMA
+/// panels), the error spectra, and the scene's own figures.
+pub fn write_report(r: &SceneReport, dir: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        failed(format!(
+            "cannot create output folder {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let text = serde_json::to_string_pretty(r).map_err(failed)?;
+    stbn_io::write_bytes_atomic(&dir.join("report.json"), text.as_bytes()).map_err(output)?;
+    for n in &r.noises {
+        png(&dir.join(format!("{}.png", n.strip.name)), &n.strip)?;
+    }
+    for p in &r.pictures {
+        png(&dir.join(format!("{}.png", p.name)), p)?;
+    }
+    let panel = |what: &str, series| LinePlot {
+        title: format!("{}: {what} (blurred RMSE)", r.scene),
+        x_label: "frames".into(),
+        y_label: "RMSE after blur".into(),
+        log_x: true,
+        log_y: true,
+        series,
+    };
+    let mut panels = vec![
+        panel("Monte Carlo", curve_series(&r.noises, |n| &n.mc)),
+        panel(
+            &format!("EMA α {}", r.ema_alpha),
+            curve_series(&r.noises, |n| &n.ema),
+        ),
+    ];
+    if r.noises.iter().all(|n| n.denoised.is_some()) {
+        panels.push(panel(
+            "after the denoiser",
+            curve_series(&r.noises, |n| n.denoised.as_ref().expect("checked")),
+        ));
+    }
+    let images = panels
+        .iter()
+        .map(plot::lines)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(failed)?;
+    draw(&dir.join("rmse.png"), &plot::side_by_side(&images))?;
+    let spectra = LinePlot {
+        title: format!(
+            "{}: power spectrum of one frame's error (white = 1)",
+            r.scene
+        ),
+        x_label: "frequency (cycles per pixel)".into(),
+        y_label: "normalized power".into(),
+        log_x: false,
+        log_y: true,
+        series: r
+            .noises
+            .iter()
+            .map(|n| {
+                Series::new(
+                    n.name.clone(),
+                    &n.error_spectrum.frequency,
+                    &n.error_spectrum.power,
+                )
+            })
+            .collect(),
+    };
+    draw(
+        &dir.join("error_spectra.png"),
+        &plot::lines(&spectra).map_err(failed)?,
+    )?;
+    for c in &r.charts {
+        draw(
+            &dir.join(format!("{}.png", c.name)),
+            &plot::lines(&chart_plot(c)).map_err(failed)?,
+        )?;
+    }
+    Ok(())
+}

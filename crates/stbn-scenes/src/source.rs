@@ -1,0 +1,366 @@
+//! Noise sources as a renderer reads them: a slice of values per frame. Animated baselines
+//! are computed per frame from a 2-D base (as shaders do), so they never restart unless they
+//! say so and allocate one slice; the others are masks looped over their slices. Every mask
+//! is made once per (kind, shape, seed) in a [`NoiseCache`].
+
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::Instant;
+
+use stbn_core::baselines::{self, golden};
+use stbn_core::rng::SplitMix64;
+use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
+use stbn_core::{BaselineBuilder, BaselineKind, ScalarMask, Silent, VoidAndClusterBuilder};
+
+use crate::{Noise, NoiseKind, SceneConfig, SceneError};
+
+#[derive(Debug, Clone)]
+enum Data {
+    Volume(Arc<ScalarMask>),
+    Golden { base: Arc<Vec<f32>>, form: Form },
+    White { seed: u64 },
+    Ign,
+    BayerOffset { base: Arc<Vec<f32>> },
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Form {
+    Exact,
+    Naive,
+    Mod(u64),
+}
+
+/// One noise, ready to give the values of any frame.
+#[derive(Debug, Clone)]
+pub struct Source {
+    name: String,
+    tile: (usize, usize),
+    mask_seconds: f64,
+    data: Data,
+}
+
+impl Source {
+    /// The name in reports.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Width and height of the tile the values repeat over.
+    pub fn tile(&self) -> (usize, usize) {
+        self.tile
+    }
+
+    /// Seconds spent making what this source reads (its mask, or its 2-D base).
+    pub fn mask_seconds(&self) -> f64 {
+        self.mask_seconds
+    }
+
+    /// Slices the source loops over (`None`: a new slice every frame).
+    pub fn period(&self) -> Option<usize> {
+        match &self.data {
+            Data::Volume(m) => Some(m.slices()),
+            _ => None,
+        }
+    }
+
+    /// Frames after which the values repeat (a looped mask's depth, golden-mod's period).
+    pub fn restart_period(&self) -> Option<u64> {
+        match &self.data {
+            Data::Volume(m) => Some(m.slices() as u64),
+            Data::Golden {
+                form: Form::Mod(p), ..
+            } => Some(*p),
+            _ => None,
+        }
+    }
+
+    /// The tile's values at `frame`, x fastest; `buf` holds computed slices.
+    pub fn slice<'a>(&'a self, frame: u64, buf: &'a mut Vec<f32>) -> &'a [f32] {
+        let (w, h) = self.tile;
+        let s = w * h;
+        match &self.data {
+            Data::Volume(m) => {
+                let z = (frame % m.slices() as u64) as usize;
+                return &m.values()[z * s..(z + 1) * s];
+            }
+            Data::Golden { base, form } => {
+                buf.clear();
+                buf.extend(base.iter().map(|&v| match *form {
+                    Form::Exact => golden::exact(v, frame),
+                    Form::Naive => golden::naive(v, frame),
+                    Form::Mod(p) => golden::modulo(v, frame, p),
+                }));
+            }
+            Data::White { seed } => {
+                let mut rng = SplitMix64::new(*seed, 0x5CE7_0000_0000 ^ frame);
+                buf.clear();
+                buf.extend((0..s).map(|_| (rng.next_u64() >> 40) as f32 / (1u32 << 24) as f32));
+            }
+            Data::Ign => {
+                buf.clear();
+                buf.extend((0..s).map(|i| baselines::ign(i % w, i / w, frame)));
+            }
+            Data::BayerOffset { base } => {
+                buf.clear();
+                buf.extend(base.iter().map(|&v| {
+                    golden::fixed_to_f32(golden::exact_fixed(golden::to_fixed(v as f64), frame))
+                }));
+            }
+        }
+        buf
+    }
+
+    /// Frames `first .. first + frames` as one W×H×frames mask (for analyses of the noise
+    /// itself).
+    pub fn volume(&self, first: u64, frames: usize) -> ScalarMask {
+        let (w, h) = self.tile;
+        let mut values = Vec::with_capacity(w * h * frames);
+        let mut buf = Vec::new();
+        for k in 0..frames as u64 {
+            values.extend_from_slice(self.slice(first.wrapping_add(k), &mut buf));
+        }
+        ScalarMask::new(&[w, h, frames], values).expect("tile × frames values")
+    }
+}
+
+type Key = (NoiseKind, usize, usize, usize, u64);
+/// STBN ranks of (width, height, depth, seed) and the seconds they took.
+type StbnCache = HashMap<(usize, usize, usize, u64), (Arc<stbn_core::Ranks>, f64)>;
+
+/// Masks made so far in a run, with the seconds each took.
+#[derive(Debug, Default)]
+pub struct NoiseCache {
+    made: HashMap<Key, (Arc<ScalarMask>, f64)>,
+    stbn: StbnCache,
+}
+
+impl NoiseCache {
+    /// The source of `noise` for `config`'s image size, mask depth and seed: made now, or
+    /// taken from an earlier scene of the run.
+    pub fn source(&mut self, noise: &Noise, config: &SceneConfig) -> Result<Source, SceneError> {
+        let (w, h) = config.size;
+        let (d, seed) = (config.depth, config.seed);
+        let kind = match noise {
+            Noise::Mask { name, mask } => {
+                return Ok(Source {
+                    name: name.clone(),
+                    tile: (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1)),
+                    mask_seconds: 0.0,
+                    data: Data::Volume(mask.clone()),
+                });
+            }
+            Noise::Kind(k) => *k,
+        };
+        let (data, secs) = match kind {
+            NoiseKind::White => (Data::White { seed }, 0.0),
+            NoiseKind::Ign => (Data::Ign, 0.0),
+            NoiseKind::Golden | NoiseKind::GoldenNaive | NoiseKind::GoldenMod(_) => {
+                let (base, secs) = self.made(NoiseKind::Golden, w, h, 1, seed, || {
+                    baseline(&[w, h], BaselineKind::Independent2d, seed)
+                })?;
+                let form = match kind {
+                    NoiseKind::Golden => Form::Exact,
+                    NoiseKind::GoldenNaive => Form::Naive,
+                    NoiseKind::GoldenMod(p) => Form::Mod(p.unwrap_or(d as u64)),
+                    _ => unreachable!("golden kinds only"),
+                };
+                let base = Arc::new(base.values().to_vec());
+                (Data::Golden { base, form }, secs)
+            }
+            NoiseKind::BayerOffset => {
+                let (base, secs) = self.made(kind, w, h, 1, seed, || {
+                    baseline(&[w, h], BaselineKind::Bayer, seed)
+                })?;
+                let base = Arc::new(base.values().to_vec());
+                (Data::BayerOffset { base }, secs)
+            }
+            NoiseKind::Independent2d => {
+                let (m, secs) = self.made(kind, w, h, d, seed, || {
+                    baseline(&[w, h, d], BaselineKind::Independent2d, seed)
+                })?;
+                (Data::Volume(m), secs)
+            }
+            NoiseKind::Stbn | NoiseKind::StbnPerSlice => {
+                let (ranks, stbn_secs) = self.stbn_ranks(w, h, d, seed)?;
+                let (m, secs) = self.made(kind, w, h, d, seed, || {
+                    Ok(if kind == NoiseKind::Stbn {
+                        ScalarMask::from_ranks(&ranks)
+                    } else {
+                        ScalarMask::from_ranks(&ranks.per_slice())
+                    })
+                })?;
+                (Data::Volume(m), stbn_secs + secs)
+            }
+            NoiseKind::Stratified => {
+                let budget = config.stratified_budget;
+                let (m, secs) = self.made(kind, w, h, d, seed, || {
+                    let out = SwapOptimizerBuilder::new(&[w, h, d], SampleSpace::Uniform(1))
+                        .stratified_time(true)
+                        .seed(seed)
+                        .time_budget(budget)
+                        .build()?
+                        .optimize(&mut Silent)?;
+                    Ok(out.mask.channel(0))
+                })?;
+                (Data::Volume(m), secs)
+            }
+        };
+        Ok(Source {
+            name: kind.name(),
+            tile: (w, h),
+            mask_seconds: secs,
+            data,
+        })
+    }
+
+    fn made(
+        &mut self,
+        kind: NoiseKind,
+        w: usize,
+        h: usize,
+        d: usize,
+        seed: u64,
+        make: impl FnOnce() -> Result<ScalarMask, SceneError>,
+    ) -> Result<(Arc<ScalarMask>, f64), SceneError> {
+        let key = (kind, w, h, d, seed);
+        if let Some((m, s)) = self.made.get(&key) {
+            return Ok((m.clone(), *s));
+        }
+        let start = Instant::now();
+        let m = Arc::new(make()?);
+        let secs = start.elapsed().as_secs_f64();
+        self.made.insert(key, (m.clone(), secs));
+        Ok((m, secs))
+    }
+
+    fn stbn_ranks(
+        &mut self,
+        w: usize,
+        h: usize,
+        d: usize,
+        seed: u64,
+    ) -> Result<(Arc<stbn_core::Ranks>, f64), SceneError> {
+        if let Some((r, s)) = self.stbn.get(&(w, h, d, seed)) {
+            return Ok((r.clone(), *s));
+        }
+        let start = Instant::now();
+        let ranks = Arc::new(
+            VoidAndClusterBuilder::new(&[w, h, d])
+                .seed(seed)
+                .build()?
+                .generate(&mut Silent)?,
+        );
+        let secs = start.elapsed().as_secs_f64();
+        self.stbn.insert((w, h, d, seed), (ranks.clone(), secs));
+        Ok((ranks, secs))
+    }
+
+    /// Masks made so far (kind and shape), for reports and tests.
+    pub fn made_count(&self) -> usize {
+        self.made.len() + self.stbn.len()
+    }
+}
+
+fn baseline(dims: &[usize], kind: BaselineKind, seed: u64) -> Result<ScalarMask, SceneError> {
+    Ok(BaselineBuilder::new(dims, kind)
+        .seed(seed)
+        .build()?
+        .generate(&mut Silent)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn animated_sources_match_the_baseline_masks_frame_by_frame() {
+        let config = SceneConfig::builder(16, 16)
+            .depth(4)
+            .seed(5)
+            .build()
+            .unwrap();
+        let mut cache = NoiseCache::default();
+        for (kind, base) in [
+            (NoiseKind::Golden, BaselineKind::Golden),
+            (
+                NoiseKind::GoldenMod(Some(3)),
+                BaselineKind::GoldenMod { period: 3 },
+            ),
+            (NoiseKind::Ign, BaselineKind::Ign),
+            (NoiseKind::Independent2d, BaselineKind::Independent2d),
+        ] {
+            let src = cache.source(&Noise::Kind(kind), &config).unwrap();
+            let want = baseline(&[16, 16, 4], base, 5).unwrap();
+            assert_eq!(src.volume(0, 4), want, "{kind}");
+        }
+        // Frames past the depth: animated kinds go on, masks loop.
+        let g = cache
+            .source(&Noise::Kind(NoiseKind::Golden), &config)
+            .unwrap();
+        let mut a = Vec::new();
+        let mut b = Vec::new();
+        assert_ne!(g.slice(4, &mut a), g.slice(0, &mut b));
+        let s = cache
+            .source(&Noise::Kind(NoiseKind::Stbn), &config)
+            .unwrap();
+        assert_eq!(s.slice(4, &mut a), s.slice(0, &mut b));
+        assert_eq!(s.period(), Some(4));
+        // White noise: new values every frame, the same for the same seed.
+        let wn = cache
+            .source(&Noise::Kind(NoiseKind::White), &config)
+            .unwrap();
+        let f0 = wn.slice(0, &mut a).to_vec();
+        assert_ne!(f0, wn.slice(1, &mut b));
+        assert_eq!(f0, wn.slice(0, &mut b));
+    }
+
+    #[test]
+    fn each_mask_is_made_once_and_per_slice_reuses_the_stbn_ranks() {
+        let config = SceneConfig::builder(16, 16).depth(4).build().unwrap();
+        let mut cache = NoiseCache::default();
+        for _ in 0..2 {
+            for k in [NoiseKind::Stbn, NoiseKind::StbnPerSlice, NoiseKind::White] {
+                cache.source(&Noise::Kind(k), &config).unwrap();
+            }
+        }
+        // One STBN generation, two derived volumes; white noise stores nothing.
+        assert_eq!(cache.made_count(), 3);
+        let flat = cache
+            .source(&Noise::Kind(NoiseKind::StbnPerSlice), &config)
+            .unwrap()
+            .volume(0, 4);
+        let mut first: Vec<f32> = flat.values()[..256].to_vec();
+        first.sort_by(f32::total_cmp);
+        assert!(
+            first
+                .iter()
+                .enumerate()
+                .all(|(i, &v)| v == (i as f32 + 0.5) / 256.0)
+        );
+    }
+}
+
+#[cfg(test)]
+mod stratified_tests {
+    use super::*;
+
+    #[test]
+    fn stratified_noise_is_stratified_per_pixel_over_time() {
+        let config = SceneConfig::builder(16, 16)
+            .depth(8)
+            .stratified_budget(std::time::Duration::from_millis(200))
+            .build()
+            .unwrap();
+        let s = NoiseCache::default()
+            .source(&Noise::Kind(NoiseKind::Stratified), &config)
+            .unwrap();
+        let v = s.volume(0, 8);
+        for p in 0..256 {
+            let mut bins: Vec<usize> = (0..8)
+                .map(|z| (v.values()[z * 256 + p] * 8.0) as usize)
+                .collect();
+            bins.sort_unstable();
+            assert_eq!(bins, (0..8).collect::<Vec<_>>(), "pixel {p}");
+        }
+    }
+}

@@ -1,0 +1,154 @@
+//! The supplement's claims at a small size (64×64, masks 32 deep, 32 frames), asserted where
+//! they hold here; docs/results.md has the full-size figures and the claims that do not hold.
+
+use std::time::Duration;
+
+use stbn_scenes::{
+    Extra, Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, SceneReport, run_scene,
+};
+
+fn run(
+    scene: SceneName,
+    frames: usize,
+    kinds: &[NoiseKind],
+    cache: &mut NoiseCache,
+) -> SceneReport {
+    let config = SceneConfig::builder(64, 64)
+        .depth(32)
+        .frames(frames)
+        .stratified_budget(Duration::from_secs(1))
+        .build()
+        .unwrap();
+    let noises: Vec<Noise> = kinds.iter().map(|&k| Noise::Kind(k)).collect();
+    run_scene(scene, &config, &noises, cache).unwrap()
+}
+
+/// Blurred MC error of `name` after k frames.
+fn mc(r: &SceneReport, name: &str, k: usize) -> f64 {
+    r.noise(name).unwrap().mc.at(k).1
+}
+
+use NoiseKind::{Golden, GoldenMod, Independent2d, Stbn, Stratified, White};
+
+#[test]
+fn transparency_and_dithering_stbn_beats_2d_blue_noise_and_competes_with_golden_ratio() {
+    let mut cache = NoiseCache::default();
+    for scene in [SceneName::Transparency, SceneName::Dither] {
+        let r = run(scene, 32, &[White, Independent2d, Golden, Stbn], &mut cache);
+        let (stbn4, ind4, gold4) = (mc(&r, "stbn", 4), mc(&r, "indep2d", 4), mc(&r, "golden", 4));
+        // §3.1/§3.2: at 4 frames of MC, better than independent 2D blue noise, competitive
+        // with golden ratio (within 10 %), far better than white noise.
+        assert!(
+            stbn4 < ind4,
+            "{scene:?} MC 4: stbn {stbn4} vs indep2d {ind4}"
+        );
+        assert!(
+            stbn4 < 1.1 * gold4,
+            "{scene:?} MC 4: stbn {stbn4} vs golden {gold4}"
+        );
+        assert!(stbn4 < 0.5 * mc(&r, "white", 4), "{scene:?}");
+        // Converges faster than independent 2D blue noise over the whole run.
+        for k in [8, 16, 32] {
+            assert!(mc(&r, "stbn", k) < mc(&r, "indep2d", k), "{scene:?} MC {k}");
+        }
+    }
+}
+
+#[test]
+fn albedo_stbn_is_more_converged_after_the_denoiser_than_2d_blue_noise() {
+    let r = run(
+        SceneName::Albedo,
+        32,
+        &[White, Independent2d, Stbn],
+        &mut NoiseCache::default(),
+    );
+    let d = |n: &str| r.noise(n).unwrap().denoised.as_ref().unwrap().at(32).0;
+    assert!(
+        d("stbn") < d("indep2d") && d("indep2d") < d("white"),
+        "{} {} {}",
+        d("stbn"),
+        d("indep2d"),
+        d("white")
+    );
+}
+
+#[test]
+fn golden_ratio_strobes_and_its_modulo_restart_spikes_while_stbn_stays_even() {
+    let r = run(
+        SceneName::GoldenStrobe,
+        96,
+        &[Golden, GoldenMod(None), Stbn],
+        &mut NoiseCache::default(),
+    );
+    let Some(Extra::Strobe(s)) = &r.extra else {
+        panic!("strobe results")
+    };
+    let by = |n: &str| s.noises.iter().find(|x| x.name == n).unwrap();
+    let (g, gm, st) = (by("golden"), by("golden-mod"), by("stbn"));
+    // §3.5 fig. 9: golden ratio's per-frame spectra are uneven, STBN's even.
+    assert!(g.max / g.min > 10.0 * (st.max / st.min), "{g:?} {st:?}");
+    assert!(
+        st.max < g.mean,
+        "every STBN frame bluer than the average golden-ratio frame"
+    );
+    // Fig. 4: the restart of golden-mod (period = depth 32) raises the EMA error after it.
+    let (spike, calm) = (gm.ema_spike.unwrap(), st.ema_spike.unwrap());
+    assert!(
+        spike > 1.1 && spike > calm,
+        "golden-mod ×{spike}, stbn ×{calm}"
+    );
+    assert!(g.ema_spike.unwrap() < spike);
+}
+
+#[test]
+fn stratified_converges_best_only_once_every_slice_is_used() {
+    let r = run(
+        SceneName::Stratified,
+        32,
+        &[Stratified, Stbn],
+        &mut NoiseCache::default(),
+    );
+    // §4.3: not progressive (worse than STBN early), very good with all 32 samples.
+    for k in [2, 4, 8] {
+        assert!(mc(&r, "stratified", k) > mc(&r, "stbn", k), "MC {k}");
+    }
+    let raw = |n: &str| r.noise(n).unwrap().mc.at(32).0;
+    assert!(raw("stratified") < raw("stbn"), "MC 32 raw");
+    assert!(
+        mc(&r, "stratified", 32) < mc(&r, "stbn", 32),
+        "MC 32 blurred"
+    );
+}
+
+#[test]
+fn thresholded_stbn_keeps_blue_spectra_and_sparse_sampling_covers_more() {
+    let r = run(
+        SceneName::Points,
+        32,
+        &[White, Stbn],
+        &mut NoiseCache::default(),
+    );
+    let Some(Extra::Points(p)) = &r.extra else {
+        panic!("points results")
+    };
+    let (w, s) = (&p.point_sets[0], &p.point_sets[1]);
+    for i in 0..3 {
+        // §4.4 fig. 14: blue over space and over time at every density.
+        assert!(
+            s.xy_low_frequency[i].unwrap() < 0.2 * w.xy_low_frequency[i].unwrap(),
+            "t {i}"
+        );
+        assert!(
+            s.z_low_frequency[i].unwrap() < w.z_low_frequency[i].unwrap(),
+            "t {i}"
+        );
+    }
+    // Fig. 16: STBN covers new pixels each frame, white noise repeats some.
+    let (cw, cs) = (&p.sparse[0].coverage, &p.sparse[1].coverage);
+    assert!(
+        cs[4] > cw[4] + 0.1,
+        "after 5 frames: stbn {} white {}",
+        cs[4],
+        cw[4]
+    );
+}

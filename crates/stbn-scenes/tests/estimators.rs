@@ -1,0 +1,169 @@
+//! The scenes' estimators: unbiased with uniform values, and white noise converges like
+//! k^-1/2 under Monte Carlo.
+
+use ndarray::Array3;
+use stbn_core::rng::SplitMix64;
+use stbn_scenes::{
+    Noise, NoiseCache, NoiseKind, Opacity, Reads, SceneConfig, SceneName, log_log_slope, run_scene,
+    scene_renderer,
+};
+
+#[test]
+fn white_noise_mc_error_on_transparency_falls_like_inverse_sqrt_k() {
+    let config = SceneConfig::builder(64, 64)
+        .frames(32)
+        .depth(32)
+        .build()
+        .unwrap();
+    let r = run_scene(
+        SceneName::Transparency,
+        &config,
+        &[Noise::Kind(NoiseKind::White)],
+        &mut NoiseCache::default(),
+    )
+    .unwrap();
+    let mc = &r.noises[0].mc;
+    let k: Vec<f64> = (1..=32).map(f64::from).collect();
+    for (what, y) in [("raw", &mc.rmse), ("blurred", &mc.rmse_blurred)] {
+        let slope = log_log_slope(&k, y);
+        assert!((-0.6..=-0.4).contains(&slope), "{what} slope {slope}");
+    }
+}
+
+/// Mean of many frames rendered from i.i.d. uniform values, against the truth: the bias over
+/// the whole image within 5 standard errors, every pixel within 5.5.
+fn assert_unbiased(scene: SceneName, opacity: Opacity) {
+    let (w, h) = (24, 20);
+    let config = SceneConfig::builder(w, h).opacity(opacity).build().unwrap();
+    let r = scene_renderer(scene, &config);
+    let Reads::Scalars { per_pixel, .. } = r.reads() else {
+        panic!("{scene:?} reads scalars")
+    };
+    let truth = r.truth();
+    let frames = 4096;
+    let mut rng = SplitMix64::new(11, 0);
+    let mut sum = Array3::<f64>::zeros(truth.dim());
+    let mut sq = Array3::<f64>::zeros(truth.dim());
+    let mut out = Array3::<f32>::zeros(truth.dim());
+    for _ in 0..frames {
+        let values = Array3::from_shape_simple_fn((per_pixel, h, w), || rng.next_f64() as f32);
+        r.render(values.view(), out.view_mut());
+        sum.zip_mut_with(&out, |s, &o| *s += o as f64);
+        sq.zip_mut_with(&out, |s, &o| *s += (o as f64).powi(2));
+    }
+    let n = frames as f64;
+    let mut bias = 0.0;
+    let mut var_sum = 0.0;
+    for ((s, q), t) in sum.iter().zip(&sq).zip(truth.iter()) {
+        let mean = s / n;
+        let var = (q / n - mean * mean).max(0.0);
+        let se = (var / n).sqrt();
+        assert!(
+            (mean - *t as f64).abs() <= 5.5 * se + 1e-6,
+            "{scene:?}: pixel mean {mean} vs truth {t} (se {se})"
+        );
+        bias += mean - *t as f64;
+        var_sum += var;
+    }
+    let cells = truth.len() as f64;
+    let se_all = (var_sum / n).sqrt() / cells;
+    assert!(
+        (bias / cells).abs() <= 5.0 * se_all + 1e-7,
+        "{scene:?}: mean bias {} (se {se_all})",
+        bias / cells
+    );
+}
+
+#[test]
+fn every_scene_estimate_is_unbiased() {
+    for scene in SceneName::ALL {
+        assert_unbiased(scene, Opacity::Constant(0.9));
+    }
+    assert_unbiased(SceneName::Transparency, Opacity::Gradient);
+    assert_unbiased(SceneName::Transparency, Opacity::Constant(0.0));
+    assert_unbiased(SceneName::Transparency, Opacity::Constant(1.0));
+}
+
+#[test]
+fn stiff_settings_stay_finite() {
+    // EMA alpha near 0 and 1, a huge blur, frames far ahead, an odd tiny image.
+    for (alpha, sigma, first) in [(1e-9, 1.0, 0u64), (1.0, 7.0, 0), (0.1, 1.0, 1 << 40)] {
+        let config = SceneConfig::builder(61, 61)
+            .frames(6)
+            .depth(3)
+            .ema_alpha(alpha)
+            .blur_sigma(sigma)
+            .first_frame(first)
+            .build()
+            .unwrap();
+        let noises = [
+            Noise::Kind(NoiseKind::GoldenNaive),
+            Noise::Kind(NoiseKind::Stbn),
+            Noise::Kind(NoiseKind::Ign),
+        ];
+        let r = run_scene(
+            SceneName::Dither,
+            &config,
+            &noises,
+            &mut NoiseCache::default(),
+        )
+        .unwrap();
+        for n in &r.noises {
+            for c in [&n.frame, &n.mc, &n.ema] {
+                assert!(
+                    c.rmse
+                        .iter()
+                        .chain(&c.rmse_blurred)
+                        .all(|v| v.is_finite() && *v >= 0.0)
+                );
+            }
+        }
+        if alpha == 1.0 {
+            // EMA with α 1 is the last frame.
+            assert_eq!(r.noises[1].ema.rmse, r.noises[1].frame.rmse);
+        }
+    }
+}
+
+#[test]
+fn file_masks_that_do_not_fit_are_refused() {
+    let config = SceneConfig::builder(16, 16).frames(4).build().unwrap();
+    let flat = stbn_core::ScalarMask::new(&[16, 16], vec![0.5; 256]).unwrap();
+    let noise = Noise::Mask {
+        name: "flat".into(),
+        mask: std::sync::Arc::new(flat),
+    };
+    let e = run_scene(
+        SceneName::Transparency,
+        &config,
+        &[noise],
+        &mut NoiseCache::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("'flat'") && e.contains("no frames"), "{e}");
+    let small = stbn_core::ScalarMask::new(&[8, 8, 4], vec![0.5; 256]).unwrap();
+    let noise = Noise::Mask {
+        name: "small".into(),
+        mask: std::sync::Arc::new(small),
+    };
+    // Tiled renders accept any tile; the point-set analyses need the image size.
+    assert!(
+        run_scene(
+            SceneName::Transparency,
+            &config,
+            std::slice::from_ref(&noise),
+            &mut NoiseCache::default()
+        )
+        .is_ok()
+    );
+    let e = run_scene(
+        SceneName::Points,
+        &config,
+        &[noise],
+        &mut NoiseCache::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("8x8"), "{e}");
+}
