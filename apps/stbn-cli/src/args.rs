@@ -116,6 +116,19 @@ pub struct GenerateArgs {
     /// Kind image: the gray PNG whose luminance is the density of the 2-D points.
     #[arg(long)]
     pub importance: Option<PathBuf>,
+    /// Kind fast: the spatial filter (x, y): gauss:SIGMA, box:W, binomial:N.
+    #[arg(long, default_value = "gauss:1.3435")]
+    pub filter_xy: stbn_core::Filter,
+    /// Kind fast: the temporal filter (z): ema:ALPHA, ema:ALPHA:BETA, gauss:SIGMA, box:W, binomial:N.
+    #[arg(long, default_value = "ema:0.1")]
+    pub filter_z: stbn_core::Filter,
+    /// Kind fast: product (one group, both filters applied) or separate:W (XY and Z groups
+    /// weighted W and 1 − W).
+    #[arg(long, default_value = "product")]
+    pub combine: stbn_core::Combine,
+    /// Kind fast: time of the swap polish with FAST's loss after void and cluster (0s: none).
+    #[arg(long, default_value = "0s", value_parser = humantime::parse_duration)]
+    pub polish: std::time::Duration,
 }
 
 #[derive(Debug, Args)]

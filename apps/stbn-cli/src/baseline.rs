@@ -14,11 +14,13 @@ use crate::generate::{configure, numbers, output_format, report};
 use crate::progress::Bar;
 
 /// Every `--kind`.
-pub const KIND_NAMES: &str = "stbn, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton, vec1, vec2, vec3, vec4, circle, sphere, hemisphere, image";
+pub const KIND_NAMES: &str = "stbn, fast, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton, vec1, vec2, vec3, vec4, circle, sphere, hemisphere, image";
 
 /// What `--kind` asks for.
 pub enum Kind {
     Stbn,
+    /// Filter-adapted void and cluster (FAST's loss).
+    Fast,
     Baseline(BaselineKind),
     Curve(Curve),
     Vector(stbn_core::swap::SampleSpace),
@@ -27,6 +29,7 @@ pub enum Kind {
 pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
     Ok(match args.kind.trim().to_ascii_lowercase().as_str() {
         "stbn" => Kind::Stbn,
+        "fast" => Kind::Fast,
         "white" => Kind::Baseline(BaselineKind::White),
         "indep2d" => Kind::Baseline(BaselineKind::Independent2d),
         "golden" => Kind::Baseline(BaselineKind::Golden),
@@ -57,7 +60,7 @@ pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
 
 pub fn run(args: &GenerateArgs, kind: Kind) -> Result<(), CliError> {
     match kind {
-        Kind::Stbn => unreachable!("handled by generate"),
+        Kind::Stbn | Kind::Fast => unreachable!("handled by generate"),
         Kind::Baseline(k) => run_baseline(args, k),
         Kind::Curve(c) => run_curve(args, c),
         Kind::Vector(space) => crate::vector::run(args, space),

@@ -12,7 +12,7 @@ use crate::quality::{fmt, fmt_temporal, nvidia, scores};
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     match crate::baseline::parse_kind(args)? {
-        crate::baseline::Kind::Stbn => run_stbn(args),
+        crate::baseline::Kind::Stbn | crate::baseline::Kind::Fast => run_stbn(args),
         other => crate::baseline::run(args, other),
     }
 }
@@ -29,17 +29,25 @@ fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     let ranks = config.generate(&mut bar)?;
     bar.finish();
     let secs = start.elapsed().as_secs_f64();
+    let ranks = if config.filter().is_some() && !args.polish.is_zero() {
+        crate::polish::run(&config, ranks, args)?
+    } else {
+        ranks
+    };
     let ranks = if args.per_slice {
         ranks.per_slice()
     } else {
         ranks
     };
     let shape = config.shape();
+    let kernel = match config.filter() {
+        Some(f) => format!("filter {} x {}, {:?}", f.spatial, f.temporal, f.combine),
+        None => format!("sigma {}", join(config.sigma())),
+    };
     outln!(
-        "generated {} {} (sigma {}, seed {}) in {secs:.3} s ({:.2} M ranks/s)",
+        "generated {} {} ({kernel}, seed {}) in {secs:.3} s ({:.2} M ranks/s)",
         shape.size_string(),
         config.groups(),
-        join(config.sigma()),
         config.seed(),
         shape.cells() as f64 / secs.max(1e-9) / 1e6
     );
@@ -70,7 +78,17 @@ fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
             Truncation::Cutoff(c) => Some(c),
             Truncation::None => None,
         },
-        algorithm: "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
+        algorithm: match config.filter() {
+            Some(_) => format!(
+                "filter-adapted void-and-cluster ({kernel}; FAST's loss), fixed-point energies{}",
+                if args.polish.is_zero() {
+                    String::new()
+                } else {
+                    format!(", swap polish {:?}", args.polish)
+                }
+            ),
+            None => "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
+        },
         crate_version: env!("CARGO_PKG_VERSION").into(),
         wall_time_s: secs,
     };
@@ -150,6 +168,16 @@ pub fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliErr
         });
     if let Some(g) = &args.groups {
         b = b.groups(AxisGroups::parse(g)?);
+    }
+    if matches!(
+        crate::baseline::parse_kind(args)?,
+        crate::baseline::Kind::Fast
+    ) {
+        b = b.filter(stbn_core::FilterSpec {
+            spatial: args.filter_xy,
+            temporal: args.filter_z,
+            combine: args.combine,
+        });
     }
     if let Some(w) = &args.weights {
         b = b.weights(&numbers("weights", w)?);

@@ -15,6 +15,7 @@ mod compare;
 mod error;
 mod experiment;
 mod generate;
+mod polish;
 mod progress;
 mod quality;
 mod vector;

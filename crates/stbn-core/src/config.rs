@@ -1,5 +1,6 @@
 //! The validated configuration of the void-and-cluster generator.
 
+use crate::filter::{Combine, FilterSpec};
 use crate::kernel::{Kernel, Truncation, kernel_entries};
 use crate::{AxisGroups, CoreError, Shape};
 
@@ -26,6 +27,7 @@ pub struct VoidAndClusterBuilder {
     seed: u64,
     truncation: Truncation,
     memory_limit: u64,
+    filter: Option<FilterSpec>,
 }
 
 impl VoidAndClusterBuilder {
@@ -43,7 +45,17 @@ impl VoidAndClusterBuilder {
             seed: 0,
             truncation: Truncation::default(),
             memory_limit: DEFAULT_MEMORY_LIMIT,
+            filter: None,
         }
+    }
+
+    /// Uses the self-correlation of a renderer's filter as the energy kernel instead of
+    /// eq. 1's Gaussians (filter-adapted masks, FAST's loss; design notes §11). The groups
+    /// follow the filter's combination (product: one group; separate: XY and the rest), σ
+    /// and weights are not used, and the truncation's cutoff applies to F.
+    pub fn filter(mut self, spec: FilterSpec) -> Self {
+        self.filter = Some(spec);
+        self
     }
 
     /// Axis groups.
@@ -101,13 +113,29 @@ impl VoidAndClusterBuilder {
             shape = shape.with_non_toroidal(a)?;
         }
         let nd = shape.ndim();
-        let groups = match self.groups {
-            Some(g) => g,
-            None => default_groups(nd),
+        let groups = match (self.filter, self.groups) {
+            (Some(f), _) => match f.combine {
+                Combine::Product => AxisGroups::single(nd),
+                Combine::Separate(_) if nd >= 3 => AxisGroups::parse(&format!("2Dx{}D", nd - 2))?,
+                Combine::Separate(_) => {
+                    return Err(CoreError::InvalidParameter(
+                        "separate filters need a time axis; expected a W×H×Z shape".into(),
+                    ));
+                }
+            },
+            (None, Some(g)) => g,
+            (None, None) => default_groups(nd),
         };
         groups.check_axes(nd)?;
         let sigma = crate::config::sigma_per_axis(&self.sigma, nd)?;
-        let weights = self.weights.unwrap_or_else(|| vec![1.0; groups.len()]);
+        let weights = match self.filter {
+            Some(FilterSpec {
+                combine: Combine::Separate(w),
+                ..
+            }) => vec![w, 1.0 - w],
+            Some(_) => vec![1.0],
+            None => self.weights.unwrap_or_else(|| vec![1.0; groups.len()]),
+        };
         if weights.len() != groups.len() || weights.iter().any(|w| !(w.is_finite() && *w > 0.0)) {
             return Err(CoreError::InvalidWeights(format!(
                 "{weights:?} for {} groups",
@@ -123,7 +151,20 @@ impl VoidAndClusterBuilder {
             return Err(CoreError::InvalidCutoff(c));
         }
         let axis_groups = groups.groups();
-        let entries = kernel_entries(&shape, &axis_groups, &sigma, self.truncation);
+        let filtered = match self.filter {
+            Some(f) => {
+                let cutoff = match self.truncation {
+                    Truncation::Cutoff(c) => c,
+                    Truncation::None => 0.0,
+                };
+                Some(Kernel::from_filter(&shape, &f, cutoff)?.0)
+            }
+            None => None,
+        };
+        let entries = match &filtered {
+            Some(k) => k.groups.iter().map(|g| g.table.len() as u64).sum(),
+            None => kernel_entries(&shape, &axis_groups, &sigma, self.truncation),
+        };
         let needed = (shape.cells() as u64)
             .saturating_mul(BYTES_PER_CELL)
             .saturating_add(entries.saturating_mul(12));
@@ -133,7 +174,10 @@ impl VoidAndClusterBuilder {
                 limit: self.memory_limit,
             });
         }
-        let kernel = Kernel::build(&shape, &axis_groups, &sigma, &weights, self.truncation)?;
+        let kernel = match filtered {
+            Some(k) => k,
+            None => Kernel::build(&shape, &axis_groups, &sigma, &weights, self.truncation)?,
+        };
         Ok(VoidAndCluster {
             shape,
             groups,
@@ -143,6 +187,7 @@ impl VoidAndClusterBuilder {
             seed: self.seed,
             truncation: self.truncation,
             kernel,
+            filter: self.filter,
         })
     }
 }
@@ -186,6 +231,7 @@ pub struct VoidAndCluster {
     pub(crate) seed: u64,
     pub(crate) truncation: Truncation,
     pub(crate) kernel: Kernel,
+    pub(crate) filter: Option<FilterSpec>,
 }
 
 impl VoidAndCluster {
@@ -217,6 +263,11 @@ impl VoidAndCluster {
     pub fn truncation(&self) -> Truncation {
         self.truncation
     }
+    /// The renderer's filter whose self-correlation is the kernel, if any.
+    pub fn filter(&self) -> Option<&FilterSpec> {
+        self.filter.as_ref()
+    }
+
     /// The quantized kernel.
     pub fn kernel(&self) -> &Kernel {
         &self.kernel

@@ -176,37 +176,128 @@ impl Kernel {
             real.push(t);
             ranges_all.push(ranges);
         }
-        let entries: u64 = real.iter().map(|t| t.len() as u64).sum();
-        let total: f64 = 1.0 + real.iter().flatten().sum::<f64>();
-        let limit = MAX_ENERGY as f64;
-        let mut scale =
-            PREFERRED_SCALE.min(((limit - entries as f64) / total).max(0.0).floor() as u64);
-        loop {
-            if scale < MIN_SCALE {
-                return Err(CoreError::KernelTooLarge { entries });
-            }
-            let quant = |v: f64| (v * scale as f64).round() as u64;
-            let sum: u64 = scale + real.iter().flatten().map(|&v| quant(v)).sum::<u64>();
-            if sum <= MAX_ENERGY {
-                let groups = groups
-                    .iter()
-                    .zip(ranges_all)
-                    .zip(&real)
-                    .map(|((g, ranges), t)| GroupKernel {
-                        axes: g.clone(),
-                        ranges,
-                        table: t.iter().map(|&v| quant(v) as u32).collect(),
-                    })
-                    .collect();
-                return Ok(Kernel {
-                    scale,
-                    self_term: scale as u32,
-                    groups,
-                    max_energy: sum,
-                });
-            }
-            scale = scale * 99 / 100;
+        quantize(groups, ranges_all, real)
+    }
+
+    /// The kernel of a renderer's filter (design notes §11): per axis the self-correlation
+    /// F of its filter, cut where it falls below `cutoff` of its centre, combined as one
+    /// product group or as XY and Z groups weighted w and 1 − w; the self term is 1. Returns
+    /// the groups too. Every axis must wrap.
+    pub fn from_filter(
+        shape: &Shape,
+        spec: &crate::filter::FilterSpec,
+        cutoff: f64,
+    ) -> Result<(Self, Vec<Vec<usize>>), CoreError> {
+        use crate::filter::Combine;
+        let nd = shape.ndim();
+        if let Some(a) = shape.toroidal().iter().position(|t| !t) {
+            return Err(CoreError::InvalidParameter(format!(
+                "filter-adapted masks need toroidal axes; axis {} is not",
+                crate::axis_name(a)
+            )));
         }
+        let mut per_axis = Vec::with_capacity(nd);
+        for (a, &n) in shape.dims().iter().enumerate() {
+            let f = if a < 2 { spec.spatial } else { spec.temporal };
+            f.check(n, crate::axis_name(a))?;
+            let corr = f.self_correlation(n);
+            let cap = n / 2;
+            let r = (0..=cap)
+                .rev()
+                .find(|&d| corr[d] >= cutoff * corr[0])
+                .unwrap_or(0) as i32;
+            let lo = if n.is_multiple_of(2) && r as usize == cap && r > 0 {
+                -r + 1
+            } else {
+                -r
+            };
+            per_axis.push((AxisRange { lo, hi: r }, corr));
+        }
+        let value = |a: usize, d: i32| {
+            let (_, corr) = &per_axis[a];
+            corr[d.rem_euclid(corr.len() as i32) as usize]
+        };
+        let (groups, weights): (Vec<Vec<usize>>, Vec<f64>) = match spec.combine {
+            Combine::Product => (vec![(0..nd).collect()], vec![1.0]),
+            Combine::Separate(w) => {
+                if nd < 3 {
+                    return Err(CoreError::InvalidParameter(
+                        "separate filters need a time axis; expected a W×H×Z shape".into(),
+                    ));
+                }
+                (vec![vec![0, 1], (2..nd).collect()], vec![w, 1.0 - w])
+            }
+        };
+        // Centre of each group's table, so that the self term (their weighted sum) is 1.
+        let centres: Vec<f64> = groups
+            .iter()
+            .map(|g| g.iter().map(|&a| value(a, 0)).product::<f64>())
+            .collect();
+        let norm: f64 = centres.iter().zip(&weights).map(|(c, w)| c * w).sum();
+        let mut real = Vec::with_capacity(groups.len());
+        let mut ranges_all = Vec::with_capacity(groups.len());
+        for (g, &w) in groups.iter().zip(&weights) {
+            let ranges: Vec<AxisRange> = g.iter().map(|&a| per_axis[a].0).collect();
+            let len: usize = ranges.iter().map(|r| r.len()).product();
+            let mut t = vec![0f64; len];
+            let mut d = vec![0i32; g.len()];
+            for (i, slot) in t.iter_mut().enumerate() {
+                let mut rest = i;
+                for (k, r) in ranges.iter().enumerate() {
+                    d[k] = r.lo + (rest % r.len()) as i32;
+                    rest /= r.len();
+                }
+                if d.iter().any(|&o| o != 0) {
+                    *slot = w / norm
+                        * g.iter()
+                            .zip(&d)
+                            .map(|(&a, &o)| value(a, o))
+                            .product::<f64>();
+                }
+            }
+            real.push(t);
+            ranges_all.push(ranges);
+        }
+        Ok((quantize(&groups, ranges_all, real)?, groups))
+    }
+}
+
+/// The largest fixed-point scale (at most 2^24 for 1.0) at which every entry, rounded, plus
+/// the self term sums below 2^31.
+fn quantize(
+    groups: &[Vec<usize>],
+    ranges_all: Vec<Vec<AxisRange>>,
+    real: Vec<Vec<f64>>,
+) -> Result<Kernel, CoreError> {
+    let entries: u64 = real.iter().map(|t| t.len() as u64).sum();
+    let total: f64 = 1.0 + real.iter().flatten().sum::<f64>();
+    let limit = MAX_ENERGY as f64;
+    let mut scale = PREFERRED_SCALE.min(((limit - entries as f64) / total).max(0.0).floor() as u64);
+    loop {
+        if scale < MIN_SCALE {
+            return Err(CoreError::KernelTooLarge { entries });
+        }
+        let quant = |v: f64| (v * scale as f64).round() as u64;
+        let sum: u64 = scale + real.iter().flatten().map(|&v| quant(v)).sum::<u64>();
+        if sum <= MAX_ENERGY {
+            let groups = groups
+                .iter()
+                .zip(ranges_all)
+                .zip(&real)
+                .map(|((g, ranges), t)| GroupKernel {
+                    axes: g.clone(),
+                    ranges,
+                    table: t.iter().map(|&v| quant(v) as u32).collect(),
+                })
+                .collect();
+            return Ok(Kernel {
+                scale,
+                self_term: scale as u32,
+                groups,
+                max_energy: sum,
+            });
+        }
+        scale = scale * 99 / 100;
     }
 }
 

@@ -24,6 +24,7 @@ pub mod baselines;
 mod config;
 pub mod curves;
 mod error;
+pub mod filter;
 mod groups;
 pub mod kernel;
 mod mask;
@@ -42,6 +43,7 @@ pub use config::{
     VoidAndClusterBuilder, default_groups,
 };
 pub use error::CoreError;
+pub use filter::{Combine, Filter, FilterSpec};
 pub use groups::AxisGroups;
 pub use kernel::Truncation;
 pub use mask::ScalarMask;

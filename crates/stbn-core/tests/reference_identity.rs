@@ -135,3 +135,46 @@ fn incremental_energy_does_not_drift() {
     println!("max drift between incremental and recomputed energy: {drift}");
     assert_eq!(drift, 0);
 }
+
+#[test]
+fn filter_kernels_match_the_reference() {
+    use stbn_core::{Combine, Filter, FilterSpec};
+    let specs = [
+        FilterSpec::default(),
+        FilterSpec {
+            combine: Combine::Separate(0.5),
+            ..FilterSpec::default()
+        },
+        FilterSpec {
+            spatial: Filter::Box(3),
+            temporal: Filter::WeightedEma {
+                alpha: 0.1,
+                beta: 0.1,
+            },
+            combine: Combine::Product,
+        },
+        FilterSpec {
+            spatial: Filter::Binomial(1),
+            temporal: Filter::Gauss(1.0),
+            combine: Combine::Separate(0.3),
+        },
+    ];
+    for spec in specs {
+        for dims in [&[8, 8, 6][..], &[7, 5, 9], &[6, 6, 2]] {
+            check(
+                VoidAndClusterBuilder::new(dims)
+                    .filter(spec)
+                    .seed(2)
+                    .build()
+                    .unwrap(),
+            );
+        }
+    }
+    // 2-D: the product of the spatial filter alone.
+    check(
+        VoidAndClusterBuilder::new(&[9, 7])
+            .filter(FilterSpec::default())
+            .build()
+            .unwrap(),
+    );
+}

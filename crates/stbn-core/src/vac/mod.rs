@@ -14,12 +14,14 @@
 //! [`reference::generate`] recomputes every energy from scratch at every step, for tests.
 
 mod fast;
+mod polish;
 pub mod reference;
 mod simd;
 mod tree;
 mod window;
 
 pub use fast::incremental_energy;
+pub use polish::{PolishBudget, PolishOutcome, fast_loss, swap_delta};
 
 use crate::rng::permutation;
 
