@@ -78,6 +78,28 @@ fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {
             String::from_utf8_lossy(&o.stderr)
         );
     }
+    // Vectors with FAST's vector loss.
+    let o = stbn(
+        &[
+            "generate", "--kind", "fast", "--space", "circle", "--size", "16x16x4", "--swaps",
+            "2000", "--format", "npy-f32", "--out", "v", "-q",
+        ],
+        &dir,
+    );
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        text.contains("circle for filter gauss:1.3435 x ema:0.1"),
+        "{text}"
+    );
+    assert!(text.contains("half-space integrands"), "{text}");
+    let m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("v/manifest.json")).unwrap()).unwrap();
+    assert_eq!(m["channels"], 2);
+    assert!(
+        m["algorithm"].as_str().unwrap().contains("Arc distance"),
+        "{m}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -100,6 +122,11 @@ fn bad_filters_are_one_line_exit_2_and_write_nothing() {
             "time axis",
         ),
         (&["--polish", "soon"], "soon"),
+        (&["--space", "torus"], "torus"),
+        (
+            &["--space", "vec2", "--format", "png16"],
+            "vector masks are written",
+        ),
     ] {
         let mut full = vec!["generate", "--kind", "fast", "--out", "never"];
         if !args.contains(&"--size") {

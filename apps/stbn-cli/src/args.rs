@@ -126,9 +126,49 @@ pub struct GenerateArgs {
     /// weighted W and 1 − W).
     #[arg(long, default_value = "product")]
     pub combine: stbn_core::Combine,
-    /// Kind fast: time of the swap polish with FAST's loss after void and cluster (0s: none).
-    #[arg(long, default_value = "0s", value_parser = humantime::parse_duration)]
-    pub polish: std::time::Duration,
+    /// Kind fast: time of the swap polish with FAST's loss (scalars: after void and cluster,
+    /// default none; vectors: from the initial values, default 10s).
+    #[arg(long, value_parser = humantime::parse_duration)]
+    pub polish: Option<std::time::Duration>,
+    /// Kind fast: make vectors of this sample space with FAST's vector loss instead of a
+    /// scalar mask.
+    #[arg(long, value_enum)]
+    pub space: Option<SpaceArg>,
+}
+
+/// Sample spaces of filter-adapted vector masks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SpaceArg {
+    /// Uniform in [−1, 1].
+    Vec1,
+    /// Uniform in [−1, 1]².
+    Vec2,
+    /// Uniform in [−1, 1]³.
+    Vec3,
+    /// Uniform in [−1, 1]⁴.
+    Vec4,
+    /// Unit vectors in 2-D.
+    Circle,
+    /// Unit vectors in 3-D.
+    Sphere,
+    /// Cosine-weighted unit vectors, z ≥ 0.
+    Hemisphere,
+}
+
+impl SpaceArg {
+    /// The sample space.
+    pub fn space(self) -> stbn_core::swap::SampleSpace {
+        use stbn_core::swap::SampleSpace;
+        match self {
+            SpaceArg::Vec1 => SampleSpace::Uniform(1),
+            SpaceArg::Vec2 => SampleSpace::Uniform(2),
+            SpaceArg::Vec3 => SampleSpace::Uniform(3),
+            SpaceArg::Vec4 => SampleSpace::Uniform(4),
+            SpaceArg::Circle => SampleSpace::Circle,
+            SpaceArg::Sphere => SampleSpace::Sphere,
+            SpaceArg::Hemisphere => SampleSpace::Hemisphere,
+        }
+    }
 }
 
 #[derive(Debug, Args)]

@@ -12,6 +12,7 @@ use crate::quality::{fmt, fmt_temporal, nvidia, scores};
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     match crate::baseline::parse_kind(args)? {
+        crate::baseline::Kind::Fast if args.space.is_some() => crate::fast_vectors::run(args),
         crate::baseline::Kind::Stbn | crate::baseline::Kind::Fast => run_stbn(args),
         other => crate::baseline::run(args, other),
     }
@@ -29,7 +30,7 @@ fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     let ranks = config.generate(&mut bar)?;
     bar.finish();
     let secs = start.elapsed().as_secs_f64();
-    let ranks = if config.filter().is_some() && !args.polish.is_zero() {
+    let ranks = if config.filter().is_some() && args.polish.is_some_and(|d| !d.is_zero()) {
         crate::polish::run(&config, ranks, args)?
     } else {
         ranks
@@ -81,10 +82,9 @@ fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
         algorithm: match config.filter() {
             Some(_) => format!(
                 "filter-adapted void-and-cluster ({kernel}; FAST's loss), fixed-point energies{}",
-                if args.polish.is_zero() {
-                    String::new()
-                } else {
-                    format!(", swap polish {:?}", args.polish)
+                match args.polish {
+                    Some(d) if !d.is_zero() => format!(", swap polish {d:?}"),
+                    _ => String::new(),
                 }
             ),
             None => "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),

@@ -14,6 +14,7 @@ mod baseline;
 mod compare;
 mod error;
 mod experiment;
+mod fast_vectors;
 mod generate;
 mod polish;
 mod progress;

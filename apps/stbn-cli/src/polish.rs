@@ -26,7 +26,7 @@ fn metric(ranks: &Ranks) -> Option<f64> {
 /// Polishes `ranks` for `args.polish` (or `args.swaps` proposals), printing and tracing
 /// (seconds, proposals, accepted, ΔL, FAST metric) after each segment.
 pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result<Ranks, CliError> {
-    let total = args.polish;
+    let total = args.polish.unwrap_or_default();
     let start = Instant::now();
     let mut ranks = ranks;
     let mut csv = String::from("elapsed_s,swaps,accepted,loss_change,fast_metric\n");

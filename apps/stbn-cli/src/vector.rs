@@ -148,26 +148,61 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
             path.display()
         );
     }
-    let alpha: Vec<u8> = out
-        .mask
+    let algorithm = format!(
+        "swap optimization: value sigma {}, distance {}, {} swaps proposed, {} accepted{}",
+        opt.value_sigma(),
+        opt.distance().name(),
+        last.proposed,
+        last.accepted,
+        if args.stratified_time {
+            ", stratified over time"
+        } else {
+            ""
+        }
+    );
+    let what = Written {
+        space,
+        groups: opt.groups().to_string(),
+        sigma: opt.sigma().to_vec(),
+        algorithm,
+        secs,
+    };
+    write(args, &out.mask, format, &what)
+}
+
+/// How a vector mask was made, for its file names and manifest.
+pub struct Written<'a> {
+    pub space: &'a SampleSpace,
+    pub groups: String,
+    pub sigma: Vec<f64>,
+    pub algorithm: String,
+    pub secs: f64,
+}
+
+/// Writes a vector mask (RGBA PNG with the pdf as alpha, npy-f32 or exr) and its manifest,
+/// then prints its half-space report.
+pub fn write(
+    args: &GenerateArgs,
+    mask: &VectorMask,
+    format: Format,
+    what: &Written<'_>,
+) -> Result<(), CliError> {
+    let space = what.space;
+    let dims = mask.dims();
+    let size: Vec<String> = dims.iter().map(ToString::to_string).collect();
+    let alpha: Vec<u8> = mask
         .values()
         .chunks(space.dim())
         .map(|v| (space.normalized_pdf(v) * 255.0).round().clamp(0.0, 255.0) as u8)
         .collect();
-    let stem = format!(
-        "stbn_{}_{}_{}",
-        space.name(),
-        opt.groups(),
-        shape.size_string()
-    );
-    let files =
-        stbn_io::write_vectors_with_alpha(&args.out, &stem, &out.mask, format, Some(&alpha))
-            .map_err(output)?;
+    let stem = format!("stbn_{}_{}_{}", space.name(), what.groups, size.join("x"));
+    let files = stbn_io::write_vectors_with_alpha(&args.out, &stem, mask, format, Some(&alpha))
+        .map_err(output)?;
     let manifest = Manifest {
         manifest_version: 1,
         kind: space.name(),
         channels: space.dim(),
-        shape: shape.dims().to_vec(),
+        shape: dims.to_vec(),
         format: format.name().into(),
         files,
         values: match format {
@@ -177,29 +212,18 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
             _ => "f32 components, shape (..., Z, Y, X, C)",
         }
         .into(),
-        groups: opt.groups().to_string(),
-        sigma: opt.sigma().to_vec(),
-        toroidal: shape.toroidal().to_vec(),
-        seed: opt.seed(),
-        algorithm: format!(
-            "swap optimization: value sigma {}, distance {}, {} swaps proposed, {} accepted{}",
-            opt.value_sigma(),
-            opt.distance().name(),
-            last.proposed,
-            last.accepted,
-            if args.stratified_time {
-                ", stratified over time"
-            } else {
-                ""
-            }
-        ),
+        groups: what.groups.clone(),
+        sigma: what.sigma.clone(),
+        toroidal: vec![true; dims.len()],
+        seed: args.seed,
+        algorithm: what.algorithm.clone(),
         crate_version: env!("CARGO_PKG_VERSION").into(),
-        wall_time_s: secs,
+        wall_time_s: what.secs,
         ..Manifest::default()
     };
     finish(args, &manifest)?;
     if !args.no_report {
-        vector_report(&out.mask, space);
+        vector_report(mask, space);
     }
     Ok(())
 }

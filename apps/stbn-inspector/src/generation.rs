@@ -11,8 +11,8 @@ use crossbeam_channel::{Receiver, Sender, TrySendError, bounded};
 use serde::{Deserialize, Serialize};
 use stbn_core::baselines::BaselineKind;
 use stbn_core::{
-    AxisGroups, BaselineBuilder, CoreError, Event, Flow, Observer, Phase, Ranks, ScalarMask,
-    VoidAndClusterBuilder,
+    AxisGroups, BaselineBuilder, Combine, CoreError, Event, Filter, FilterSpec, Flow, Observer,
+    Phase, Ranks, ScalarMask, VoidAndClusterBuilder,
 };
 
 use crate::GeneratorSettings;
@@ -34,12 +34,15 @@ pub enum GenKind {
     Bayer,
     /// 2-D vectors by swap optimization (shown: channel 0).
     Vec2,
+    /// Filter-adapted void and cluster (FAST's loss).
+    Fast,
 }
 
 impl GenKind {
     /// Every kind, in menu order.
-    pub const ALL: [GenKind; 7] = [
+    pub const ALL: [GenKind; 8] = [
         GenKind::Stbn,
+        GenKind::Fast,
         GenKind::White,
         GenKind::Independent2d,
         GenKind::Golden,
@@ -58,12 +61,13 @@ impl GenKind {
             GenKind::Ign => "interleaved gradient noise",
             GenKind::Bayer => "Bayer",
             GenKind::Vec2 => "vec2 (swap optimizer)",
+            GenKind::Fast => "filter-adapted (FAST's loss)",
         }
     }
 
     fn baseline(self) -> Option<BaselineKind> {
         Some(match self {
-            GenKind::Stbn | GenKind::Vec2 => return None,
+            GenKind::Stbn | GenKind::Vec2 | GenKind::Fast => return None,
             GenKind::White => BaselineKind::White,
             GenKind::Independent2d => BaselineKind::Independent2d,
             GenKind::Golden => BaselineKind::Golden,
@@ -110,7 +114,18 @@ pub fn configure(s: &GeneratorSettings) -> Result<Job, String> {
                 .sigma(&[s.sigma])
                 .seed(s.seed)
                 .density(s.density);
-            if !s.groups.trim().is_empty() {
+            if s.kind == GenKind::Fast {
+                let parse = |t: &str| t.trim().parse::<Filter>().map_err(|e| e.to_string());
+                b = b.filter(FilterSpec {
+                    spatial: parse(&s.filter_xy)?,
+                    temporal: parse(&s.filter_z)?,
+                    combine: s
+                        .combine
+                        .trim()
+                        .parse::<Combine>()
+                        .map_err(|e| e.to_string())?,
+                });
+            } else if !s.groups.trim().is_empty() {
                 b = b.groups(AxisGroups::parse(s.groups.trim()).map_err(|e| e.to_string())?);
             }
             b.build().map(Job::Stbn).map_err(|e| e.to_string())

@@ -102,6 +102,12 @@ pub struct GeneratorSettings {
     pub density: f64,
     /// Wall-time budget of the swap optimizer, seconds.
     pub time_budget: f64,
+    /// Filter-adapted masks: the spatial filter, e.g. `gauss:1.3435`.
+    pub filter_xy: String,
+    /// Filter-adapted masks: the temporal filter, e.g. `ema:0.1`.
+    pub filter_z: String,
+    /// Filter-adapted masks: `product` or `separate:W`.
+    pub combine: String,
 }
 
 impl Default for GeneratorSettings {
@@ -114,6 +120,9 @@ impl Default for GeneratorSettings {
             seed: 0,
             density: stbn_core::DEFAULT_DENSITY,
             time_budget: 2.0,
+            filter_xy: "gauss:1.3435".into(),
+            filter_z: "ema:0.1".into(),
+            combine: "product".into(),
         }
     }
 }

@@ -174,3 +174,22 @@ fn the_swap_optimizer_runs_to_its_time_budget_and_plots_its_energy() {
     h.get_by_label("energy against seconds (error against run time)");
     h.get_by_label("showing x×y at z 0");
 }
+
+#[test]
+fn a_filter_adapted_mask_starts_from_the_panel_and_bad_filters_are_refused() {
+    let mut settings = Settings::default();
+    settings.generator.kind = GenKind::Fast;
+    settings.generator.size = "16x16x8".into();
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("spatial filter");
+    h.get_by_label("combine");
+    h.get_by_label("Start").click();
+    step_until(&mut h, Duration::from_secs(20), |a| a.mask_dims().is_some());
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Finished));
+    assert_eq!(h.state().mask_dims(), Some(&[16usize, 16, 8][..]));
+    h.state_mut().settings.generator.filter_z = "ema:2".into();
+    h.get_by_label("Start").click();
+    h.step();
+    assert!(h.state().error().unwrap().contains("ema:2"));
+}

@@ -118,3 +118,54 @@ fn a_polish_needs_a_budget() {
     };
     assert!(c.polish(r, &none, &mut Silent).is_err());
 }
+
+#[test]
+fn vector_delta_matches_the_brute_force_loss_and_the_polish_lowers_it() {
+    use stbn_core::VectorMask;
+    use stbn_core::vac::{ValueDistance, vector_fast_loss, vector_swap_delta};
+    let c = VoidAndClusterBuilder::new(&[6, 5, 4])
+        .filter(FilterSpec::default())
+        .build()
+        .unwrap();
+    let mut rng = SplitMix64::new(3, 0);
+    for (d, channels) in [(ValueDistance::Euclidean, 2), (ValueDistance::Arc, 3)] {
+        let values: Vec<f32> = (0..120)
+            .flat_map(|_| {
+                let v: Vec<f64> = (0..channels).map(|_| rng.next_f64() * 2.0 - 1.0).collect();
+                let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                v.into_iter()
+                    .map(move |x| if d == ValueDistance::Arc { x / norm } else { x } as f32)
+            })
+            .collect();
+        let mask = VectorMask::new(&[6, 5, 4], channels, values).unwrap();
+        let base = vector_fast_loss(&c, &mask, d);
+        for _ in 0..30 {
+            let (p, q) = (rng.below(120) as usize, rng.below(120) as usize);
+            if p == q {
+                continue;
+            }
+            let mut v = mask.values().to_vec();
+            for k in 0..channels {
+                v.swap(p * channels + k, q * channels + k);
+            }
+            let swapped = VectorMask::new(&[6, 5, 4], channels, v).unwrap();
+            let want = vector_fast_loss(&c, &swapped, d) - base;
+            let got = vector_swap_delta(&c, &mask, d, p, q);
+            assert!(
+                (got - want).abs() <= 1e-9 * base.abs(),
+                "{d:?} {p} {q}: {got} vs {want}"
+            );
+        }
+        let budget = PolishBudget {
+            swaps: Some(2000),
+            time: None,
+            radius: 2,
+            ..PolishBudget::default()
+        };
+        let out = c.polish_vectors(mask, d, &budget, &mut Silent).unwrap();
+        let after = vector_fast_loss(&c, &out.mask, d);
+        assert!(out.accepted > 0, "{d:?}: random values improve");
+        assert!(after < base, "{d:?}: {base} → {after}");
+        assert!((after - base - out.loss_change).abs() <= 1e-9 * base.abs());
+    }
+}

@@ -67,6 +67,17 @@ fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
                 .labelled_by(l.id);
                 ui.end_row();
             }
+            if g.kind == GenKind::Fast {
+                for (label, field) in [
+                    ("spatial filter", &mut g.filter_xy),
+                    ("temporal filter", &mut g.filter_z),
+                    ("combine", &mut g.combine),
+                ] {
+                    let l = ui.label(label);
+                    ui.text_edit_singleline(field).labelled_by(l.id);
+                    ui.end_row();
+                }
+            }
             if g.kind == GenKind::Vec2 {
                 let l = ui.label("time budget s");
                 ui.add(
@@ -77,14 +88,16 @@ fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
                 .labelled_by(l.id);
                 ui.end_row();
             }
-            let l = ui.label("σ");
-            ui.add(
-                egui::DragValue::new(&mut g.sigma)
-                    .range(0.05..=100.0)
-                    .speed(0.05),
-            )
-            .labelled_by(l.id);
-            ui.end_row();
+            if g.kind != GenKind::Fast {
+                let l = ui.label("σ");
+                ui.add(
+                    egui::DragValue::new(&mut g.sigma)
+                        .range(0.05..=100.0)
+                        .speed(0.05),
+                )
+                .labelled_by(l.id);
+                ui.end_row();
+            }
             let l = ui.label("seed");
             ui.add(egui::DragValue::new(&mut g.seed)).labelled_by(l.id);
             ui.end_row();

@@ -14,14 +14,17 @@
 //! [`reference::generate`] recomputes every energy from scratch at every step, for tests.
 
 mod fast;
+mod neighbours;
 mod polish;
 pub mod reference;
 mod simd;
 mod tree;
+mod vector_polish;
 mod window;
 
 pub use fast::incremental_energy;
 pub use polish::{PolishBudget, PolishOutcome, fast_loss, swap_delta};
+pub use vector_polish::{ValueDistance, VectorPolishOutcome, vector_fast_loss, vector_swap_delta};
 
 use crate::rng::permutation;
 

@@ -5,9 +5,10 @@
 
 use std::time::{Duration, Instant};
 
+use super::neighbours::Neighbours;
 use crate::progress::proceed;
 use crate::rng::SplitMix64;
-use crate::{CoreError, Event, MAX_AXES, Observer, Ranks, VoidAndCluster};
+use crate::{CoreError, Event, Observer, Ranks, VoidAndCluster};
 
 /// Random stream of the polish's proposals.
 const POLISH_STREAM: u64 = 0x0F05_7000;
@@ -52,167 +53,23 @@ pub struct PolishOutcome {
     pub loss_change: i64,
 }
 
-/// One row of a group's kernel: offsets along the group's axes other than x, then the
-/// weights over its x offsets (a single weight if x is not in the group).
-#[derive(Debug, Clone)]
-struct Row {
-    at: [i32; MAX_AXES],
-    weights: Vec<i64>,
+/// Σ over the window of `center` of w·(|a − r_j| − |b − r_j|).
+fn sum(nb: &Neighbours, r: &[u32], center: usize, a: i64, b: i64) -> i64 {
+    let mut total = 0i64;
+    nb.visit(center, |w, j| {
+        let v = r[j] as i64;
+        total += w * ((a - v).abs() - (b - v).abs());
+    });
+    total
 }
 
-#[derive(Debug, Clone)]
-struct Group {
-    /// Group axes other than x.
-    axes: Vec<usize>,
-    has_x: bool,
-    x_lo: i32,
-    rows: Vec<Row>,
-}
-
-/// The kernel as rows of integer weights, with the shape's geometry.
-#[derive(Debug, Clone)]
-struct Neighbours {
-    dims: Vec<usize>,
-    strides: Vec<usize>,
-    groups: Vec<Group>,
-}
-
-impl Neighbours {
-    fn new(config: &VoidAndCluster) -> Self {
-        let shape = config.shape();
-        let groups = config
-            .kernel()
-            .groups
-            .iter()
-            .map(|g| {
-                let xpos = g.axes.iter().position(|&a| a == 0);
-                let x_len = xpos.map_or(1, |p| g.ranges[p].len());
-                let mut rows: Vec<Row> = Vec::new();
-                for (i, chunk) in g.table.chunks(x_len).enumerate() {
-                    let mut rest = i;
-                    let mut at = [0i32; MAX_AXES];
-                    let mut j = 0;
-                    for (k, r) in g.ranges.iter().enumerate() {
-                        if Some(k) == xpos {
-                            continue;
-                        }
-                        at[j] = r.lo + (rest % r.len()) as i32;
-                        rest /= r.len();
-                        j += 1;
-                    }
-                    if chunk.iter().any(|&w| w > 0) {
-                        rows.push(Row {
-                            at,
-                            weights: chunk.iter().map(|&w| w as i64).collect(),
-                        });
-                    }
-                }
-                Group {
-                    axes: g.axes.iter().copied().filter(|&a| a != 0).collect(),
-                    has_x: xpos.is_some(),
-                    x_lo: xpos.map_or(0, |p| g.ranges[p].lo),
-                    rows,
-                }
-            })
-            .collect();
-        Self {
-            dims: shape.dims().to_vec(),
-            strides: shape.strides(),
-            groups,
-        }
-    }
-
-    fn coords(&self, mut i: usize) -> [usize; MAX_AXES] {
-        let mut c = [0; MAX_AXES];
-        for (a, &d) in self.dims.iter().enumerate() {
-            c[a] = i % d;
-            i /= d;
-        }
-        c
-    }
-
-    /// Σ over the kernel window of `center` of w·(|a − r_j| − |b − r_j|).
-    fn sum(&self, r: &[u32], center: usize, a: i64, b: i64) -> i64 {
-        let c = self.coords(center);
-        let nx = self.dims[0] as i64;
-        let mut total = 0i64;
-        for g in &self.groups {
-            for row in &g.rows {
-                let mut base = center as i64 - c[0] as i64;
-                for (j, &ax) in g.axes.iter().enumerate() {
-                    let n = self.dims[ax] as i64;
-                    let p = (c[ax] as i64 + row.at[j] as i64).rem_euclid(n);
-                    base += (p - c[ax] as i64) * self.strides[ax] as i64;
-                }
-                let term = |v: u32| (a - v as i64).abs() - (b - v as i64).abs();
-                if !g.has_x {
-                    total += row.weights[0] * term(r[(base + c[0] as i64) as usize]);
-                    continue;
-                }
-                let x0 = c[0] as i64 + g.x_lo as i64;
-                let len = row.weights.len() as i64;
-                if x0 >= 0 && x0 + len <= nx {
-                    let s = (base + x0) as usize;
-                    total += row
-                        .weights
-                        .iter()
-                        .zip(&r[s..s + len as usize])
-                        .map(|(&w, &v)| w * term(v))
-                        .sum::<i64>();
-                } else {
-                    for (k, &w) in row.weights.iter().enumerate() {
-                        let x = (x0 + k as i64).rem_euclid(nx);
-                        total += w * term(r[(base + x) as usize]);
-                    }
-                }
-            }
-        }
-        total
-    }
-
-    /// F(q − p): the weight of cell q in the window of p.
-    fn weight(&self, p: usize, q: usize) -> i64 {
-        let (cp, cq) = (self.coords(p), self.coords(q));
-        let mut w = 0;
-        for g in &self.groups {
-            let in_group = |a: usize| a == 0 && g.has_x || g.axes.contains(&a);
-            if (0..self.dims.len()).any(|a| !in_group(a) && cp[a] != cq[a]) {
-                continue;
-            }
-            let off = |a: usize| {
-                let n = self.dims[a] as i64;
-                (cq[a] as i64 - cp[a] as i64).rem_euclid(n)
-            };
-            'rows: for row in &g.rows {
-                for (j, &ax) in g.axes.iter().enumerate() {
-                    let n = self.dims[ax] as i64;
-                    if (row.at[j] as i64).rem_euclid(n) != off(ax) {
-                        continue 'rows;
-                    }
-                }
-                if !g.has_x {
-                    w += row.weights[0];
-                    continue;
-                }
-                let nx = self.dims[0] as i64;
-                for (k, &wk) in row.weights.iter().enumerate() {
-                    if (g.x_lo as i64 + k as i64).rem_euclid(nx) == off(0) {
-                        w += wk;
-                    }
-                }
-            }
-        }
-        w
-    }
-
-    /// The change of L if cells p and q exchanged ranks.
-    fn delta(&self, r: &[u32], p: usize, q: usize) -> i64 {
-        let (rp, rq) = (r[p] as i64, r[q] as i64);
-        let d = (rp - rq).abs();
-        let w = self.weight(p, q);
-        // L = −Σ F|Δr| over ordered pairs: the windows of p and q, less their own pair.
-        2 * (self.sum(r, p, rp, rq) + self.sum(r, q, rq, rp) - 2 * w * d)
-    }
+/// The change of L if cells p and q exchanged ranks.
+fn delta(nb: &Neighbours, r: &[u32], p: usize, q: usize) -> i64 {
+    let (rp, rq) = (r[p] as i64, r[q] as i64);
+    let d = (rp - rq).abs();
+    let w = nb.weight(p, q);
+    // L = −Σ F|Δr| over ordered pairs: the windows of p and q, less their own pair.
+    2 * (sum(nb, r, p, rp, rq) + sum(nb, r, q, rq, rp) - 2 * w * d)
 }
 
 /// FAST's loss of `ranks` under the generator's kernel, by brute force over every ordered
@@ -260,7 +117,70 @@ pub fn fast_loss(config: &VoidAndCluster, ranks: &[u32]) -> i128 {
 
 /// The change of FAST's loss if cells `p` and `q` exchanged ranks (what the polish uses).
 pub fn swap_delta(config: &VoidAndCluster, ranks: &[u32], p: usize, q: usize) -> i64 {
-    Neighbours::new(config).delta(ranks, p, q)
+    delta(&Neighbours::new(config), ranks, p, q)
+}
+
+/// The proposal loop shared by the polishes: a random cell and a partner in its slice at
+/// most `radius` away in x and y; `try_swap(p, q)` swaps if that lowers the loss and returns
+/// the loss change so far, or `None` if it did not swap. Returns (proposed, accepted).
+pub(crate) fn drive(
+    dims: &[usize],
+    budget: &PolishBudget,
+    observer: &mut dyn Observer,
+    mut try_swap: impl FnMut(usize, usize) -> Option<f64>,
+) -> Result<(u64, u64), CoreError> {
+    if budget.swaps.is_none() && budget.time.is_none() {
+        return Err(CoreError::InvalidParameter(
+            "a polish needs a swap budget or a time budget".into(),
+        ));
+    }
+    let n: usize = dims.iter().product();
+    let (w, h) = (dims[0], dims.get(1).copied().unwrap_or(1));
+    let s = w * h;
+    let rad = budget.radius.max(1) as i64;
+    let span = (2 * rad + 1) as u64;
+    let mut rng = SplitMix64::new(budget.seed, POLISH_STREAM);
+    let start = Instant::now();
+    let mut next = budget.checkpoint_every;
+    let (mut proposed, mut accepted, mut change) = (0u64, 0u64, 0f64);
+    let mut checkpoint = |proposed, accepted, change| {
+        proceed(observer.event(Event::Checkpoint {
+            elapsed: start.elapsed(),
+            swaps: proposed,
+            accepted,
+            energy: change,
+        }))
+    };
+    loop {
+        if budget.swaps.is_some_and(|m| proposed >= m) {
+            break;
+        }
+        if proposed % 256 == 0 {
+            let elapsed = start.elapsed();
+            let out_of_time = budget.time.is_some_and(|t| elapsed >= t);
+            if elapsed >= next || out_of_time {
+                checkpoint(proposed, accepted, change)?;
+                next = elapsed + budget.checkpoint_every;
+            }
+            if out_of_time {
+                break;
+            }
+        }
+        proposed += 1;
+        let p = rng.below(n as u64) as usize;
+        let (x, y) = ((p % s) % w, (p % s) / w);
+        let qx = (x as i64 + rng.below(span) as i64 - rad).rem_euclid(w as i64) as usize;
+        let qy = (y as i64 + rng.below(span) as i64 - rad).rem_euclid(h as i64) as usize;
+        let q = p - p % s + qy * w + qx;
+        if q != p
+            && let Some(c) = try_swap(p, q)
+        {
+            accepted += 1;
+            change = c;
+        }
+    }
+    checkpoint(proposed, accepted, change)?;
+    Ok((proposed, accepted))
 }
 
 impl VoidAndCluster {
@@ -272,11 +192,6 @@ impl VoidAndCluster {
         budget: &PolishBudget,
         observer: &mut dyn Observer,
     ) -> Result<PolishOutcome, CoreError> {
-        if budget.swaps.is_none() && budget.time.is_none() {
-            return Err(CoreError::InvalidParameter(
-                "a polish needs a swap budget or a time budget".into(),
-            ));
-        }
         if ranks.shape() != self.shape() {
             return Err(CoreError::ValueCount {
                 values: ranks.shape().cells(),
@@ -287,58 +202,15 @@ impl VoidAndCluster {
         let domain = ranks.domain();
         let shape = ranks.shape().clone();
         let mut r = ranks.as_slice().to_vec();
-        let (w, h) = (nb.dims[0], nb.dims.get(1).copied().unwrap_or(1));
-        let s = w * h;
-        let rad = budget.radius.max(1) as i64;
-        let mut rng = SplitMix64::new(budget.seed, POLISH_STREAM);
-        let start = Instant::now();
-        let mut next = budget.checkpoint_every;
-        let (mut proposed, mut accepted, mut change) = (0u64, 0u64, 0i64);
-        let span = (2 * rad + 1) as u64;
-        loop {
-            if budget.swaps.is_some_and(|n| proposed >= n) {
-                break;
-            }
-            if proposed % 256 == 0 {
-                let elapsed = start.elapsed();
-                let out_of_time = budget.time.is_some_and(|t| elapsed >= t);
-                if elapsed >= next || out_of_time {
-                    proceed(observer.event(Event::Checkpoint {
-                        elapsed,
-                        swaps: proposed,
-                        accepted,
-                        energy: change as f64,
-                    }))?;
-                    next = elapsed + budget.checkpoint_every;
-                }
-                if out_of_time {
-                    break;
-                }
-            }
-            proposed += 1;
-            let p = rng.below(r.len() as u64) as usize;
-            let (x, y) = ((p % s) % w, (p % s) / w);
-            let dx = rng.below(span) as i64 - rad;
-            let dy = rng.below(span) as i64 - rad;
-            let qx = (x as i64 + dx).rem_euclid(w as i64) as usize;
-            let qy = (y as i64 + dy).rem_euclid(h as i64) as usize;
-            let q = p - p % s + qy * w + qx;
-            if q == p {
-                continue;
-            }
-            let d = nb.delta(&r, p, q);
+        let mut change = 0i64;
+        let (proposed, accepted) = drive(&nb.dims, budget, observer, |p, q| {
+            let d = delta(&nb, &r, p, q);
             if d < 0 {
                 r.swap(p, q);
-                accepted += 1;
                 change += d;
             }
-        }
-        proceed(observer.event(Event::Checkpoint {
-            elapsed: start.elapsed(),
-            swaps: proposed,
-            accepted,
-            energy: change as f64,
-        }))?;
+            (d < 0).then_some(change as f64)
+        })?;
         Ok(PolishOutcome {
             ranks: Ranks::new(shape, r, domain),
             proposed,

@@ -1,0 +1,103 @@
+//! Filter-adapted masks (issue 13) at 128×128×64: time and quality of void and cluster with
+//! each filter's self-correlation, against our eq. 1 STBN and NVIDIA's published mask
+//! measured in the same run, and FAST's published product texture (0.00383, design notes §7):
+//! `cargo bench --manifest-path bench/Cargo.toml --bench fast`.
+
+use std::path::Path;
+use std::time::Instant;
+
+use stbn_analysis::{
+    ConvergenceParams, ScalarMask, TemporalParams, fast_temporal_metric, monte_carlo,
+    xy_low_frequency_ratio, z_low_frequency_ratio,
+};
+use stbn_core::{Combine, Filter, FilterSpec, Silent, VoidAndClusterBuilder};
+
+/// FAST's published 128×128×64 product texture (Gauss 1.3435 × EMA 0.1, β 0.1).
+const FAST_PUBLISHED: f64 = 0.00383;
+
+fn row(name: &str, secs: Option<f64>, mask: &ScalarMask) {
+    let t = fast_temporal_metric(mask, &TemporalParams::default())
+        .unwrap()
+        .score();
+    let mc = monte_carlo(
+        mask,
+        &ConvergenceParams {
+            thresholds: vec![0.5],
+            frames: vec![4, 16],
+            ..ConvergenceParams::default()
+        },
+    )
+    .unwrap();
+    println!(
+        "| {name} | {} | {t:.5} | {:.2} | {:.4} | {:.4} | {:.4} | {:.4} |",
+        secs.map_or("-".into(), |s| format!("{s:.2}")),
+        t / FAST_PUBLISHED,
+        mc.blurred[0][0],
+        mc.blurred[0][1],
+        xy_low_frequency_ratio(mask).unwrap(),
+        z_low_frequency_ratio(mask).unwrap(),
+    );
+}
+
+fn main() {
+    let dims = [128, 128, 64];
+    println!("128x128x64, seed 0, 8-bit values; FAST metric ratio against FAST's published 0.00383");
+    println!();
+    println!("| mask | s | FAST metric | ÷ FAST published | MC k4 blurred | MC k16 blurred | XY LF | Z LF |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let reference = std::env::var_os("STBN_REFERENCE_DIR")
+        .map(|d| Path::new(&d).join("nvidia_stbn_128x128x64_strip.png"))
+        .filter(|p| p.exists());
+    if let Some(p) = reference {
+        let m = stbn_io::load(&p, &stbn_io::LoadOptions::default()).unwrap();
+        row("NVIDIA published STBN", None, &m.to_scalar());
+    }
+    let time = |b: VoidAndClusterBuilder| {
+        let cfg = b.build().unwrap();
+        let t = Instant::now();
+        let r = cfg.generate(&mut Silent).unwrap();
+        (t.elapsed().as_secs_f64(), ScalarMask::from_u8(&dims, &r.to_u8()))
+    };
+    let (s, m) = time(VoidAndClusterBuilder::new(&dims));
+    row("ours, eq. 1 STBN σ 1.9 (previous best)", Some(s), &m);
+    let ema = Filter::Ema(0.1);
+    for (name, spec) in [
+        ("fast product gauss:1.3435 × ema:0.1", FilterSpec::default()),
+        (
+            "fast separate:0.5 gauss:1.3435 + ema:0.1",
+            FilterSpec {
+                combine: Combine::Separate(0.5),
+                ..FilterSpec::default()
+            },
+        ),
+        (
+            "fast product gauss:1.3435 × ema:0.1:0.1",
+            FilterSpec {
+                temporal: Filter::WeightedEma {
+                    alpha: 0.1,
+                    beta: 0.1,
+                },
+                ..FilterSpec::default()
+            },
+        ),
+        (
+            "fast product box:3 × ema:0.1",
+            FilterSpec {
+                spatial: Filter::Box(3),
+                temporal: ema,
+                combine: Combine::Product,
+            },
+        ),
+        (
+            "fast product binomial:2 × ema:0.1",
+            FilterSpec {
+                spatial: Filter::Binomial(2),
+                temporal: ema,
+                combine: Combine::Product,
+            },
+        ),
+    ] {
+        let (s, m) = time(VoidAndClusterBuilder::new(&dims).filter(spec));
+        row(name, Some(s), &m);
+    }
+}
