@@ -1,22 +1,9 @@
 //! End-to-end tests of the `stbn` binary: defaults, determinism, and bad input.
 
+mod common;
+
+use common::{stbn, temp};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn stbn(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stbn"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("stbn runs")
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("stbn-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 #[test]
 fn default_run_writes_16_pngs_and_a_manifest_and_reports_quality() {

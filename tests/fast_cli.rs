@@ -1,22 +1,8 @@
 //! End-to-end tests of filter-adapted masks: `stbn generate --kind fast`.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn stbn(args: &[&str], cwd: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_stbn"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("stbn runs")
-}
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("stbn-fast-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use common::{stbn, temp};
 
 #[test]
 fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {

@@ -1,0 +1,27 @@
+//! Helpers shared by the end-to-end tests of the `stbn` binary.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs `stbn` with `args` in `cwd`.
+pub fn stbn(args: &[&str], cwd: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stbn"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("stbn runs")
+}
+
+/// A fresh, empty folder for one test (named after the test binary, the test and the process).
+pub fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "stbn-{}-{name}-{}",
+        env!("CARGO_CRATE_NAME"),
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
