@@ -36,6 +36,7 @@ mod shape;
 pub mod swap;
 pub mod vac;
 mod vector_mask;
+mod views;
 
 pub use baselines::{Baseline, BaselineBuilder, BaselineKind};
 pub use config::{

@@ -219,6 +219,7 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
     }
     match path.extension().and_then(|e| e.to_str()) {
         Some("npy") => read_npy(path),
+        Some("npz") => crate::npy::read_npz(path),
         Some("png") => {
             let beside = path
                 .parent()
@@ -240,7 +241,7 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
         ),
         _ => Err(IoError::format(
             path,
-            "unknown file type; expected a folder, a .png strip, a .npy or a manifest.json",
+            "unknown file type; expected a folder, a .png strip, a .npy, a .npz or a manifest.json",
         )),
     }
 }

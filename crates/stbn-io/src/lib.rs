@@ -16,7 +16,7 @@ pub use error::IoError;
 pub use exr::{read_exr, write_exr};
 pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_ranks, write_values};
 pub use manifest::{MANIFEST_NAME, Manifest};
-pub use npy::{read_npy, write_npy};
+pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{
     numbered_slices, read_gray_png, read_png_channel, write_gray_png, write_rgb_png, write_rgba_png,
 };
