@@ -61,8 +61,9 @@ pub struct GenerateArgs {
     /// Re-rank within each XY slice so every frame's histogram is exactly flat.
     #[arg(long)]
     pub per_slice: bool,
-    /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16;
-    /// vector kinds: png8 (RGBA), npy-f32, exr.
+    /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16,
+    /// dds, dds16, dds-f32, ktx2, ktx2-16, ktx2-f32 (one 3D texture); vector kinds: png8
+    /// (RGBA), npy-f32, exr.
     #[arg(long, default_value = "png8")]
     pub format: String,
     /// Output folder.

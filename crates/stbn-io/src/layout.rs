@@ -32,10 +32,22 @@ pub enum Format {
     NpyU16,
     /// One float OpenEXR per XY slice (vector masks).
     Exr,
+    /// One DDS 3D texture, R8_UNORM.
+    Dds8,
+    /// One DDS 3D texture, R16_UNORM.
+    Dds16,
+    /// One DDS 3D texture, R32_FLOAT values (rank + 0.5)/N.
+    DdsF32,
+    /// One KTX2 3D texture, R8_UNORM.
+    Ktx2U8,
+    /// One KTX2 3D texture, R16_UNORM.
+    Ktx2U16,
+    /// One KTX2 3D texture, R32_SFLOAT values (rank + 0.5)/N.
+    Ktx2F32,
 }
 
 /// Every format name, for help and error messages.
-pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy, npy-f32, npy-u8, npy-u16, exr";
+pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy, npy-f32, npy-u8, npy-u16, exr, dds, dds16, dds-f32, ktx2, ktx2-16, ktx2-f32";
 
 impl FromStr for Format {
     type Err = String;
@@ -50,6 +62,12 @@ impl FromStr for Format {
             "npy-u8" => Format::NpyU8,
             "npy-u16" => Format::NpyU16,
             "exr" => Format::Exr,
+            "dds" | "dds8" => Format::Dds8,
+            "dds16" => Format::Dds16,
+            "dds-f32" => Format::DdsF32,
+            "ktx2" | "ktx2-8" => Format::Ktx2U8,
+            "ktx2-16" => Format::Ktx2U16,
+            "ktx2-f32" => Format::Ktx2F32,
             other => {
                 return Err(format!(
                     "unknown format '{other}'; expected one of {FORMAT_NAMES}"
@@ -72,25 +90,41 @@ impl Format {
             Format::NpyU8 => "npy-u8",
             Format::NpyU16 => "npy-u16",
             Format::Exr => "exr",
+            Format::Dds8 => "dds",
+            Format::Dds16 => "dds16",
+            Format::DdsF32 => "dds-f32",
+            Format::Ktx2U8 => "ktx2",
+            Format::Ktx2U16 => "ktx2-16",
+            Format::Ktx2F32 => "ktx2-f32",
         }
     }
 
     /// How stored values relate to ranks (for the manifest).
     pub fn value_rule(self) -> &'static str {
         match self {
-            Format::Png8 | Format::Strip8 | Format::NpyU8 => "floor(rank*256/levels)",
-            Format::Png16 | Format::Strip16 | Format::NpyU16 => "floor(rank*65536/levels)",
+            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
+                "floor(rank*256/levels)"
+            }
+            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
+                "floor(rank*65536/levels)"
+            }
             Format::NpyRanks => "rank",
-            Format::NpyF32 | Format::Exr => "(rank+0.5)/levels",
+            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => "(rank+0.5)/levels",
         }
     }
 
     fn samples(self, ranks: &Ranks) -> Samples {
         match self {
-            Format::Png8 | Format::Strip8 | Format::NpyU8 => Samples::U8(ranks.to_u8()),
-            Format::Png16 | Format::Strip16 | Format::NpyU16 => Samples::U16(ranks.to_u16()),
+            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
+                Samples::U8(ranks.to_u8())
+            }
+            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
+                Samples::U16(ranks.to_u16())
+            }
             Format::NpyRanks => Samples::U32(ranks.as_slice().to_vec()),
-            Format::NpyF32 | Format::Exr => Samples::F32(ranks.to_f32()),
+            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => {
+                Samples::F32(ranks.to_f32())
+            }
         }
     }
 }
@@ -138,13 +172,15 @@ pub fn write_values(
             .map(move |&v| (v * levels).floor().clamp(0.0, levels - 1.0))
     };
     let samples = match format {
-        Format::Png8 | Format::Strip8 | Format::NpyU8 => {
+        Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
             Samples::U8(quantize(256.0).map(|v| v as u8).collect())
         }
-        Format::Png16 | Format::Strip16 | Format::NpyU16 => {
+        Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
             Samples::U16(quantize(65536.0).map(|v| v as u16).collect())
         }
-        Format::NpyF32 | Format::Exr => Samples::F32(mask.values().to_vec()),
+        Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => {
+            Samples::F32(mask.values().to_vec())
+        }
         Format::NpyRanks => {
             return Err(IoError::format(
                 dir,
@@ -158,9 +194,15 @@ pub fn write_values(
 /// How [`write_values`] stores values, for the manifest.
 pub fn values_rule(format: Format) -> &'static str {
     match format {
-        Format::Png8 | Format::Strip8 | Format::NpyU8 => "floor(value*256)",
-        Format::Png16 | Format::Strip16 | Format::NpyU16 => "floor(value*65536)",
-        Format::NpyF32 | Format::NpyRanks | Format::Exr => "value",
+        Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
+            "floor(value*256)"
+        }
+        Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
+            "floor(value*65536)"
+        }
+        Format::NpyF32 | Format::NpyRanks | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => {
+            "value"
+        }
     }
 }
 
@@ -186,6 +228,16 @@ fn write_samples(
         Format::Strip8 | Format::Strip16 => {
             let name = format!("{stem}_strip.png");
             write_gray_png(&dir.join(&name), w, h * slices, samples)?;
+            names.push(name);
+        }
+        Format::Dds8 | Format::Dds16 | Format::DdsF32 => {
+            let name = format!("{stem}.dds");
+            crate::engine::write_dds(&dir.join(&name), dims, samples)?;
+            names.push(name);
+        }
+        Format::Ktx2U8 | Format::Ktx2U16 | Format::Ktx2F32 => {
+            let name = format!("{stem}.ktx2");
+            crate::engine::write_ktx2(&dir.join(&name), dims, samples)?;
             names.push(name);
         }
         _ => {
@@ -220,6 +272,8 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
     match path.extension().and_then(|e| e.to_str()) {
         Some("npy") => read_npy(path),
         Some("npz") => crate::npy::read_npz(path),
+        Some("dds") => crate::engine::read_dds(path),
+        Some("ktx2") => crate::engine::read_ktx2(path),
         Some("png") => {
             let beside = path
                 .parent()
@@ -241,7 +295,7 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
         ),
         _ => Err(IoError::format(
             path,
-            "unknown file type; expected a folder, a .png strip, a .npy, a .npz or a manifest.json",
+            "unknown file type; expected a folder, a .png strip, a .npy, .npz, .dds, .ktx2 or a manifest.json",
         )),
     }
 }
@@ -264,6 +318,23 @@ fn load_manifest(dir: &Path, m: &Manifest, channel: usize) -> Result<LoadedMask,
                 .first()
                 .ok_or_else(|| IoError::geometry(dir, "manifest lists no .npy file"))?;
             read_npy(p)?
+        }
+        f if f.starts_with("dds") || f.starts_with("ktx2") => {
+            let p = files
+                .first()
+                .ok_or_else(|| IoError::geometry(dir, "manifest lists no texture file"))?;
+            let mut t = if f.starts_with("dds") {
+                crate::engine::read_dds(p)?
+            } else {
+                crate::engine::read_ktx2(p)?
+            };
+            // A texture stacks the axes after y in its depth; the manifest has them apart.
+            if t.dims.iter().product::<usize>() == m.shape.iter().product::<usize>()
+                && t.dims[..2] == m.shape[..2.min(m.shape.len())]
+            {
+                t.dims = m.shape.clone();
+            }
+            t
         }
         other => {
             return Err(IoError::format(

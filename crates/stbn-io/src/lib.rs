@@ -2,6 +2,7 @@
 //! vector masks (NVIDIA's encoding), `.npy`, and the JSON manifest beside every output. Every write is atomic (temporary file, then rename).
 
 mod atomic;
+mod engine;
 mod error;
 mod exr;
 mod layout;
@@ -12,6 +13,7 @@ mod samples;
 mod vectors;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
+pub use engine::{read_dds, read_ktx2, write_dds, write_ktx2};
 pub use error::IoError;
 pub use exr::{read_exr, write_exr};
 pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_ranks, write_values};

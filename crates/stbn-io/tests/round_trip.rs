@@ -57,7 +57,7 @@ fn every_format_round_trips() {
             Format::Png16 | Format::Strip16 | Format::NpyU16 => Samples::U16(ranks.to_u16()),
             Format::NpyRanks => Samples::U32(ranks.as_slice().to_vec()),
             Format::NpyF32 => Samples::F32(ranks.to_f32()),
-            Format::Exr => unreachable!("not a scalar format"),
+            _ => unreachable!("not in this list (textures: tests/engine_formats.rs)"),
         };
         assert_eq!(back.samples, want, "{format:?}");
         // The files alone (no manifest) also load.

@@ -11,8 +11,8 @@ use crate::generation::LiveStatus;
 use crate::{GenKind, Inspector};
 
 /// Formats offered by "Save".
-const FORMATS: [&str; 8] = [
-    "png8", "png16", "strip", "strip16", "npy", "npy-f32", "npy-u8", "npy-u16",
+const FORMATS: [&str; 10] = [
+    "png8", "png16", "strip", "strip16", "npy", "npy-f32", "npy-u8", "npy-u16", "dds", "ktx2",
 ];
 
 pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
