@@ -20,6 +20,9 @@ pub enum Command {
     Analyze(AnalyzeArgs),
     /// Print quality scores of several masks side by side.
     Compare(CompareArgs),
+    /// Convert a scalar mask between formats (values kept exactly), e.g. NVIDIA's 64 PNGs to
+    /// one KTX2 texture.
+    Convert(ConvertArgs),
     /// The supplement's rendering experiments: `list`, `all`, or one scene.
     Experiment(Box<crate::experiment::ExperimentArgs>),
 }
@@ -170,6 +173,21 @@ impl SpaceArg {
             SpaceArg::Hemisphere => SampleSpace::Hemisphere,
         }
     }
+}
+
+#[derive(Debug, Args)]
+pub struct ConvertArgs {
+    /// The mask to read: a folder, strip PNG, .npy, .npz, .dds or .ktx2 file.
+    pub input: PathBuf,
+    /// The folder to write (with a manifest).
+    pub out: PathBuf,
+    /// Output format (default: the PNG slices or .npy of the input's sample type); it must
+    /// store the input's sample type (u8, u16, u32 ranks or f32).
+    #[arg(long)]
+    pub format: Option<stbn_io::Format>,
+    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
+    #[arg(long)]
+    pub slice_height: Option<usize>,
 }
 
 #[derive(Debug, Args)]

@@ -12,6 +12,7 @@ mod analyze;
 mod args;
 mod baseline;
 mod compare;
+mod convert;
 mod error;
 mod experiment;
 mod fast_vectors;
@@ -48,6 +49,7 @@ fn run(cli: args::Cli) -> Result<(), error::CliError> {
         args::Command::Generate(a) => generate::run(&a),
         args::Command::Analyze(a) => analyze::run(&a),
         args::Command::Compare(a) => compare::run(&a),
+        args::Command::Convert(a) => convert::run(&a),
         args::Command::Experiment(a) => experiment::run(&a),
     }
 }

@@ -113,6 +113,41 @@ impl Format {
         }
     }
 
+    /// The sample type the format stores: `u8`, `u16`, `u32` or `f32`.
+    pub fn sample_type(self) -> &'static str {
+        match self {
+            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => "u8",
+            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
+                "u16"
+            }
+            Format::NpyRanks => "u32",
+            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => "f32",
+        }
+    }
+
+    /// Every scalar format storing samples of `sample_type`.
+    pub fn storing(sample_type: &str) -> Vec<Format> {
+        [
+            Format::Png8,
+            Format::Png16,
+            Format::Strip8,
+            Format::Strip16,
+            Format::NpyRanks,
+            Format::NpyF32,
+            Format::NpyU8,
+            Format::NpyU16,
+            Format::Dds8,
+            Format::Dds16,
+            Format::DdsF32,
+            Format::Ktx2U8,
+            Format::Ktx2U16,
+            Format::Ktx2F32,
+        ]
+        .into_iter()
+        .filter(|f| f.sample_type() == sample_type)
+        .collect()
+    }
+
     fn samples(self, ranks: &Ranks) -> Samples {
         match self {
             Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
@@ -189,6 +224,31 @@ pub fn write_values(
         }
     };
     write_samples(dir, stem, mask.dims(), &samples, format)
+}
+
+/// Writes a loaded mask's samples unchanged in `format`, which must store the same sample
+/// type (conversion between formats keeps every value exactly).
+pub fn write_loaded(
+    dir: &Path,
+    stem: &str,
+    mask: &LoadedMask,
+    format: Format,
+) -> Result<Vec<String>, IoError> {
+    refuse_exr(dir, format)?;
+    let have = mask.samples.type_name();
+    if format.sample_type() != have {
+        let fits: Vec<&str> = Format::storing(have).iter().map(|f| f.name()).collect();
+        return Err(IoError::format(
+            dir,
+            format!(
+                "format {} stores {} samples but the mask holds {have}; expected one of {}",
+                format.name(),
+                format.sample_type(),
+                fits.join(", ")
+            ),
+        ));
+    }
+    write_samples(dir, stem, &mask.dims, &mask.samples, format)
 }
 
 /// How [`write_values`] stores values, for the manifest.

@@ -16,7 +16,9 @@ pub use atomic::{write_atomic, write_bytes_atomic};
 pub use engine::{read_dds, read_ktx2, write_dds, write_ktx2};
 pub use error::IoError;
 pub use exr::{read_exr, write_exr};
-pub use layout::{FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_ranks, write_values};
+pub use layout::{
+    FORMAT_NAMES, Format, LoadOptions, load, values_rule, write_loaded, write_ranks, write_values,
+};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{
