@@ -6,36 +6,23 @@
 use std::path::Path;
 use std::time::Instant;
 
-use stbn_analysis::{
-    ConvergenceParams, ScalarMask, TemporalParams, fast_temporal_metric, monte_carlo,
-    xy_low_frequency_ratio, z_low_frequency_ratio,
-};
+use stbn_analysis::{ScalarMask, scores};
 use stbn_core::{Combine, Filter, FilterSpec, Silent, VoidAndClusterBuilder};
 
 /// FAST's published 128×128×64 product texture (Gauss 1.3435 × EMA 0.1, β 0.1).
 const FAST_PUBLISHED: f64 = 0.00383;
 
 fn row(name: &str, secs: Option<f64>, mask: &ScalarMask) {
-    let t = fast_temporal_metric(mask, &TemporalParams::default())
-        .unwrap()
-        .score();
-    let mc = monte_carlo(
-        mask,
-        &ConvergenceParams {
-            thresholds: vec![0.5],
-            frames: vec![4, 16],
-            ..ConvergenceParams::default()
-        },
-    )
-    .unwrap();
+    let s = scores(mask);
+    let t = s.temporal.unwrap();
     println!(
         "| {name} | {} | {t:.5} | {:.2} | {:.4} | {:.4} | {:.4} | {:.4} |",
         secs.map_or("-".into(), |s| format!("{s:.2}")),
         t / FAST_PUBLISHED,
-        mc.blurred[0][0],
-        mc.blurred[0][1],
-        xy_low_frequency_ratio(mask).unwrap(),
-        z_low_frequency_ratio(mask).unwrap(),
+        s.mc_k4.unwrap(),
+        s.mc_k16.unwrap(),
+        s.xy.unwrap(),
+        s.z.unwrap(),
     );
 }
 

@@ -23,6 +23,7 @@ mod histogram;
 mod planes;
 #[cfg(feature = "plot")]
 pub mod plot;
+pub mod scores;
 mod spectrum;
 mod temporal;
 mod vector;
@@ -34,6 +35,7 @@ pub use convergence::{
 pub use dft::{PlaneSpectrum, Profile, axis_spectrum, plane_spectrum, spectrum_profile};
 pub use error::AnalysisError;
 pub use histogram::{Histogram, is_flat, is_permutation};
+pub use scores::{Scores, scores};
 pub use spectrum::{xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};
 pub use vector::{
