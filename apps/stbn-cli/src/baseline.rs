@@ -10,7 +10,7 @@ use stbn_io::{MANIFEST_NAME, Manifest};
 
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
-use crate::generate::{configure, numbers, output_format, report};
+use crate::generate::{channel_report, configure, numbers, output_format, report};
 use crate::progress::Bar;
 
 /// Every `--kind`.
@@ -245,7 +245,7 @@ fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     if !args.no_report {
         for c in 0..2 {
             outln!("channel {c} ({})", ["x", "y"][c]);
-            report(&vectors.channel(c).quantized_u8());
+            channel_report(&vectors.channel(c).quantized_u8());
         }
     }
     Ok(())

@@ -14,7 +14,7 @@ use stbn_io::{Format, Manifest};
 use crate::args::GenerateArgs;
 use crate::baseline::finish;
 use crate::error::{CliError, input, output};
-use crate::generate::{numbers, output_format, report};
+use crate::generate::{channel_report, numbers, output_format};
 use crate::progress::Bar;
 use crate::quality::{fmt, fmt_temporal};
 
@@ -254,6 +254,6 @@ pub fn vector_report(mask: &VectorMask, space: &SampleSpace) {
     );
     for c in 0..mask.channels() {
         outln!("channel {c} on its own");
-        report(&mask.channel(c).quantized_u8());
+        channel_report(&mask.channel(c).quantized_u8());
     }
 }
