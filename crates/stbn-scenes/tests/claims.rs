@@ -47,6 +47,12 @@ fn transparency_and_dithering_stbn_beats_2d_blue_noise_and_competes_with_golden_
             "{scene:?} MC 4: stbn {stbn4} vs golden {gold4}"
         );
         assert!(stbn4 < 0.5 * mc(&r, "white", 4), "{scene:?}");
+        // §2.2 fig. 2: one blue-noise dithered frame blurs smooth, white noise keeps blobs.
+        let frame1 = |n: &str| r.noise(n).unwrap().frame.at(1).1;
+        assert!(
+            frame1("stbn") < 0.6 * frame1("white"),
+            "{scene:?} frame 1 blurred"
+        );
         // Converges faster than independent 2D blue noise over the whole run.
         for k in [8, 16, 32] {
             assert!(mc(&r, "stbn", k) < mc(&r, "indep2d", k), "{scene:?} MC {k}");
