@@ -10,17 +10,13 @@ macro_rules! outln {
 
 mod analyze;
 mod args;
-mod baseline;
 mod compare;
 mod convert;
 mod error;
 mod experiment;
-mod fast_vectors;
 mod generate;
-mod polish;
 mod progress;
 mod quality;
-mod vector;
 
 use std::process::ExitCode;
 

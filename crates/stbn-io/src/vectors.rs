@@ -6,9 +6,9 @@ use std::path::{Path, PathBuf};
 
 use stbn_core::VectorMask;
 
-use crate::layout::{check_cells, load_slices};
 use crate::npy::{read_npy, write_npy};
 use crate::png::write_rgba_png;
+use crate::slices::{check_cells, load_slices};
 use crate::{Format, IoError, LoadedMask, Manifest, Samples};
 
 /// NVIDIA's 8-bit encoding of a component in [−1, 1].

@@ -6,68 +6,15 @@ use std::time::Instant;
 use stbn_core::baselines::BaselineKind;
 use stbn_core::curves::{Curve, invert};
 use stbn_core::{BaselineBuilder, ScalarMask};
-use stbn_io::{MANIFEST_NAME, Manifest};
+use stbn_io::Manifest;
 
+use super::output::{channel_report, finish, numbers, output_format, report};
+use super::scalar::configure;
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
-use crate::generate::{channel_report, configure, numbers, output_format, report};
 use crate::progress::Bar;
 
-/// Every `--kind`.
-pub const KIND_NAMES: &str = "stbn, fast, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton, vec1, vec2, vec3, vec4, circle, sphere, hemisphere, image";
-
-/// What `--kind` asks for.
-pub enum Kind {
-    Stbn,
-    /// Filter-adapted void and cluster (FAST's loss).
-    Fast,
-    Baseline(BaselineKind),
-    Curve(Curve),
-    Vector(stbn_core::swap::SampleSpace),
-}
-
-pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
-    Ok(match args.kind.trim().to_ascii_lowercase().as_str() {
-        "stbn" => Kind::Stbn,
-        "fast" => Kind::Fast,
-        "white" => Kind::Baseline(BaselineKind::White),
-        "indep2d" => Kind::Baseline(BaselineKind::Independent2d),
-        "golden" => Kind::Baseline(BaselineKind::Golden),
-        "golden-naive" => Kind::Baseline(BaselineKind::GoldenNaive),
-        "golden-mod" => Kind::Baseline(BaselineKind::GoldenMod {
-            period: args.period,
-        }),
-        "ign" => Kind::Baseline(BaselineKind::Ign),
-        "bayer" => Kind::Baseline(BaselineKind::Bayer),
-        "bayer-offset" => Kind::Baseline(BaselineKind::BayerOffset),
-        "hilbert" => Kind::Curve(Curve::Hilbert),
-        "morton" => Kind::Curve(Curve::Morton),
-        "vec1" | "vec2" | "vec3" | "vec4" => {
-            let d = args.kind.trim()[3..].parse().expect("matched");
-            Kind::Vector(stbn_core::swap::SampleSpace::Uniform(d))
-        }
-        "circle" => Kind::Vector(stbn_core::swap::SampleSpace::Circle),
-        "sphere" => Kind::Vector(stbn_core::swap::SampleSpace::Sphere),
-        "hemisphere" => Kind::Vector(stbn_core::swap::SampleSpace::Hemisphere),
-        "image" => Kind::Vector(crate::vector::image_space(args)?),
-        other => {
-            return Err(CliError::Usage(format!(
-                "unknown kind '{other}'; expected one of {KIND_NAMES}"
-            )));
-        }
-    })
-}
-
-pub fn run(args: &GenerateArgs, kind: Kind) -> Result<(), CliError> {
-    match kind {
-        Kind::Stbn | Kind::Fast => unreachable!("handled by generate"),
-        Kind::Baseline(k) => run_baseline(args, k),
-        Kind::Curve(c) => run_curve(args, c),
-        Kind::Vector(space) => crate::vector::run(args, space),
-    }
-}
-
-fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError> {
+pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError> {
     let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
     let sigma = single_sigma(&args.sigma)?;
     let mut b = BaselineBuilder::new(&dims, kind)
@@ -166,7 +113,7 @@ fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError>
     Ok(())
 }
 
-fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
+pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     let (config, format) = configure(args)?;
     if !matches!(
         format,
@@ -248,20 +195,6 @@ fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
             channel_report(&vectors.channel(c).quantized_u8());
         }
     }
-    Ok(())
-}
-
-pub fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
-    manifest
-        .write(&args.out.join(MANIFEST_NAME))
-        .map_err(output)?;
-    let n = manifest.files.len();
-    outln!(
-        "wrote {n} file{} and {MANIFEST_NAME} to {} ({})",
-        if n == 1 { "" } else { "s" },
-        args.out.display(),
-        manifest.format
-    );
     Ok(())
 }
 

@@ -9,9 +9,9 @@ use stbn_core::vac::{PolishBudget, ValueDistance};
 use stbn_core::{Event, FilterSpec, Flow, Observer, VectorMask, VoidAndClusterBuilder};
 use stbn_io::Format;
 
+use super::output::output_format;
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
-use crate::generate::output_format;
 
 /// Default polish of vector masks.
 const DEFAULT_POLISH: Duration = Duration::from_secs(10);
@@ -97,7 +97,7 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     if let Some(path) = &args.trace {
         stbn_io::write_bytes_atomic(path, trace.0.as_bytes()).map_err(output)?;
     }
-    let what = crate::vector::Written {
+    let what = super::vector::Written {
         space: &space,
         groups: config.groups().to_string(),
         sigma: Vec::new(),
@@ -107,5 +107,5 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
         ),
         secs,
     };
-    crate::vector::write(args, &out.mask, format, &what)
+    super::vector::write(args, &out.mask, format, &what)
 }

@@ -11,10 +11,9 @@ use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder
 use stbn_core::{AxisGroups, VectorMask};
 use stbn_io::{Format, Manifest};
 
+use super::output::{channel_report, finish, numbers, output_format};
 use crate::args::GenerateArgs;
-use crate::baseline::finish;
 use crate::error::{CliError, input, output};
-use crate::generate::{channel_report, numbers, output_format};
 use crate::progress::Bar;
 use crate::quality::{fmt, fmt_temporal};
 

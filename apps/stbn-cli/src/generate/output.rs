@@ -1,0 +1,162 @@
+//! What every kind shares: checked output arguments, number lists, the manifest's last step,
+//! and the quality report printed after generating.
+
+use stbn_core::{BaselineBuilder, BaselineKind, ScalarMask, Silent};
+use stbn_io::{Format, MANIFEST_NAME, Manifest};
+
+use crate::args::GenerateArgs;
+use crate::error::{CliError, output};
+use crate::quality::{fmt, fmt_temporal, nvidia, scores};
+
+/// Prints the scores of 8-bit values beside independent 2D blue noise and white noise of the
+/// same shape (made on the fly, seed 0), and NVIDIA's published figures for its own shape.
+pub fn report(mask: &ScalarMask) {
+    let refs = [BaselineKind::Independent2d, BaselineKind::White]
+        .into_iter()
+        .filter_map(|k| {
+            let m = BaselineBuilder::new(mask.dims(), k)
+                .build()
+                .ok()?
+                .generate(&mut Silent)
+                .ok()?;
+            Some((
+                format!("{} same shape", k.name()),
+                scores(&m.quantized_u8()),
+            ))
+        })
+        .collect::<Vec<_>>();
+    print_report(mask, &refs);
+}
+
+/// The scores of one channel of a vector mask, beside NVIDIA's published scalar figures.
+pub fn channel_report(mask: &ScalarMask) {
+    print_report(mask, &[]);
+}
+
+fn print_report(mask: &ScalarMask, refs: &[(String, stbn_analysis::Scores)]) {
+    let s = scores(mask);
+    let nv = mask.dims() == [128, 128, 64] || refs.is_empty();
+    let mut head = format!("{:<34}{:>10}", "quality of the 8-bit values", "this mask");
+    for (name, _) in refs {
+        head += &format!("   {name:>20}");
+    }
+    if nv {
+        head += "   NVIDIA 128x128x64 (published)";
+    }
+    outln!("{head}");
+    type Pick = fn(&stbn_analysis::Scores) -> Option<f64>;
+    let rows: [(&str, Pick, Option<f64>, bool); 5] = [
+        (
+            "FAST temporal metric (last 32)",
+            |s| s.temporal,
+            Some(nvidia::TEMPORAL),
+            true,
+        ),
+        (
+            "MC RMSE, blurred, t 0.5, k 4",
+            |s| s.mc_k4,
+            Some(nvidia::MC_K4),
+            false,
+        ),
+        (
+            "MC RMSE, blurred, t 0.5, k 16",
+            |s| s.mc_k16,
+            Some(nvidia::MC_K16),
+            false,
+        ),
+        ("XY low-frequency ratio", |s| s.xy, Some(nvidia::XY), false),
+        ("Z low-frequency ratio", |s| s.z, Some(nvidia::Z), false),
+    ];
+    for (label, pick, published, temporal) in rows {
+        let f = |v: Option<f64>| if temporal { fmt_temporal(v) } else { fmt(v) };
+        let mut line = format!("  {label:<32}{:>10}", f(pick(&s)));
+        for (_, r) in refs {
+            line += &format!("   {:>20}", f(pick(r)));
+        }
+        if nv {
+            line += &format!("   {}", f(published));
+        }
+        outln!("{line}");
+    }
+}
+
+pub fn join(v: &[f64]) -> String {
+    let first = v[0];
+    if v.iter().all(|&s| s == first) {
+        return first.to_string();
+    }
+    v.iter()
+        .map(|s| s.to_string())
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+pub fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
+    manifest
+        .write(&args.out.join(MANIFEST_NAME))
+        .map_err(output)?;
+    let n = manifest.files.len();
+    outln!(
+        "wrote {n} file{} and {MANIFEST_NAME} to {} ({})",
+        if n == 1 { "" } else { "s" },
+        args.out.display(),
+        manifest.format
+    );
+    Ok(())
+}
+
+/// The `--format` and `--out` arguments, checked.
+pub fn output_format(args: &GenerateArgs) -> Result<Format, CliError> {
+    let format: Format = args
+        .format
+        .parse()
+        .map_err(|e: String| CliError::Usage(format!("--format: {e}")))?;
+    if args.out.exists() && !args.out.is_dir() {
+        return Err(CliError::Usage(format!(
+            "--out {} is a file; expected a folder (new or existing)",
+            args.out.display()
+        )));
+    }
+    Ok(format)
+}
+
+pub fn single_char(s: &str) -> Option<char> {
+    let mut it = s.trim().chars();
+    let c = it.next()?;
+    it.next().is_none().then_some(c)
+}
+
+pub fn numbers(name: &str, text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|p| {
+            p.trim().parse::<f64>().map_err(|_| {
+                CliError::Usage(format!(
+                    "--{name} '{text}': '{p}' is not a number; expected one value or one per axis, like 1.9 or 1.9,1.9,1.5"
+                ))
+            })
+        })
+        .collect()
+}
+
+pub fn bytes(text: &str) -> Result<u64, CliError> {
+    let t = text.trim();
+    let (num, mult) = [
+        ("GiB", 1u64 << 30),
+        ("MiB", 1 << 20),
+        ("KiB", 1 << 10),
+        ("B", 1),
+    ]
+    .iter()
+    .find_map(|(suffix, m)| t.strip_suffix(suffix).map(|n| (n, *m)))
+    .unwrap_or((t, 1));
+    num.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .map(|v| (v * mult as f64) as u64)
+        .ok_or_else(|| {
+            CliError::Usage(format!(
+                "--memory-limit '{text}' is invalid; expected a size like 8GiB, 512MiB or 1000000"
+            ))
+        })
+}
