@@ -526,3 +526,47 @@ fn vector_kinds_write_png_npy_manifest_and_trace() {
     assert!(a.iter().any(|&x| x < 255), "alpha holds the normalized pdf");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_unwritable_output_folder_fails_before_generating_and_leaves_nothing() {
+    let dir = temp("unwritable");
+    let o = stbn(
+        &["generate", "--size", "64x64x16", "--out", "/proc/stbn-x"],
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("/proc/stbn-x") && err.contains("cannot write"),
+        "{err}"
+    );
+    assert!(
+        !String::from_utf8_lossy(&o.stdout).contains("generated"),
+        "no generation ran"
+    );
+    // A writable new folder (and its new parents) is probed and removed when the run fails
+    // later for another reason, and kept when it succeeds.
+    let o = stbn(
+        &[
+            "generate", "--size", "8x8", "--format", "npy", "--kind", "white", "--out", "a/b",
+        ],
+        &dir,
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!dir.join("a").exists(), "nothing left behind");
+    let o = stbn(
+        &[
+            "generate",
+            "--size",
+            "8x8x2",
+            "--no-report",
+            "-q",
+            "--out",
+            "a/b",
+        ],
+        &dir,
+    );
+    assert!(o.status.success());
+    assert!(dir.join("a/b/manifest.json").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -117,7 +117,33 @@ pub fn output_format(args: &GenerateArgs) -> Result<Format, CliError> {
             args.out.display()
         )));
     }
+    check_writable(&args.out)?;
     Ok(format)
+}
+
+/// Fails now, before minutes of generation, if files cannot be written in `dir`: creates it
+/// if needed, writes and removes a probe file, and removes the folder again if it made it.
+pub fn check_writable(dir: &std::path::Path) -> Result<(), CliError> {
+    // The outermost folder this check creates, removed again afterwards.
+    let mut first_new = None;
+    let mut d = Some(dir);
+    while let Some(p) = d.filter(|p| !p.as_os_str().is_empty() && !p.exists()) {
+        first_new = Some(p.to_path_buf());
+        d = p.parent();
+    }
+    let probe = dir.join(format!(".stbn-probe-{}", std::process::id()));
+    let result = std::fs::create_dir_all(dir)
+        .and_then(|()| std::fs::write(&probe, b""))
+        .and_then(|()| std::fs::remove_file(&probe));
+    if let Some(p) = first_new {
+        let _ = std::fs::remove_dir_all(p);
+    }
+    result.map_err(|e| {
+        CliError::Usage(format!(
+            "--out {}: cannot write there ({e}); expected a writable folder",
+            dir.display()
+        ))
+    })
 }
 
 pub fn single_char(s: &str) -> Option<char> {
