@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{stbn, temp};
+use common::{assert_refused, stbn, temp};
 use std::path::Path;
 use std::process::Output;
 
@@ -244,12 +244,7 @@ fn bad_input_is_one_clear_line_exit_2_and_nothing_written() {
         if !args.contains(&"--size") {
             full.extend_from_slice(&["--size", "16x16x4"]);
         }
-        let o = stbn(&full, &dir);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(want), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-        assert!(!dir.join("never").exists(), "{args:?} wrote output");
+        assert_refused(&full, want, &dir);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{stbn, temp};
+use common::{assert_refused, stbn, temp};
 
 #[test]
 fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {
@@ -119,12 +119,7 @@ fn bad_filters_are_one_line_exit_2_and_write_nothing() {
             full.extend_from_slice(&["--size", "32x32x8"]);
         }
         full.extend_from_slice(args);
-        let o = stbn(&full, &dir);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains(want), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-        assert!(!dir.join("never").exists(), "{args:?} wrote output");
+        assert_refused(&full, want, &dir);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }

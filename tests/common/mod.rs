@@ -25,3 +25,14 @@ pub fn temp(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// Runs `stbn` with `args` in `dir` and asserts a refusal: exit code 2, `want` in the one
+/// error message, no panic, and no `never` folder written.
+pub fn assert_refused(args: &[&str], want: &str, dir: &Path) {
+    let o = stbn(args, dir);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(want), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    assert!(!dir.join("never").exists(), "{args:?} wrote output");
+}

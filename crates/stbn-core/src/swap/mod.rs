@@ -6,6 +6,7 @@
 mod energy;
 mod optimizer;
 mod space;
+mod strata;
 
 pub use energy::{Distance, Energy, reference_total};
 pub use optimizer::{
