@@ -40,29 +40,12 @@ impl Plane {
     }
 }
 
-/// The shown plane as (width, height, values row by row).
+/// The shown plane as (width, height, values row by row), cut by stbn-analysis's
+/// [`MaskView::plane`](stbn_analysis::MaskView::plane).
 pub fn extract(dims: &[usize], values: &[f32], plane: &Plane) -> (usize, usize, Vec<f32>) {
-    let mut strides = Vec::with_capacity(dims.len());
-    let mut s = 1;
-    for &d in dims {
-        strides.push(s);
-        s *= d;
-    }
-    let [ax, ay] = plane.axes;
-    let base: usize = (0..dims.len())
-        .filter(|a| !plane.axes.contains(a))
-        .map(|a| plane.fixed[a] * strides[a])
-        .sum();
-    let w = dims[ax];
-    let h = if ay == ax { 1 } else { dims[ay] };
-    let mut out = Vec::with_capacity(w * h);
-    for y in 0..h {
-        for x in 0..w {
-            let yo = if ay == ax { 0 } else { y * strides[ay] };
-            out.push(values[base + x * strides[ax] + yo]);
-        }
-    }
-    (w, h, out)
+    stbn_analysis::MaskView::new(dims, values)
+        .expect("values of the mask's own shape")
+        .plane(plane.axes, &plane.fixed)
 }
 
 /// Gray pixels (RGBA) for values in [0, 1); NaN (not yet ranked) shows dark blue. With a

@@ -6,7 +6,7 @@
 
 use rayon::prelude::*;
 
-use crate::{AnalysisError, GaussianBlur, ScalarMask};
+use crate::{AnalysisError, GaussianBlur, MaskView};
 
 /// The thresholds (stochastic transparency α) of the paper's experiments.
 pub const DEFAULT_THRESHOLDS: [f64; 5] = [0.1, 0.25, 0.5, 0.75, 0.9];
@@ -160,19 +160,20 @@ impl<'a> Meter<'a> {
     }
 }
 
-fn geometry(mask: &ScalarMask) -> (usize, usize, usize) {
+fn geometry(mask: &MaskView<'_>) -> (usize, usize, usize) {
     let w = mask.dims()[0];
     let h = mask.dims().get(1).copied().unwrap_or(1);
     (w, h, mask.slices())
 }
 
 /// Per-pixel Monte Carlo mean of `[mask < t]` over the first k frames, against t.
-pub fn monte_carlo(
-    mask: &ScalarMask,
+pub fn monte_carlo<'a>(
+    mask: impl Into<MaskView<'a>>,
     params: &ConvergenceParams,
 ) -> Result<ConvergenceCurves, AnalysisError> {
+    let mask = mask.into();
     let c = check(params)?;
-    let (w, h, z) = geometry(mask);
+    let (w, h, z) = geometry(&mask);
     let s = w * h;
     let values = mask.values();
     let per_threshold: Vec<(Vec<f64>, Vec<f64>)> = params
@@ -214,11 +215,12 @@ pub fn monte_carlo(
 
 /// Per-pixel EMA of `[mask < t]` (the first frame starts the average, then
 /// e ← e + alpha·(b − e)), against t, after k frames.
-pub fn ema(
-    mask: &ScalarMask,
+pub fn ema<'a>(
+    mask: impl Into<MaskView<'a>>,
     params: &ConvergenceParams,
     alpha: f64,
 ) -> Result<ConvergenceCurves, AnalysisError> {
+    let mask = mask.into();
     if !(alpha > 0.0 && alpha <= 1.0) {
         return Err(AnalysisError::Parameter {
             name: "EMA alpha",
@@ -227,7 +229,7 @@ pub fn ema(
         });
     }
     let c = check(params)?;
-    let (w, h, z) = geometry(mask);
+    let (w, h, z) = geometry(&mask);
     let s = w * h;
     let values = mask.values();
     // One period as an affine map e ↦ A·e + resp, A = (1 − alpha)^Z.
@@ -300,6 +302,7 @@ fn collect(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ScalarMask;
     use stbn_core::rng::SplitMix64;
 
     fn random_mask(dims: &[usize], seed: u64) -> ScalarMask {
@@ -310,7 +313,7 @@ mod tests {
 
     /// Frame by frame, in f64, with a direct 2-D convolution for the blur.
     fn direct(mask: &ScalarMask, t: f64, frames: usize, alpha: Option<f64>) -> Vec<(f64, f64)> {
-        let (w, h, z) = geometry(mask);
+        let (w, h, z) = geometry(&mask.into());
         let s = w * h;
         let blur = GaussianBlur::new(1.0);
         let taps = blur.taps();

@@ -5,8 +5,7 @@ use rayon::prelude::*;
 use rustfft::num_complex::Complex32;
 
 use crate::fft::{Plan1d, Plan2d, Scratch, freq};
-use crate::planes::Section;
-use crate::{AnalysisError, ScalarMask};
+use crate::{AnalysisError, MaskView};
 
 /// Mean normalized power of every plane over two axes (first axis fastest). Each plane has its
 /// mean removed and its power divided by (cells × variance), so white noise is ≈ 1 at every
@@ -22,19 +21,22 @@ pub struct PlaneSpectrum {
 }
 
 /// Averaged power spectrum of the planes over `axes` of `mask`.
-pub fn plane_spectrum(mask: &ScalarMask, axes: [usize; 2]) -> Result<PlaneSpectrum, AnalysisError> {
-    let section = Section::new(mask.dims(), &axes)?;
-    let (w, h) = (section.sizes[0], section.sizes[1]);
+pub fn plane_spectrum<'a>(
+    mask: impl Into<MaskView<'a>>,
+    axes: [usize; 2],
+) -> Result<PlaneSpectrum, AnalysisError> {
+    let mask = mask.into();
+    let (sizes, data) = mask.sections(&axes)?;
+    let (w, h) = (sizes[0], sizes[1]);
     let n = w * h;
     let plan = Plan2d::new(w, h);
-    let values = mask.values();
-    let sum = section
-        .bases
-        .par_iter()
+    let sum = data
+        .par_chunks(n)
         .fold(
             || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
-            |(mut acc, mut vals, mut buf, mut scratch), &base| {
-                section.gather(values, base, &mut vals);
+            |(mut acc, mut vals, mut buf, mut scratch), plane| {
+                vals.clear();
+                vals.extend_from_slice(plane);
                 if let Some(scale) = centre(&mut vals) {
                     buf.clear();
                     buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
@@ -48,7 +50,7 @@ pub fn plane_spectrum(mask: &ScalarMask, axes: [usize; 2]) -> Result<PlaneSpectr
         )
         .map(|(acc, ..)| acc)
         .reduce(|| vec![0f64; n], add);
-    let copies = section.bases.len() as f64;
+    let copies = (data.len() / n) as f64;
     let mut power: Vec<f64> = sum.into_iter().map(|v| v / copies).collect();
     // The mean was removed; what is left at DC is rounding.
     power[0] = 0.0;
@@ -61,18 +63,21 @@ pub fn plane_spectrum(mask: &ScalarMask, axes: [usize; 2]) -> Result<PlaneSpectr
 
 /// Mean normalized power of every line along `axis` (same normalization as
 /// [`PlaneSpectrum`]); index k is k cycles per line length.
-pub fn axis_spectrum(mask: &ScalarMask, axis: usize) -> Result<Vec<f64>, AnalysisError> {
-    let section = Section::new(mask.dims(), &[axis])?;
-    let n = section.sizes[0];
+pub fn axis_spectrum<'a>(
+    mask: impl Into<MaskView<'a>>,
+    axis: usize,
+) -> Result<Vec<f64>, AnalysisError> {
+    let mask = mask.into();
+    let (sizes, data) = mask.sections(&[axis])?;
+    let n = sizes[0];
     let plan = Plan1d::new(n);
-    let values = mask.values();
-    let sum = section
-        .bases
-        .par_iter()
+    let sum = data
+        .par_chunks(n)
         .fold(
             || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
-            |(mut acc, mut vals, mut buf, mut scratch), &base| {
-                section.gather(values, base, &mut vals);
+            |(mut acc, mut vals, mut buf, mut scratch), line| {
+                vals.clear();
+                vals.extend_from_slice(line);
                 if let Some(scale) = centre(&mut vals) {
                     buf.clear();
                     buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
@@ -86,7 +91,7 @@ pub fn axis_spectrum(mask: &ScalarMask, axis: usize) -> Result<Vec<f64>, Analysi
         )
         .map(|(acc, ..)| acc)
         .reduce(|| vec![0f64; n], add);
-    let copies = section.bases.len() as f64;
+    let copies = (data.len() / n) as f64;
     let mut power: Vec<f64> = sum.into_iter().map(|v| v / copies).collect();
     power[0] = 0.0;
     Ok(power)
@@ -234,6 +239,7 @@ pub fn spectrum_profile(power: &[f64]) -> Profile {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ScalarMask;
     use stbn_core::rng::SplitMix64;
 
     fn white(dims: &[usize], seed: u64) -> ScalarMask {

@@ -25,6 +25,9 @@ pub enum AnalysisError {
         /// Axes of the mask.
         ndim: usize,
     },
+    /// Values that do not fill a valid shape.
+    #[error("{0}")]
+    Shape(String),
     /// A figure could not be drawn.
     #[error("plotting failed: {0}")]
     Plot(String),

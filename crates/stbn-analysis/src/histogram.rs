@@ -1,6 +1,6 @@
 //! Value histograms per XY slice and over the volume, with flatness and permutation checks.
 
-use crate::{AnalysisError, ScalarMask};
+use crate::{AnalysisError, MaskView};
 
 /// Counts of values in `bins` equal bins over [0, 1).
 #[derive(Debug, Clone, PartialEq)]
@@ -13,7 +13,8 @@ pub struct Histogram {
 
 impl Histogram {
     /// Histogram of `mask` in `bins` bins; values outside [0, 1) go to the end bins.
-    pub fn new(mask: &ScalarMask, bins: usize) -> Result<Self, AnalysisError> {
+    pub fn new<'a>(mask: impl Into<MaskView<'a>>, bins: usize) -> Result<Self, AnalysisError> {
+        let mask = mask.into();
         if bins == 0 || bins > 1 << 24 {
             return Err(AnalysisError::Parameter {
                 name: "bins",
@@ -116,6 +117,7 @@ pub fn is_permutation(values: &[u32]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ScalarMask;
 
     #[test]
     fn counts_and_flatness() {

@@ -12,7 +12,8 @@
 //!   ([`halfspace_temporal_metric`], [`halfspace_low_frequency_ratios`], [`halfspace_monte_carlo`]).
 //! - With the `plot` feature, [`plot`] renders figures into RGB buffers.
 //!
-//! Every analysis is its own function, so a caller computes (and allocates) only what it asks for.
+//! Every analysis takes a [`MaskView`]: a [`ScalarMask`] or any `f32` ndarray view of axes
+//! (…, z, y, x), borrowed when in standard layout. Every analysis is its own function, so a caller computes (and allocates) only what it asks for.
 
 mod blur;
 mod convergence;
@@ -20,7 +21,7 @@ mod dft;
 mod error;
 mod fft;
 mod histogram;
-mod planes;
+mod input;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod scores;
@@ -35,6 +36,7 @@ pub use convergence::{
 pub use dft::{PlaneSpectrum, Profile, axis_spectrum, plane_spectrum, spectrum_profile};
 pub use error::AnalysisError;
 pub use histogram::{Histogram, is_flat, is_permutation};
+pub use input::MaskView;
 pub use scores::{Scores, scores};
 pub use spectrum::{xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};

@@ -2,7 +2,7 @@
 //! FAST's temporal metric, blurred MC and EMA errors, low-frequency ratios.
 
 use crate::{
-    ConvergenceParams, ScalarMask, TemporalParams, ema, fast_temporal_metric, monte_carlo,
+    ConvergenceParams, MaskView, TemporalParams, ema, fast_temporal_metric, monte_carlo,
     xy_low_frequency_ratio, z_low_frequency_ratio,
 };
 
@@ -41,7 +41,9 @@ pub struct Scores {
 }
 
 /// Every summary score of `mask` (those its shape allows).
-pub fn scores(mask: &ScalarMask) -> Scores {
+pub fn scores<'a>(mask: impl Into<MaskView<'a>>) -> Scores {
+    let view = mask.into();
+    let mask = &view;
     let animated = mask.dims().len() >= 3;
     let temporal = animated
         .then(|| fast_temporal_metric(mask, &TemporalParams::default()).ok())

@@ -3,7 +3,7 @@
 use rayon::prelude::*;
 use rustfft::num_complex::Complex32;
 
-use crate::ScalarMask;
+use crate::MaskView;
 use crate::fft::{Plan1d, Plan2d, Scratch, freq};
 
 /// Radial frequency (cycles/pixel) below which XY power counts as low.
@@ -13,7 +13,7 @@ pub const Z_LOW_CUTOFF: f64 = 0.125;
 
 /// (Fraction of non-DC power of each XY slice below 0.1 cycles/pixel, averaged over slices)
 /// ÷ (the area fraction of those frequencies). `None` if the slice has no such frequency.
-pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
+pub fn xy_low_frequency_ratio<'a>(mask: impl Into<MaskView<'a>>) -> Option<f64> {
     let r = xy_low_frequency_ratios(mask)?;
     let finite: Vec<f64> = r.into_iter().filter(|v| v.is_finite()).collect();
     (!finite.is_empty()).then(|| finite.iter().sum::<f64>() / finite.len() as f64)
@@ -21,7 +21,8 @@ pub fn xy_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
 
 /// The XY low-frequency ratio of each slice on its own (how the spectrum changes over frames);
 /// NaN for a constant slice, which has no power to divide.
-pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
+pub fn xy_low_frequency_ratios<'a>(mask: impl Into<MaskView<'a>>) -> Option<Vec<f64>> {
+    let mask = mask.into();
     let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
     let low: Vec<bool> = (0..w * h)
         .map(|i| {
@@ -64,7 +65,8 @@ pub fn xy_low_frequency_ratios(mask: &ScalarMask) -> Option<Vec<f64>> {
 
 /// (Fraction of non-DC power of each pixel's sequence along z in the lowest quarter of
 /// frequencies, averaged) ÷ (its white-noise value). `None` without a z axis of length ≥ 8.
-pub fn z_low_frequency_ratio(mask: &ScalarMask) -> Option<f64> {
+pub fn z_low_frequency_ratio<'a>(mask: impl Into<MaskView<'a>>) -> Option<f64> {
+    let mask = mask.into();
     let dims = mask.dims();
     if dims.len() < 3 {
         return None;

@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 use stbn_core::rng::SplitMix64;
 
-use crate::{AnalysisError, GaussianBlur, ScalarMask};
+use crate::{AnalysisError, GaussianBlur, MaskView};
 
 /// Settings of the metric; the defaults are FAST's.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,10 +56,11 @@ impl TemporalCurve {
 /// For each of `thresholds` stratified thresholds t: the binary slices `[v < t]`, blurred,
 /// accumulated by an EMA over frames (the first frame starts the average); per frame, the
 /// spatial variance, averaged over thresholds; the curve is its square root.
-pub fn fast_temporal_metric(
-    mask: &ScalarMask,
+pub fn fast_temporal_metric<'a>(
+    mask: impl Into<MaskView<'a>>,
     params: &TemporalParams,
 ) -> Result<TemporalCurve, AnalysisError> {
+    let mask = mask.into();
     check(params)?;
     let (w, h) = (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1));
     let s = w * h;
@@ -160,6 +161,7 @@ pub(crate) fn curve(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ScalarMask;
 
     /// The metric as a plain loop: same thresholds, direct 2-D convolution, f64 throughout.
     fn direct(mask: &ScalarMask, p: &TemporalParams) -> Vec<f64> {
