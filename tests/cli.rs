@@ -117,7 +117,7 @@ const BAD: &[(&[&str], &str)] = &[
         &["--size", "4096x4096x64", "--memory-limit", "1MiB"],
         "above the limit",
     ),
-    (&["--memory-limit", "lots"], "--memory-limit 'lots'"),
+    (&["--memory-limit", "lots"], "'lots' is not a size"),
     (&["--sigma", "0"], "sigma 0 for axis x"),
     (&["--sigma", "-1.5"], "sigma -1.5"),
     (&["--sigma", "nan"], "sigma NaN"),
@@ -129,11 +129,25 @@ const BAD: &[(&[&str], &str)] = &[
     (&["--density", "0"], "density 0"),
     (&["--format", "jpeg"], "unknown format 'jpeg'"),
     (&["--non-toroidal", "q"], "--non-toroidal 'q'"),
+    (&["--non-toroidal", "xy"], "'xy' is not one axis name"),
+    (&["--memory-limit", "0"], "'0' is zero"),
+    (
+        &["--kind", "vec2", "--time-budget", "5q"],
+        "unknown time unit",
+    ),
+    (
+        &["--kind", "vec2", "--distance", "l3"],
+        "[possible values: l1, l2, linf, negdot]",
+    ),
+    (
+        &["--kind", "vec2", "--format", "bin-u32"],
+        "format bin-u32 cannot store vectors",
+    ),
     (&["--non-toroidal", "w"], "expected one of xyz"),
     (&["--cutoff", "2"], "kernel cutoff 2"),
     (&["--weights", "1"], "group weights"),
     (&["--bogus"], "--bogus"),
-    (&["--kind", "pink"], "unknown kind 'pink'"),
+    (&["--kind", "pink"], "invalid value 'pink' for '--kind"),
     (&["--kind", "golden-mod", "--period", "0"], "period 0"),
     (
         &["--kind", "bayer", "--bayer-order", "13"],
@@ -141,7 +155,7 @@ const BAD: &[(&[&str], &str)] = &[
     ),
     (
         &["--kind", "white", "--format", "npy"],
-        "--format npy stores u32 ranks",
+        "format npy cannot store scalar values without ranks; expected one of png8",
     ),
     (&["--kind", "white", "--size", "0x4"], "axis x has size 0"),
     (&["--kind", "golden", "--sigma", "-2"], "sigma -2"),
@@ -152,7 +166,7 @@ const BAD: &[(&[&str], &str)] = &[
     ),
     (
         &["--kind", "morton", "--format", "png16"],
-        "png8 (RGBA), npy-f32 or exr",
+        "format png16 cannot store vectors of 2 components",
     ),
 ];
 
@@ -314,7 +328,10 @@ fn analyze_bad_input_is_one_line_exit_2_and_writes_nothing() {
         (&["missing"], "missing"),
         (&["corrupt.png"], "corrupt.png"),
         (&["short.npy"], "short.npy"),
-        (&["m", "--only", "spectra"], "unknown part “spectra”"),
+        (
+            &["m", "--only", "spectra"],
+            "invalid value 'spectra' for '--only",
+        ),
         (&["m", "--ema-alpha", "0"], "--ema-alpha 0"),
         (&["m", "--ema-alpha", "1.5"], "--ema-alpha 1.5"),
         (&["m", "--blur-sigma", "-1"], "--blur-sigma -1"),

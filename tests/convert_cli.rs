@@ -5,25 +5,46 @@ mod common;
 
 use common::{stbn, temp};
 
-fn load(p: &std::path::Path) -> stbn_io::LoadedMask {
-    stbn_io::load(p, &stbn_io::LoadOptions::default()).unwrap()
+fn convert(dir: &std::path::Path, from: &std::path::Path, to: &std::path::Path, f: &str) {
+    let o = stbn(
+        &[
+            "convert",
+            from.to_str().unwrap(),
+            to.to_str().unwrap(),
+            "--format",
+            f,
+        ],
+        dir,
+    );
+    assert!(
+        o.status.success(),
+        "→ {f}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
+/// Every format of the source's sample type as a target and as a source: src → a → next(a),
+/// compared with the original (all ordered pairs in-process: stbn-io's every_format test).
 #[test]
 fn conversions_keep_every_value() {
     let dir = temp("pairs");
-    for (start, formats) in [
-        ("png8", &["png8", "strip", "npy-u8", "dds", "ktx2"][..]),
-        (
-            "png16",
-            &["png16", "strip16", "npy-u16", "dds16", "ktx2-16"],
-        ),
-        ("npy-f32", &["npy-f32", "dds-f32", "ktx2-f32"]),
+    for (start, kind) in [
+        ("png8", "stbn"),
+        ("png16", "stbn"),
+        ("npy", "stbn"),
+        ("npy-f32", "stbn"),
+        ("png8", "vec2"),
+        ("npy-u16", "vec3"),
+        ("exr", "vec4"),
     ] {
-        let src = dir.join(format!("src-{start}"));
+        let src = dir.join(format!("src-{start}-{kind}"));
         let o = stbn(
             &[
                 "generate",
+                "--kind",
+                kind,
+                "--swaps",
+                "200",
                 "--size",
                 "16x12x6",
                 "--format",
@@ -36,32 +57,27 @@ fn conversions_keep_every_value() {
             &dir,
         );
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let want = load(&src);
-        // Every ordered pair: a → b → back, compared with the original.
-        for a in formats {
-            for b in formats {
-                let da = dir.join(format!("{start}-{a}"));
-                let db = dir.join(format!("{start}-{a}-{b}"));
-                for (from, to, f) in [(&src, &da, a), (&da, &db, b)] {
-                    let o = stbn(
-                        &[
-                            "convert",
-                            from.to_str().unwrap(),
-                            to.to_str().unwrap(),
-                            "--format",
-                            f,
-                        ],
-                        &dir,
-                    );
-                    assert!(
-                        o.status.success(),
-                        "{a}→{b}: {}",
-                        String::from_utf8_lossy(&o.stderr)
-                    );
-                }
-                let got = load(&db);
-                assert_eq!(got.dims, want.dims, "{start}: {a} → {b}");
-                assert_eq!(got.samples, want.samples, "{start}: {a} → {b}");
+        let want = stbn_io::load_all(&src, &Default::default()).unwrap();
+        let format: stbn_io::Format = start.parse().unwrap();
+        let content = if want.channels > 1 {
+            stbn_io::Content::Vectors(want.channels)
+        } else {
+            stbn_io::content_of(&want)
+        };
+        let formats = stbn_io::Format::storing(format.sample, content);
+        assert!(formats.len() >= 2, "{start}");
+        for (i, a) in formats.iter().enumerate() {
+            let b = formats[(i + 1) % formats.len()];
+            let da = dir.join(format!("{start}-{kind}-{a}"));
+            let db = dir.join(format!("{start}-{kind}-{a}-{b}"));
+            convert(&dir, &src, &da, a.name());
+            convert(&dir, &da, &db, b.name());
+            let got = stbn_io::load_all(&db, &Default::default()).unwrap();
+            assert_eq!(got, want, "{kind} {start}: {a} → {b}");
+            let m = stbn_io::Manifest::read(&db.join("manifest.json")).unwrap();
+            assert_eq!((m.format, m.channels), (b, want.channels));
+            if kind != "stbn" {
+                assert_eq!(m.kind, kind, "the source's manifest is kept");
             }
         }
     }
@@ -87,9 +103,10 @@ fn a_format_of_another_sample_type_is_refused() {
     for (args, want) in [
         (
             &["convert", "m", "never", "--format", "npy-f32"][..],
-            "expected one of png8, strip, npy-u8, dds, ktx2",
+            "expected one of png8, strip, npy-u8, dds, dds-array, ktx2, ktx2-array, bin",
         ),
         (&["convert", "m", "never", "--format", "exr"], "exr"),
+        (&["convert", "m", "never", "--format", "bin-u32"], "bin-u32"),
         (&["convert", "m", "never", "--format", "tiff"], "tiff"),
         (&["convert", "missing", "never"], "missing"),
     ] {

@@ -111,7 +111,7 @@ fn bad_filters_are_one_line_exit_2_and_write_nothing() {
         (&["--space", "torus"], "torus"),
         (
             &["--space", "vec2", "--format", "png16"],
-            "vector masks are written",
+            "format png16 cannot store vectors of 2 components",
         ),
     ] {
         let mut full = vec!["generate", "--kind", "fast", "--out", "never"];

@@ -29,32 +29,92 @@ pub enum Command {
 
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
-    /// What to generate: stbn (void and cluster), the baselines white, indep2d, golden,
-    /// golden-naive, golden-mod, ign, bayer, bayer-offset, or 2-D vectors by curve inversion
-    /// of an STBN mask: hilbert, morton.
-    #[arg(long, default_value = "stbn")]
-    pub kind: String,
+    /// What to generate: STBN (void and cluster), filter-adapted masks, a baseline, 2-D
+    /// vectors by curve inversion of an STBN mask, or vectors by swap optimization.
+    #[arg(long, value_enum, ignore_case = true, default_value = "stbn")]
+    pub kind: KindArg,
     /// Axis sizes, x first (1 to 8 axes).
     #[arg(long, default_value = "64x64x16")]
-    pub size: String,
-    /// Axis groups: 2D, 3D, 2Dx1D, 2Dx1Dx1D, 2Dx2D, … (default: 2D, 2Dx1D or 2Dx1Dx1D by axis count).
-    #[arg(long)]
-    pub groups: Option<String>,
-    /// σ for every axis, or one per axis separated by commas.
-    #[arg(long, default_value = "1.9", allow_hyphen_values = true)]
-    pub sigma: String,
-    /// Weight per group, separated by commas (default 1 each).
-    #[arg(long, allow_hyphen_values = true)]
-    pub weights: Option<String>,
-    /// Fraction of cells on in the initial pattern, in (0, 0.5].
-    #[arg(long, default_value_t = stbn_core::DEFAULT_DENSITY, allow_hyphen_values = true)]
-    pub density: f64,
+    pub size: stbn_core::Shape,
     /// Random seed; the same seed gives the same bytes.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    #[command(flatten)]
+    pub kernel: KernelArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    #[command(flatten)]
+    pub baseline: BaselineArgs,
+    #[command(flatten)]
+    pub swap: SwapArgs,
+    #[command(flatten)]
+    pub fast: FastArgs,
+}
+
+/// Every `--kind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum KindArg {
+    /// Spatiotemporal blue noise by void and cluster (eq. 1).
+    Stbn,
+    /// Filter-adapted void and cluster (FAST's loss; --filter-xy, --filter-z).
+    Fast,
+    /// Uniform white noise per cell.
+    White,
+    /// Independent 2-D blue noise per slice.
+    Indep2d,
+    /// 2-D blue noise plus the golden ratio per frame.
+    Golden,
+    /// Golden ratio in f32 without the exact offset.
+    GoldenNaive,
+    /// Golden ratio restarting every --period frames.
+    GoldenMod,
+    /// Interleaved gradient noise.
+    Ign,
+    /// A Bayer matrix.
+    Bayer,
+    /// A Bayer matrix plus the golden ratio per frame.
+    BayerOffset,
+    /// 2-D vectors through a Hilbert curve.
+    Hilbert,
+    /// 2-D vectors through a Morton curve.
+    Morton,
+    /// Uniform scalars in [−1, 1] by swap optimization.
+    Vec1,
+    /// Uniform 2-D vectors.
+    Vec2,
+    /// Uniform 3-D vectors.
+    Vec3,
+    /// Uniform 4-D vectors.
+    Vec4,
+    /// Unit 2-D vectors.
+    Circle,
+    /// Unit 3-D vectors.
+    Sphere,
+    /// Cosine-weighted unit vectors, z ≥ 0.
+    Hemisphere,
+    /// 2-D points distributed by an --importance image.
+    Image,
+}
+
+/// The kernel of void and cluster (and of the vector kinds' spatial term).
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Kernel")]
+pub struct KernelArgs {
+    /// Axis groups: 2D, 3D, 2Dx1D, 2Dx1Dx1D, 2Dx2D, … (default: 2D, 2Dx1D or 2Dx1Dx1D by axis count).
+    #[arg(long)]
+    pub groups: Option<stbn_core::AxisGroups>,
+    /// σ for every axis, or one per axis separated by commas.
+    #[arg(long, default_value = "1.9", allow_hyphen_values = true)]
+    pub sigma: Sigmas,
+    /// Weight per group, separated by commas (default 1 each).
+    #[arg(long, allow_hyphen_values = true)]
+    pub weights: Option<Sigmas>,
+    /// Fraction of cells on in the initial pattern, in (0, 0.5].
+    #[arg(long, default_value_t = stbn_core::DEFAULT_DENSITY, allow_hyphen_values = true)]
+    pub density: f64,
     /// Axes whose distances do not wrap (e.g. `z` or `x,y`).
-    #[arg(long, value_delimiter = ',')]
-    pub non_toroidal: Vec<String>,
+    #[arg(long, value_delimiter = ',', value_parser = axis_letter)]
+    pub non_toroidal: Vec<char>,
     /// Kernel cutoff per axis (NVIDIA's rule).
     #[arg(long, default_value_t = stbn_core::kernel::DEFAULT_CUTOFF, conflicts_with = "untruncated", allow_hyphen_values = true)]
     pub cutoff: f64,
@@ -64,23 +124,36 @@ pub struct GenerateArgs {
     /// Re-rank within each XY slice so every frame's histogram is exactly flat.
     #[arg(long)]
     pub per_slice: bool,
+}
+
+/// Where and how the mask is written.
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Output")]
+pub struct OutputArgs {
     /// Output format: png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16,
-    /// dds, dds16, dds-f32, ktx2, ktx2-16, ktx2-f32 (one 3D texture); vector kinds: png8
-    /// (RGBA), npy-f32, exr.
+    /// exr, dds, dds16, dds-f32, ktx2, ktx2-16, ktx2-f32 (one 3D texture), dds-array*,
+    /// ktx2-array* (a 2D texture array), bin, bin16, bin-u32, bin-f32 (raw + JSON sidecar);
+    /// vector kinds: any but strip*, png16 and the u32 ones (docs/formats.md).
     #[arg(long, default_value = "png8")]
-    pub format: String,
+    pub format: stbn_io::Format,
     /// Output folder.
     #[arg(long, default_value = "stbn-out")]
     pub out: PathBuf,
     /// Largest memory estimate accepted, e.g. 8GiB, 512MiB or bytes.
-    #[arg(long, default_value = "8GiB")]
-    pub memory_limit: String,
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
     /// Skip the quality report.
     #[arg(long)]
     pub no_report: bool,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+}
+
+/// Settings of the baselines and curve kinds.
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Baselines and curves")]
+pub struct BaselineArgs {
     /// Frame index of the first slice (golden*, ign, bayer-offset), e.g. 4294967296.
     #[arg(long, default_value_t = 0)]
     pub first_frame: u64,
@@ -93,51 +166,139 @@ pub struct GenerateArgs {
     /// Curve order n of hilbert/morton (a 2^n × 2^n grid of vectors).
     #[arg(long, default_value_t = 8)]
     pub curve_order: u32,
-    /// Vector kinds: wall-time budget of the swap optimizer, e.g. 5s, 300ms.
-    #[arg(long)]
-    pub time_budget: Option<String>,
-    /// Vector kinds: most swaps to propose (default 0.001·N² without a time budget).
+}
+
+/// The swap optimizer of the vector kinds.
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Vector kinds (swap optimizer)")]
+pub struct SwapArgs {
+    /// Wall-time budget, e.g. 5s, 300ms, 2min.
+    #[arg(long, value_parser = duration)]
+    pub time_budget: Option<std::time::Duration>,
+    /// Most swaps to propose (default 0.001·N² without a time budget).
     #[arg(long)]
     pub swaps: Option<u64>,
-    /// Vector kinds: stop once the energy is at or below this.
+    /// Stop once the energy is at or below this.
     #[arg(long, allow_hyphen_values = true)]
     pub energy_target: Option<f64>,
-    /// Vector kinds: write (elapsed, swaps, accepted, energy) checkpoints to this CSV.
+    /// Write (elapsed, swaps, accepted, energy) checkpoints to this CSV.
     #[arg(long)]
     pub trace: Option<PathBuf>,
-    /// Vector kinds: σ of the value term.
+    /// σ of the value term.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub value_sigma: f64,
-    /// Vector kinds: value distance l1, l2, linf or negdot (unit vectors).
-    #[arg(long, default_value = "l2")]
-    pub distance: String,
-    /// Vector kinds: swap only within each slice.
+    /// Value distance.
+    #[arg(long, value_enum, ignore_case = true, default_value = "l2")]
+    pub distance: DistanceArg,
+    /// Swap only within each slice.
     #[arg(long)]
     pub within_slice: bool,
-    /// Vector kinds: stratified over time (supplement §4.3).
+    /// Stratified over time (supplement §4.3).
     #[arg(long)]
     pub stratified_time: bool,
     /// Kind image: the gray PNG whose luminance is the density of the 2-D points.
     #[arg(long)]
     pub importance: Option<PathBuf>,
-    /// Kind fast: the spatial filter (x, y): gauss:SIGMA, box:W, binomial:N.
+}
+
+/// Value distances of the swap optimizer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum DistanceArg {
+    /// Sum of absolute differences.
+    L1,
+    /// Euclidean.
+    L2,
+    /// Largest absolute difference.
+    Linf,
+    /// Negative dot product (unit vectors).
+    Negdot,
+}
+
+impl DistanceArg {
+    /// The optimizer's distance.
+    pub fn distance(self) -> stbn_core::swap::Distance {
+        use stbn_core::swap::Distance;
+        match self {
+            DistanceArg::L1 => Distance::L1,
+            DistanceArg::L2 => Distance::L2,
+            DistanceArg::Linf => Distance::LInf,
+            DistanceArg::Negdot => Distance::NegDot,
+        }
+    }
+}
+
+/// Filter-adapted masks (`--kind fast`).
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Kind fast")]
+pub struct FastArgs {
+    /// The spatial filter (x, y): gauss:SIGMA, box:W, binomial:N.
     #[arg(long, default_value = "gauss:1.3435")]
     pub filter_xy: stbn_core::Filter,
-    /// Kind fast: the temporal filter (z): ema:ALPHA, ema:ALPHA:BETA, gauss:SIGMA, box:W, binomial:N.
+    /// The temporal filter (z): ema:ALPHA, ema:ALPHA:BETA, gauss:SIGMA, box:W, binomial:N.
     #[arg(long, default_value = "ema:0.1")]
     pub filter_z: stbn_core::Filter,
-    /// Kind fast: product (one group, both filters applied) or separate:W (XY and Z groups
-    /// weighted W and 1 − W).
+    /// Product (one group, both filters applied) or separate:W (XY and Z groups weighted W
+    /// and 1 − W).
     #[arg(long, default_value = "product")]
     pub combine: stbn_core::Combine,
-    /// Kind fast: time of the swap polish with FAST's loss (scalars: after void and cluster,
-    /// default none; vectors: from the initial values, default 10s).
-    #[arg(long, value_parser = humantime::parse_duration)]
+    /// Time of the swap polish with FAST's loss (scalars: after void and cluster, default
+    /// none; vectors: from the initial values, default 10s).
+    #[arg(long, value_parser = duration)]
     pub polish: Option<std::time::Duration>,
-    /// Kind fast: make vectors of this sample space with FAST's vector loss instead of a
-    /// scalar mask.
+    /// Make vectors of this sample space with FAST's vector loss instead of a scalar mask.
     #[arg(long, value_enum)]
     pub space: Option<SpaceArg>,
+}
+
+/// A comma-separated list of numbers (σ per axis, group weights).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sigmas(pub Vec<f64>);
+
+impl std::str::FromStr for Sigmas {
+    type Err = String;
+    fn from_str(text: &str) -> Result<Self, String> {
+        text.split(',')
+            .map(|p| {
+                p.trim().parse::<f64>().map_err(|_| {
+                    format!(
+                        "'{p}' is not a number; expected one value or one per axis, like 1.9 or 1.9,1.9,1.5"
+                    )
+                })
+            })
+            .collect::<Result<_, _>>()
+            .map(Sigmas)
+    }
+}
+
+/// One axis letter (x, y, z, w, …).
+fn axis_letter(text: &str) -> Result<char, String> {
+    let mut it = text.trim().chars();
+    match (it.next(), it.next()) {
+        (Some(c), None) => Ok(c),
+        _ => Err(format!(
+            "'{text}' is not one axis name; expected a letter like z, or x,y"
+        )),
+    }
+}
+
+/// A positive byte count: `8GiB`, `512MiB`, `1.5GB`, `1000000`.
+fn memory_size(text: &str) -> Result<u64, String> {
+    let b: bytesize::ByteSize = text.trim().parse().map_err(|_| {
+        format!("'{text}' is not a size; expected one like 8GiB, 512MiB or 1000000")
+    })?;
+    if b.as_u64() == 0 {
+        return Err(format!(
+            "'{text}' is zero; expected a positive size like 512MiB"
+        ));
+    }
+    Ok(b.as_u64())
+}
+
+/// A positive duration: `5s`, `300ms`, `2min`, `1h 30min`.
+pub fn duration(text: &str) -> Result<std::time::Duration, String> {
+    let d = humantime::parse_duration(text.trim())
+        .map_err(|e| format!("'{text}': {e}; expected a duration like 5s, 300ms or 2min"))?;
+    Ok(d)
 }
 
 /// Sample spaces of filter-adapted vector masks.
@@ -207,10 +368,9 @@ pub struct AnalyzeArgs {
     /// Folder for report.json and the figures.
     #[arg(long, default_value = "stbn-analysis")]
     pub out: PathBuf,
-    /// Parts to compute, comma separated: scores, spectrum, autocorrelation, histogram, dft,
-    /// mc, ema, temporal (default: all).
-    #[arg(long, value_delimiter = ',')]
-    pub only: Vec<String>,
+    /// Parts to compute, comma separated (default: all).
+    #[arg(long, value_enum, value_delimiter = ',', ignore_case = true)]
+    pub only: Vec<crate::analyze::Part>,
     /// Largest frame count of the MC and EMA curves (measured at 1, 2, 4, … and this).
     #[arg(long, default_value_t = 1024)]
     pub frames: usize,

@@ -1,7 +1,8 @@
-//! `stbn convert IN OUT`: any scalar layout stbn-io reads into any format storing the same
-//! sample type, values unchanged, with a manifest.
+//! `stbn convert IN OUT`: any layout stbn-io reads — scalar or vector — into any format
+//! storing the same sample type, samples unchanged, with a manifest (the input's own, when it
+//! has one, with the new format and files).
 
-use stbn_io::{Format, MANIFEST_NAME, Manifest};
+use stbn_io::{Content, Format, MANIFEST_NAME, Manifest, SampleType};
 
 use crate::args::ConvertArgs;
 use crate::error::{CliError, input, output};
@@ -17,54 +18,78 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
         slice_height: args.slice_height,
         ..Default::default()
     };
-    let mask = stbn_io::load(&args.input, &opts).map_err(input)?;
-    let have = mask.samples.type_name();
-    let format = match args.format {
-        Some(f) => f,
-        None => match have {
-            "u8" => Format::Png8,
-            "u16" => Format::Png16,
-            "u32" => Format::NpyRanks,
-            _ => Format::NpyF32,
-        },
+    let mask = stbn_io::load_all(&args.input, &opts).map_err(input)?;
+    let source = Manifest::find(&args.input);
+    let content = match &source {
+        Some(m) if m.is_vector() => Content::Vectors(mask.channels),
+        _ => stbn_io::content_of(&mask),
     };
-    if format == Format::Exr || format.sample_type() != have {
-        let fits: Vec<&str> = Format::storing(have).iter().map(|f| f.name()).collect();
-        return Err(CliError::Usage(format!(
-            "--format {} stores {} samples but {} holds {have}; expected one of {}",
-            format.name(),
-            format.sample_type(),
-            args.input.display(),
-            fits.join(", ")
-        )));
+    let have = mask.samples.sample_type();
+    let format = args.format.unwrap_or(match (have, content) {
+        (SampleType::U8, _) => Format::PNG8,
+        (SampleType::U16, Content::Vectors(_)) => Format::NPY_U16,
+        (SampleType::U16, _) => Format::PNG16,
+        (SampleType::U32, _) => Format::NPY_RANKS,
+        (SampleType::F32, _) => Format::NPY_F32,
+    });
+    let refused = format.supports(content).err().or_else(|| {
+        (format.sample != have).then(|| {
+            let fits: Vec<&str> = Format::storing(have, content)
+                .into_iter()
+                .map(Format::name)
+                .collect();
+            format!(
+                "format {format} stores {} samples but {} holds {}; expected one of {}",
+                format.sample.name(),
+                args.input.display(),
+                have.name(),
+                fits.join(", ")
+            )
+        })
+    });
+    if let Some(msg) = refused {
+        return Err(CliError::Usage(format!("--format: {msg}")));
     }
     let size: Vec<String> = mask.dims.iter().map(ToString::to_string).collect();
     let stem = format!("stbn_{}", size.join("x"));
     let files = stbn_io::write_loaded(&args.out, &stem, &mask, format).map_err(output)?;
-    Manifest {
-        manifest_version: 1,
-        kind: if have == "u32" { "scalar" } else { "values" }.into(),
-        channels: 1,
-        shape: mask.dims.clone(),
-        format: format.name().into(),
-        files: files.clone(),
-        values: format!(
-            "{have} samples copied unchanged from {}",
-            args.input.display()
-        ),
-        algorithm: "stbn convert".into(),
-        crate_version: env!("CARGO_PKG_VERSION").into(),
-        ..Manifest::default()
-    }
-    .write(&args.out.join(MANIFEST_NAME))
-    .map_err(output)?;
+    let fresh = Manifest::new(
+        match content {
+            Content::Ranks => "scalar",
+            Content::Values => "values",
+            Content::Vectors(_) => "vectors",
+        },
+        &mask.dims,
+        content,
+        format,
+        files.clone(),
+    );
+    let manifest = match source {
+        // Keep how the mask was made; the files and their encoding are new.
+        Some(m) => Manifest {
+            format,
+            files: files.clone(),
+            values: fresh.values.clone(),
+            channels: fresh.channels,
+            shape: mask.dims.clone(),
+            ..m
+        },
+        None => Manifest {
+            algorithm: format!("stbn convert of {}", args.input.display()),
+            ..fresh
+        },
+    };
+    manifest
+        .write(&args.out.join(MANIFEST_NAME))
+        .map_err(output)?;
     outln!(
-        "converted {} ({} {have}) to {} file{} ({}) in {}",
+        "converted {} ({} of {} {}) to {} file{} ({format}) in {}",
         args.input.display(),
         size.join("x"),
+        mask.channels,
+        have.name(),
         files.len(),
         if files.len() == 1 { "" } else { "s" },
-        format.name(),
         args.out.display()
     );
     Ok(())

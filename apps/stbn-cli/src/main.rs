@@ -26,6 +26,18 @@ fn main() -> ExitCode {
     let cli = match args::Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
+            use clap::error::ErrorKind as K;
+            if matches!(e.kind(), K::ValueValidation | K::InvalidValue) {
+                // One line naming the value and what was expected (clap adds a help hint).
+                let text = e.render().to_string();
+                let lines: Vec<&str> = text
+                    .lines()
+                    .map(str::trim)
+                    .filter(|l| !l.is_empty() && !l.starts_with("For more information"))
+                    .collect();
+                eprintln!("{}", lines.join("; "));
+                return ExitCode::from(2);
+            }
             let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();
             return ExitCode::from(code);

@@ -24,16 +24,15 @@ fn small_mask(dir: &std::path::Path) -> PathBuf {
         .generate(&mut stbn_core::Silent)
         .unwrap();
     let out = dir.join("mask");
-    let files = stbn_io::write_ranks(&out, "m", &ranks, stbn_io::Format::Png8).unwrap();
-    stbn_io::Manifest {
-        manifest_version: 1,
-        kind: "scalar".into(),
-        channels: 1,
-        shape: vec![16, 16, 4],
-        format: "png8".into(),
+    let format = stbn_io::Format::PNG8;
+    let files = stbn_io::write_ranks(&out, "m", &ranks, format).unwrap();
+    stbn_io::Manifest::new(
+        "scalar",
+        &[16, 16, 4],
+        stbn_io::Content::Ranks,
+        format,
         files,
-        ..Default::default()
-    }
+    )
     .write(&out.join(stbn_io::MANIFEST_NAME))
     .unwrap();
     out

@@ -8,6 +8,13 @@ pub struct AxisGroups {
     sizes: Vec<usize>,
 }
 
+impl std::str::FromStr for AxisGroups {
+    type Err = CoreError;
+    fn from_str(text: &str) -> Result<Self, CoreError> {
+        AxisGroups::parse(text)
+    }
+}
+
 impl AxisGroups {
     /// Parses a layout such as `2Dx1D` (STBN), `2Dx1Dx1D`, `2Dx2D`, `3D` or `1Dx1Dx1D`.
     pub fn parse(text: &str) -> Result<Self, CoreError> {

@@ -114,6 +114,14 @@ impl Shape {
     }
 }
 
+impl std::str::FromStr for Shape {
+    type Err = String;
+    /// `128x128x64`: every axis toroidal.
+    fn from_str(text: &str) -> Result<Self, String> {
+        Shape::new(&parse_size(text)?).map_err(|e| format!("size '{text}': {e}"))
+    }
+}
+
 /// Parses `128x128x64` into axis sizes (x first), naming the bad part on error.
 pub fn parse_size(text: &str) -> Result<Vec<usize>, String> {
     let parts: Vec<&str> = text.split(['x', 'X', '×']).collect();

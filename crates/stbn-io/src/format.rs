@@ -1,175 +1,339 @@
-//! The formats a scalar mask is stored in, and how their samples relate to ranks and values.
+//! One format model: a container (how files are laid out) × a sample type (what each texel
+//! stores), which masks it can hold, and how its samples relate to ranks and values.
 
+use std::fmt;
 use std::str::FromStr;
 
-use stbn_core::Ranks;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::Samples;
-
-/// How a mask is stored.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
-    /// One 8-bit gray PNG per XY slice.
-    Png8,
-    /// One 16-bit gray PNG per XY slice.
-    Png16,
-    /// One 8-bit gray PNG, slices stacked top to bottom.
-    Strip8,
-    /// One 16-bit gray PNG, slices stacked top to bottom.
-    Strip16,
-    /// `.npy` of u32 ranks.
-    NpyRanks,
-    /// `.npy` of f32 values (rank + 0.5)/N.
-    NpyF32,
-    /// `.npy` of 8-bit values.
-    NpyU8,
-    /// `.npy` of 16-bit values.
-    NpyU16,
-    /// One float OpenEXR per XY slice (vector masks).
+/// How a mask's files are laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Container {
+    /// One PNG per XY slice (gray for scalars, RGBA for vectors).
+    Png,
+    /// One gray PNG, slices stacked top to bottom.
+    Strip,
+    /// One `.npy` array of shape (…, z, y, x[, c]).
+    Npy,
+    /// One float OpenEXR per XY slice (channels R, G, B, A).
     Exr,
-    /// One DDS 3D texture, R8_UNORM.
-    Dds8,
-    /// One DDS 3D texture, R16_UNORM.
-    Dds16,
-    /// One DDS 3D texture, R32_FLOAT values (rank + 0.5)/N.
-    DdsF32,
-    /// One KTX2 3D texture, R8_UNORM.
-    Ktx2U8,
-    /// One KTX2 3D texture, R16_UNORM.
-    Ktx2U16,
-    /// One KTX2 3D texture, R32_SFLOAT values (rank + 0.5)/N.
-    Ktx2F32,
+    /// One DDS 3D texture (axes after y stacked in depth).
+    Dds,
+    /// One DDS 2D texture array (axes after y stacked in layers).
+    DdsArray,
+    /// One KTX2 3D texture.
+    Ktx2,
+    /// One KTX2 2D texture array.
+    Ktx2Array,
+    /// Raw little-endian texels in one `.bin`, described by a JSON sidecar.
+    Bin,
 }
 
+/// The type of one stored sample.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SampleType {
+    /// 8-bit unsigned (UNORM in textures).
+    U8,
+    /// 16-bit unsigned (UNORM in textures).
+    U16,
+    /// 32-bit unsigned ranks.
+    U32,
+    /// 32-bit float.
+    F32,
+}
+
+impl SampleType {
+    /// `u8`, `u16`, `u32` or `f32`.
+    pub fn name(self) -> &'static str {
+        match self {
+            SampleType::U8 => "u8",
+            SampleType::U16 => "u16",
+            SampleType::U32 => "u32",
+            SampleType::F32 => "f32",
+        }
+    }
+
+    /// Bytes per sample.
+    pub fn size(self) -> usize {
+        match self {
+            SampleType::U8 => 1,
+            SampleType::U16 => 2,
+            SampleType::U32 | SampleType::F32 => 4,
+        }
+    }
+}
+
+/// What a mask holds, for [`Format::supports`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Content {
+    /// Ranks 0…N−1 of a scalar mask.
+    Ranks,
+    /// Scalar values in [0, 1) without ranks (baselines, converted files).
+    Values,
+    /// Vectors of this many components in [−1, 1].
+    Vectors(usize),
+}
+
+/// How a mask is stored: a container and a sample type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Format {
+    /// File layout.
+    pub container: Container,
+    /// Sample type.
+    pub sample: SampleType,
+}
+
+use Container as C;
+use SampleType as S;
+
+/// Every format by canonical name. `FromStr` also takes `<container>-<u8|u16|u32|f32>`.
+const TABLE: &[(&str, Container, SampleType)] = &[
+    ("png8", C::Png, S::U8),
+    ("png16", C::Png, S::U16),
+    ("strip", C::Strip, S::U8),
+    ("strip16", C::Strip, S::U16),
+    ("npy", C::Npy, S::U32),
+    ("npy-f32", C::Npy, S::F32),
+    ("npy-u8", C::Npy, S::U8),
+    ("npy-u16", C::Npy, S::U16),
+    ("exr", C::Exr, S::F32),
+    ("dds", C::Dds, S::U8),
+    ("dds16", C::Dds, S::U16),
+    ("dds-f32", C::Dds, S::F32),
+    ("dds-array", C::DdsArray, S::U8),
+    ("dds-array16", C::DdsArray, S::U16),
+    ("dds-array-f32", C::DdsArray, S::F32),
+    ("ktx2", C::Ktx2, S::U8),
+    ("ktx2-16", C::Ktx2, S::U16),
+    ("ktx2-f32", C::Ktx2, S::F32),
+    ("ktx2-array", C::Ktx2Array, S::U8),
+    ("ktx2-array-16", C::Ktx2Array, S::U16),
+    ("ktx2-array-f32", C::Ktx2Array, S::F32),
+    ("bin", C::Bin, S::U8),
+    ("bin16", C::Bin, S::U16),
+    ("bin-u32", C::Bin, S::U32),
+    ("bin-f32", C::Bin, S::F32),
+];
+
 /// Every format name, for help and error messages.
-pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy, npy-f32, npy-u8, npy-u16, exr, dds, dds16, dds-f32, ktx2, ktx2-16, ktx2-f32";
+pub const FORMAT_NAMES: &str = "png8, png16, strip, strip16, npy (u32 ranks), npy-f32, npy-u8, npy-u16, exr, dds, dds16, dds-f32, dds-array, dds-array16, dds-array-f32, ktx2, ktx2-16, ktx2-f32, ktx2-array, ktx2-array-16, ktx2-array-f32, bin, bin16, bin-u32, bin-f32";
+
+impl Format {
+    /// 8-bit gray PNG slices.
+    pub const PNG8: Format = Format::new(C::Png, S::U8);
+    /// 16-bit gray PNG slices.
+    pub const PNG16: Format = Format::new(C::Png, S::U16);
+    /// 8-bit strip.
+    pub const STRIP8: Format = Format::new(C::Strip, S::U8);
+    /// 16-bit strip.
+    pub const STRIP16: Format = Format::new(C::Strip, S::U16);
+    /// `.npy` of u32 ranks.
+    pub const NPY_RANKS: Format = Format::new(C::Npy, S::U32);
+    /// `.npy` of f32.
+    pub const NPY_F32: Format = Format::new(C::Npy, S::F32);
+    /// `.npy` of u8.
+    pub const NPY_U8: Format = Format::new(C::Npy, S::U8);
+    /// `.npy` of u16.
+    pub const NPY_U16: Format = Format::new(C::Npy, S::U16);
+    /// Float OpenEXR slices.
+    pub const EXR: Format = Format::new(C::Exr, S::F32);
+
+    /// The format of `container` and `sample` (whether it exists: [`Format::all`]).
+    pub const fn new(container: Container, sample: SampleType) -> Format {
+        Format { container, sample }
+    }
+
+    /// Every format there is, in table order.
+    pub fn all() -> impl Iterator<Item = Format> {
+        TABLE.iter().map(|&(_, c, s)| Format::new(c, s))
+    }
+
+    /// The canonical name.
+    pub fn name(self) -> &'static str {
+        TABLE
+            .iter()
+            .find(|&&(_, c, s)| c == self.container && s == self.sample)
+            .map_or("unknown", |&(n, _, _)| n)
+    }
+
+    /// Whether this format can store `content`.
+    pub fn holds(self, content: Content) -> bool {
+        let ok = match content {
+            Content::Ranks => true,
+            Content::Values => self.sample != S::U32,
+            Content::Vectors(c) => {
+                (1..=4).contains(&c)
+                    && self.sample != S::U32
+                    && self.container != C::Strip
+                    && (self.container != C::Png || self.sample == S::U8)
+            }
+        };
+        ok && Format::all().any(|f| f == self)
+    }
+
+    /// [`Format::holds`], with an error that says which formats would.
+    pub fn supports(self, content: Content) -> Result<(), String> {
+        if self.holds(content) {
+            return Ok(());
+        }
+        let fits: Vec<&str> = Format::all()
+            .filter(|f| f.holds(content))
+            .map(Format::name)
+            .collect();
+        let what = match content {
+            Content::Ranks => "a ranked scalar mask".to_string(),
+            Content::Values => "scalar values without ranks".to_string(),
+            Content::Vectors(c) => format!("vectors of {c} components"),
+        };
+        Err(format!(
+            "format {} cannot store {what}; expected one of {}",
+            self.name(),
+            fits.join(", ")
+        ))
+    }
+
+    /// Every format storing samples of `sample` for `content`.
+    pub fn storing(sample: SampleType, content: Content) -> Vec<Format> {
+        Format::all()
+            .filter(|f| f.sample == sample && f.holds(content))
+            .collect()
+    }
+
+    /// Whether the format writes one file per XY slice.
+    pub fn per_slice(self) -> bool {
+        matches!(self.container, C::Png | C::Exr)
+    }
+
+    /// The file extension of its files.
+    pub fn extension(self) -> &'static str {
+        match self.container {
+            C::Png | C::Strip => "png",
+            C::Npy => "npy",
+            C::Exr => "exr",
+            C::Dds | C::DdsArray => "dds",
+            C::Ktx2 | C::Ktx2Array => "ktx2",
+            C::Bin => "bin",
+        }
+    }
+
+    /// How stored samples relate to a mask's ranks (for the manifest).
+    pub fn rank_rule(self) -> &'static str {
+        match self.sample {
+            S::U8 => "floor(rank*256/levels)",
+            S::U16 => "floor(rank*65536/levels)",
+            S::U32 => "rank",
+            S::F32 => "(rank+0.5)/levels",
+        }
+    }
+
+    /// How stored samples relate to values in [0, 1) (for the manifest).
+    pub fn value_rule(self) -> &'static str {
+        match self.sample {
+            S::U8 => "floor(value*256)",
+            S::U16 => "floor(value*65536)",
+            S::U32 | S::F32 => "value",
+        }
+    }
+
+    /// How stored samples relate to vector components in [−1, 1] (for the manifest).
+    pub fn vector_rule(self) -> &'static str {
+        match self.sample {
+            S::U8 => "floor((v*0.5+0.5)*256)",
+            S::U16 => "floor((v*0.5+0.5)*65536)",
+            S::U32 | S::F32 => "v",
+        }
+    }
+}
+
+impl Default for Format {
+    /// 8-bit PNG slices, `stbn generate`'s default.
+    fn default() -> Self {
+        Format::PNG8
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 impl FromStr for Format {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        Ok(match s {
-            "png8" | "png" => Format::Png8,
-            "png16" => Format::Png16,
-            "strip" | "strip8" => Format::Strip8,
-            "strip16" => Format::Strip16,
-            "npy" | "npy-u32" => Format::NpyRanks,
-            "npy-f32" => Format::NpyF32,
-            "npy-u8" => Format::NpyU8,
-            "npy-u16" => Format::NpyU16,
-            "exr" => Format::Exr,
-            "dds" | "dds8" => Format::Dds8,
-            "dds16" => Format::Dds16,
-            "dds-f32" => Format::DdsF32,
-            "ktx2" | "ktx2-8" => Format::Ktx2U8,
-            "ktx2-16" => Format::Ktx2U16,
-            "ktx2-f32" => Format::Ktx2F32,
-            other => {
-                return Err(format!(
-                    "unknown format '{other}'; expected one of {FORMAT_NAMES}"
-                ));
-            }
-        })
+        let alias = match s {
+            "png" => "png8",
+            "strip8" => "strip",
+            "npy-u32" => "npy",
+            "dds8" | "dds-u8" => "dds",
+            "dds-u16" => "dds16",
+            "dds-array8" | "dds-array-u8" => "dds-array",
+            "dds-array-u16" => "dds-array16",
+            "ktx2-8" | "ktx2-u8" => "ktx2",
+            "ktx2-u16" => "ktx2-16",
+            "ktx2-array-8" | "ktx2-array-u8" => "ktx2-array",
+            "ktx2-array-u16" => "ktx2-array-16",
+            "bin-u8" => "bin",
+            "bin-u16" => "bin16",
+            "png-u8" => "png8",
+            "png-u16" => "png16",
+            "exr-f32" => "exr",
+            other => other,
+        };
+        TABLE
+            .iter()
+            .find(|&&(n, _, _)| n == alias)
+            .map(|&(_, c, s)| Format::new(c, s))
+            .ok_or_else(|| format!("unknown format '{s}'; expected one of {FORMAT_NAMES}"))
     }
 }
 
-impl Format {
-    /// The canonical name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Png8 => "png8",
-            Format::Png16 => "png16",
-            Format::Strip8 => "strip",
-            Format::Strip16 => "strip16",
-            Format::NpyRanks => "npy",
-            Format::NpyF32 => "npy-f32",
-            Format::NpyU8 => "npy-u8",
-            Format::NpyU16 => "npy-u16",
-            Format::Exr => "exr",
-            Format::Dds8 => "dds",
-            Format::Dds16 => "dds16",
-            Format::DdsF32 => "dds-f32",
-            Format::Ktx2U8 => "ktx2",
-            Format::Ktx2U16 => "ktx2-16",
-            Format::Ktx2F32 => "ktx2-f32",
-        }
-    }
-
-    /// How stored values relate to ranks (for the manifest).
-    pub fn value_rule(self) -> &'static str {
-        match self {
-            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
-                "floor(rank*256/levels)"
-            }
-            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
-                "floor(rank*65536/levels)"
-            }
-            Format::NpyRanks => "rank",
-            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => "(rank+0.5)/levels",
-        }
-    }
-
-    /// The sample type the format stores: `u8`, `u16`, `u32` or `f32`.
-    pub fn sample_type(self) -> &'static str {
-        match self {
-            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => "u8",
-            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
-                "u16"
-            }
-            Format::NpyRanks => "u32",
-            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => "f32",
-        }
-    }
-
-    /// Every scalar format storing samples of `sample_type`.
-    pub fn storing(sample_type: &str) -> Vec<Format> {
-        [
-            Format::Png8,
-            Format::Png16,
-            Format::Strip8,
-            Format::Strip16,
-            Format::NpyRanks,
-            Format::NpyF32,
-            Format::NpyU8,
-            Format::NpyU16,
-            Format::Dds8,
-            Format::Dds16,
-            Format::DdsF32,
-            Format::Ktx2U8,
-            Format::Ktx2U16,
-            Format::Ktx2F32,
-        ]
-        .into_iter()
-        .filter(|f| f.sample_type() == sample_type)
-        .collect()
-    }
-
-    pub(crate) fn samples(self, ranks: &Ranks) -> Samples {
-        match self {
-            Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
-                Samples::U8(ranks.to_u8())
-            }
-            Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
-                Samples::U16(ranks.to_u16())
-            }
-            Format::NpyRanks => Samples::U32(ranks.as_slice().to_vec()),
-            Format::NpyF32 | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => {
-                Samples::F32(ranks.to_f32())
-            }
-        }
+impl Serialize for Format {
+    fn serialize<Z: Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        s.serialize_str(self.name())
     }
 }
 
-/// How [`write_values`](crate::write_values) stores values, for the manifest.
-pub fn values_rule(format: Format) -> &'static str {
-    match format {
-        Format::Png8 | Format::Strip8 | Format::NpyU8 | Format::Dds8 | Format::Ktx2U8 => {
-            "floor(value*256)"
+impl<'de> Deserialize<'de> for Format {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_name_parses_back_and_serde_round_trips() {
+        for f in Format::all() {
+            assert_eq!(f.name().parse::<Format>(), Ok(f));
+            let json = serde_json::to_string(&f).unwrap();
+            assert_eq!(serde_json::from_str::<Format>(&json).unwrap(), f);
         }
-        Format::Png16 | Format::Strip16 | Format::NpyU16 | Format::Dds16 | Format::Ktx2U16 => {
-            "floor(value*65536)"
-        }
-        Format::NpyF32 | Format::NpyRanks | Format::Exr | Format::DdsF32 | Format::Ktx2F32 => {
-            "value"
-        }
+        assert_eq!(
+            "ktx2-array-u16".parse(),
+            Ok(Format::new(C::Ktx2Array, S::U16))
+        );
+        assert!("dds-u32".parse::<Format>().is_err());
+        assert!(serde_json::from_str::<Format>("\"webp\"").is_err());
+    }
+
+    #[test]
+    fn supports_names_what_fits() {
+        assert!(Format::NPY_RANKS.supports(Content::Ranks).is_ok());
+        let e = Format::NPY_RANKS.supports(Content::Values).unwrap_err();
+        assert!(e.contains("npy-f32") && !e.contains("bin-u32"), "{e}");
+        assert!(Format::PNG16.supports(Content::Vectors(2)).is_err());
+        assert!(Format::STRIP8.supports(Content::Vectors(2)).is_err());
+        assert!(Format::PNG8.supports(Content::Vectors(4)).is_ok());
+        assert!(
+            Format::new(C::DdsArray, S::U16)
+                .supports(Content::Vectors(3))
+                .is_ok()
+        );
+        assert!(Format::EXR.supports(Content::Vectors(5)).is_err());
+        assert!(Format::EXR.supports(Content::Ranks).is_ok());
     }
 }

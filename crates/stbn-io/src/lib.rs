@@ -1,9 +1,11 @@
 //! Reading and writing STBN masks: gray PNG slices and strips (8/16-bit), RGBA PNG slices of
-//! vector masks (NVIDIA's encoding), `.npy` / `.npz`, OpenEXR, DDS and KTX2 textures, and the
-//! JSON manifest beside every output. One module per codec, `read` and `write` over them;
-//! every write is atomic (temporary file, then rename).
+//! vector masks (NVIDIA's encoding), `.npy` / `.npz`, OpenEXR, DDS and KTX2 3D textures and
+//! texture arrays, raw `.bin` with a JSON sidecar, and the JSON manifest beside every output.
+//! One module per codec, `read` and `write` over them; every write is atomic (temporary file,
+//! then rename).
 
 mod atomic;
+mod bin;
 mod engine;
 mod error;
 mod exr;
@@ -18,18 +20,19 @@ mod vectors;
 mod write;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
-pub use engine::{read_dds, read_ktx2, write_dds, write_ktx2};
+pub use bin::{BinSidecar, read_bin, sidecar_path, write_bin};
+pub use engine::{Layout, MAX_TEXTURE_SAMPLES, read_dds, read_ktx2, write_dds, write_ktx2};
 pub use error::IoError;
 pub use exr::{read_exr, write_exr};
-pub use format::{FORMAT_NAMES, Format, values_rule};
+pub use format::{Container, Content, FORMAT_NAMES, Format, SampleType};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{
     numbered_slices, read_gray_png, read_png_channel, write_gray_png, write_rgb_png, write_rgba_png,
 };
-pub use read::{LoadOptions, load};
+pub use read::{LoadOptions, load, load_all};
 pub use samples::{LoadedMask, Samples};
-pub use vectors::{
-    decode_unorm8, encode_unorm8, load_vectors, write_vectors, write_vectors_with_alpha,
+pub use vectors::{decode_unorm8, encode_unorm8, load_vectors};
+pub use write::{
+    content_of, write_loaded, write_ranks, write_values, write_vectors, write_vectors_with_alpha,
 };
-pub use write::{write_loaded, write_ranks, write_values};

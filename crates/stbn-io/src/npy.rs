@@ -156,7 +156,7 @@ fn decode(path: &Path, bytes: &[u8]) -> Result<LoadedMask, IoError> {
             )));
         }
     };
-    Ok(LoadedMask { dims, samples })
+    Ok(LoadedMask::scalar(dims, samples))
 }
 
 /// The values in C order (x fastest), whatever the file's order and byte order.
@@ -191,14 +191,7 @@ fn ranks<T: Copy + TryInto<u32> + std::fmt::Display>(
 
 /// Float arrays must be finite.
 fn finite(path: &Path, v: Vec<f32>) -> Result<Samples, IoError> {
-    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-        return Err(IoError::format(
-            path,
-            format!(
-                "value {} at index {i} is not finite; expected finite values",
-                v[i]
-            ),
-        ));
-    }
-    Ok(Samples::F32(v))
+    let s = Samples::F32(v);
+    s.check_finite(path)?;
+    Ok(s)
 }

@@ -47,7 +47,7 @@ pub(crate) fn load_slices(
         },
     };
     check_cells(dir, &dims, &samples)?;
-    Ok(LoadedMask { dims, samples })
+    Ok(LoadedMask::scalar(dims, samples))
 }
 
 pub(crate) fn check_cells(path: &Path, dims: &[usize], samples: &Samples) -> Result<(), IoError> {

@@ -1,40 +1,41 @@
 //! `stbn analyze`: every requested analysis of one mask, as `report.json`, PNG figures and a
 //! short summary. Parts not asked for are neither computed nor allocated.
 
-use std::collections::BTreeSet;
+mod report;
+
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use serde_json::{Value, json};
 use stbn_analysis::plot::{self, LinePlot, Rgb, Series};
 use stbn_analysis::{
-    ConvergenceCurves, ConvergenceParams, Histogram, PlaneSpectrum, ScalarMask, TemporalParams,
-    axis_spectrum, fast_temporal_metric, is_permutation, plane_spectrum, powers_of_two,
-    spectrum_profile, xy_low_frequency_ratios, z_low_frequency_ratio,
+    ConvergenceParams, Histogram, PlaneSpectrum, ScalarMask, TemporalParams, axis_spectrum,
+    fast_temporal_metric, is_permutation, plane_spectrum, powers_of_two, spectrum_profile,
+    xy_low_frequency_ratios, z_low_frequency_ratio,
 };
 use stbn_core::axis_name;
 use stbn_io::{LoadedMask, Samples};
 
+pub use report::Part;
+use report::{
+    Curve, CurvesPart, HistogramPart, MaskInfo, Report, ScoresPart, SpectrumPart, TemporalPart,
+};
+
 use crate::args::AnalyzeArgs;
 use crate::error::{CliError, input, output};
-
-/// The parts `--only` accepts.
-pub const PARTS: [&str; 8] = [
-    "scores",
-    "spectrum",
-    "autocorrelation",
-    "histogram",
-    "dft",
-    "mc",
-    "ema",
-    "temporal",
-];
 
 /// Bars in the histogram figure.
 const FIGURE_BINS: usize = 64;
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
-    let parts = parse_parts(&args.only)?;
+    let parts: BTreeSet<Part> = if args.only.is_empty() {
+        <Part as clap::ValueEnum>::value_variants()
+            .iter()
+            .copied()
+            .collect()
+    } else {
+        args.only.iter().copied().collect()
+    };
     let convergence = ConvergenceParams {
         frames: powers_of_two(args.frames),
         blur_sigma: args.blur_sigma,
@@ -65,51 +66,42 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let mut a = Analysis {
         out: &args.out,
         mask: &mask,
-        report: serde_json::Map::new(),
-        figures: Vec::new(),
-        seconds: serde_json::Map::new(),
+        report: Report {
+            mask: MaskInfo {
+                path: args.mask.display().to_string(),
+                dims: loaded.dims.clone(),
+                sample_type: loaded.samples.type_name().into(),
+            },
+            ..Report::default()
+        },
         xy: None,
     };
-    a.report.insert(
-        "mask".into(),
-        json!({
-            "path": args.mask.display().to_string(),
-            "dims": loaded.dims,
-            "type": loaded.samples.type_name(),
-        }),
-    );
     outln!(
         "{}: {} {}",
         args.mask.display(),
         dims_string(&loaded.dims),
         loaded.samples.type_name()
     );
-    for part in PARTS.iter().filter(|p| parts.contains(**p)) {
+    for &part in &parts {
         let start = Instant::now();
-        match *part {
-            "scores" => a.scores()?,
-            "spectrum" => a.spectrum()?,
-            "autocorrelation" => a.autocorrelation()?,
-            "histogram" => a.histogram(&loaded)?,
-            "dft" => a.dft()?,
-            "mc" => a.convergence(&convergence, None)?,
-            "ema" => a.convergence(&convergence, Some(args.ema_alpha))?,
-            "temporal" => a.temporal()?,
-            _ => unreachable!("parts are checked"),
+        match part {
+            Part::Scores => a.scores()?,
+            Part::Spectrum => a.spectrum()?,
+            Part::Autocorrelation => a.autocorrelation()?,
+            Part::Histogram => a.histogram(&loaded)?,
+            Part::Dft => a.dft()?,
+            Part::Mc => a.convergence(&convergence, None)?,
+            Part::Ema => a.convergence(&convergence, Some(args.ema_alpha))?,
+            Part::Temporal => a.temporal()?,
         }
-        a.seconds
-            .insert((*part).into(), json!(start.elapsed().as_secs_f64()));
+        a.report
+            .seconds
+            .insert(part.key().into(), start.elapsed().as_secs_f64());
     }
-    let Analysis {
-        mut report,
-        figures,
-        seconds,
-        ..
-    } = a;
-    report.insert("figures".into(), json!(figures));
-    report.insert("seconds".into(), Value::Object(seconds));
-    let text = serde_json::to_string_pretty(&Value::Object(report))
-        .map_err(|e| CliError::Failed(e.to_string()))?;
+    let report = a.report;
+    let figures = &report.figures;
+    let text =
+        serde_json::to_string_pretty(&report).map_err(|e| CliError::Failed(e.to_string()))?;
     stbn_io::write_bytes_atomic(&args.out.join("report.json"), text.as_bytes()).map_err(output)?;
     outln!(
         "wrote report.json and {} figure{} to {}",
@@ -118,23 +110,6 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         args.out.display()
     );
     Ok(())
-}
-
-fn parse_parts(only: &[String]) -> Result<BTreeSet<&'static str>, CliError> {
-    if only.is_empty() {
-        return Ok(PARTS.into_iter().collect());
-    }
-    only.iter()
-        .map(|p| {
-            let p = p.trim().to_ascii_lowercase();
-            PARTS.into_iter().find(|&k| k == p).ok_or_else(|| {
-                CliError::Usage(format!(
-                    "--only: unknown part “{p}”; expected some of {}",
-                    PARTS.join(", ")
-                ))
-            })
-        })
-        .collect()
 }
 
 fn check_numbers(args: &AnalyzeArgs) -> Result<(), CliError> {
@@ -173,9 +148,7 @@ fn analysis_err(e: stbn_analysis::AnalysisError) -> CliError {
 struct Analysis<'a> {
     out: &'a Path,
     mask: &'a ScalarMask,
-    report: serde_json::Map<String, Value>,
-    figures: Vec<String>,
-    seconds: serde_json::Map<String, Value>,
+    report: Report,
     /// XY power spectrum, shared by the spectrum and autocorrelation parts.
     xy: Option<PlaneSpectrum>,
 }
@@ -190,7 +163,7 @@ impl Analysis<'_> {
         let path: PathBuf = self.out.join(name);
         stbn_io::write_rgb_png(&path, img.width as usize, img.height as usize, &img.data)
             .map_err(output)?;
-        self.figures.push(name.into());
+        self.report.figures.push(name.into());
         Ok(())
     }
 
@@ -218,19 +191,19 @@ impl Analysis<'_> {
                 .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
             outln!("  XY low-frequency ratio per slice: {lo:.4} to {hi:.4}");
         }
-        self.report.insert(
-            "scores".into(),
-            json!({
-                "xy_low_frequency_ratio": xy,
-                "xy_low_frequency_ratio_per_slice": per_slice,
-                "z_low_frequency_ratio": z,
-            }),
-        );
+        self.report.scores = Some(ScoresPart {
+            xy_low_frequency_ratio: xy,
+            xy_low_frequency_ratio_per_slice: per_slice,
+            z_low_frequency_ratio: z,
+        });
         Ok(())
     }
 
     fn spectrum(&mut self) -> Result<(), CliError> {
-        let mut json = serde_json::Map::new();
+        let mut part = SpectrumPart {
+            xy_radial: None,
+            axes: BTreeMap::new(),
+        };
         let mut series = Vec::new();
         if let Some(xy) = self.xy_spectrum()? {
             let r = xy.radial();
@@ -239,19 +212,18 @@ impl Analysis<'_> {
             outln!(
                 "  XY radial power (white = 1): below 0.1 cycles/px {low:.4}, above 0.35 {high:.3}"
             );
-            json.insert("xy_radial".into(), profile_json(&r, "frequency", "power"));
+            part.xy_radial = Some(Curve::new(&r, "frequency", "power"));
             series.push(Series::new("XY slices, radial", &r.x, &r.y));
         }
-        let mut axes = serde_json::Map::new();
         let ndim = self.mask.dims().len();
         for axis in if ndim == 1 { 0..1 } else { 2..ndim } {
             let p = spectrum_profile(&axis_spectrum(self.mask, axis).map_err(analysis_err)?);
             let name = axis_name(axis).to_string();
-            axes.insert(name.clone(), profile_json(&p, "frequency", "power"));
+            part.axes
+                .insert(name.clone(), Curve::new(&p, "frequency", "power"));
             series.push(Series::new(format!("along {name}"), &p.x, &p.y));
         }
-        json.insert("axes".into(), Value::Object(axes));
-        self.report.insert("spectrum".into(), Value::Object(json));
+        self.report.spectrum = Some(part);
         self.figure(
             "spectrum.png",
             plot::lines(&LinePlot {
@@ -277,10 +249,7 @@ impl Analysis<'_> {
             at(2),
             at(3)
         );
-        self.report.insert(
-            "autocorrelation".into(),
-            profile_json(&a, "distance", "correlation"),
-        );
+        self.report.autocorrelation = Some(Curve::new(&a, "distance", "correlation"));
         self.figure(
             "autocorrelation.png",
             plot::lines(&LinePlot {
@@ -313,18 +282,15 @@ impl Analysis<'_> {
                 yes(p)
             ))
         );
-        self.report.insert(
-            "histogram".into(),
-            json!({
-                "bins": bins,
-                "volume": h.volume,
-                "volume_flat": h.volume_flat(),
-                "slices_flat": h.slices_flat(),
-                "volume_max_deviation": h.volume_max_deviation(),
-                "slice_max_deviation": h.slice_max_deviation(),
-                "permutation": permutation,
-            }),
-        );
+        self.report.histogram = Some(HistogramPart {
+            bins,
+            volume: h.volume.clone(),
+            volume_flat: h.volume_flat(),
+            slices_flat: h.slices_flat(),
+            volume_max_deviation: h.volume_max_deviation(),
+            slice_max_deviation: h.slice_max_deviation(),
+            permutation,
+        });
         let group = bins / FIGURE_BINS;
         let bars: Vec<f64> = h
             .volume
@@ -352,7 +318,7 @@ impl Analysis<'_> {
         if n >= 3 {
             planes.extend([[0, 2], [1, 2]]);
         }
-        let mut json = serde_json::Map::new();
+        let mut files = BTreeMap::new();
         for axes in planes {
             let s = plane_spectrum(self.mask, axes).map_err(analysis_err)?;
             let name = format!("{}{}", axis_name(axes[0]), axis_name(axes[1]));
@@ -361,11 +327,11 @@ impl Analysis<'_> {
             let (img, zw, zh) = enlarge(&s.image_u8(), w, h);
             stbn_io::write_gray_png(&self.out.join(&file), zw, zh, &Samples::U8(img))
                 .map_err(output)?;
-            self.figures.push(file.clone());
-            json.insert(name, json!(file));
+            self.report.figures.push(file.clone());
+            files.insert(name, file);
         }
-        outln!("  DFT magnitude images (log, DC centred): {}", json.len());
-        self.report.insert("dft".into(), Value::Object(json));
+        outln!("  DFT magnitude images (log, DC centred): {}", files.len());
+        self.report.dft = Some(files);
         Ok(())
     }
 
@@ -391,11 +357,11 @@ impl Analysis<'_> {
             "  {label}, blurred RMSE (mean of 5 thresholds): {}",
             show.join(", ")
         );
-        let mut json = curves_json(&c);
-        if let Some(a) = ema {
-            json["alpha"] = json!(a);
+        let part = Some(CurvesPart::new(&c, ema));
+        match ema {
+            None => self.report.mc = part,
+            Some(_) => self.report.ema = part,
         }
-        self.report.insert(key.into(), json);
         let k: Vec<f64> = c.frames.iter().map(|&k| k as f64).collect();
         let mid = c.thresholds.iter().position(|&t| t == 0.5);
         let mut series = vec![
@@ -425,10 +391,10 @@ impl Analysis<'_> {
             "  FAST temporal metric (mean of last 32 of 64 frames): {:.5}",
             curve.score()
         );
-        self.report.insert(
-            "temporal".into(),
-            json!({ "per_frame": curve.per_frame, "last32_mean": curve.score() }),
-        );
+        self.report.temporal = Some(TemporalPart {
+            per_frame: curve.per_frame.clone(),
+            last32_mean: curve.score(),
+        });
         let f: Vec<f64> = (1..=curve.per_frame.len()).map(|k| k as f64).collect();
         self.figure(
             "temporal.png",
@@ -467,19 +433,4 @@ fn mean_where(p: &stbn_analysis::Profile, keep: impl Fn(f64) -> bool) -> f64 {
             .map(|(_, y)| *y)
             .collect();
     v.iter().sum::<f64>() / v.len().max(1) as f64
-}
-
-fn profile_json(p: &stbn_analysis::Profile, x: &str, y: &str) -> Value {
-    json!({ x: p.x, y: p.y })
-}
-
-fn curves_json(c: &ConvergenceCurves) -> Value {
-    json!({
-        "frames": c.frames,
-        "thresholds": c.thresholds,
-        "raw": c.raw,
-        "blurred": c.blurred,
-        "mean_raw": c.mean_raw(),
-        "mean_blurred": c.mean_blurred(),
-    })
 }

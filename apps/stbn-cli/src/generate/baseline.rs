@@ -6,39 +6,27 @@ use std::time::Instant;
 use stbn_core::baselines::BaselineKind;
 use stbn_core::curves::{Curve, invert};
 use stbn_core::{BaselineBuilder, ScalarMask};
-use stbn_io::Manifest;
+use stbn_io::{Content, Manifest};
 
-use super::output::{channel_report, finish, numbers, output_format, report};
+use super::output::{channel_report, finish, output_format, report};
 use super::scalar::configure;
-use crate::args::GenerateArgs;
+use crate::args::{GenerateArgs, Sigmas};
 use crate::error::{CliError, output};
 use crate::progress::Bar;
 
 pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliError> {
-    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
-    let sigma = single_sigma(&args.sigma)?;
+    let dims = args.size.dims().to_vec();
+    let sigma = single_sigma(&args.kernel.sigma)?;
     let mut b = BaselineBuilder::new(&dims, kind)
         .seed(args.seed)
         .sigma(sigma)
-        .first_frame(args.first_frame);
-    if let Some(o) = args.bayer_order {
+        .first_frame(args.baseline.first_frame);
+    if let Some(o) = args.baseline.bayer_order {
         b = b.bayer_order(o);
     }
     let config = b.build()?;
-    let format = output_format(args)?;
-    if format == stbn_io::Format::Exr {
-        return Err(CliError::Usage(
-            "--format exr is for vector masks; expected png8, png16, strip, strip16 or npy-*"
-                .into(),
-        ));
-    }
-    if format == stbn_io::Format::NpyRanks {
-        return Err(CliError::Usage(format!(
-            "--format npy stores u32 ranks, which a {} mask does not have; expected npy-f32, npy-u8, npy-u16 or a PNG format",
-            kind.name()
-        )));
-    }
-    let mut bar = Bar::new(args.quiet);
+    let format = output_format(args, Content::Values)?;
+    let mut bar = Bar::new(args.output.quiet);
     let start = Instant::now();
     let mask = config.generate(&mut bar)?;
     bar.finish();
@@ -51,7 +39,7 @@ pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliEr
         args.seed
     );
     let stem = format!("{}_{}", kind.name(), shape.size_string());
-    let files = stbn_io::write_values(&args.out, &stem, &mask, format).map_err(output)?;
+    let files = stbn_io::write_values(&args.output.out, &stem, &mask, format).map_err(output)?;
     let uses_vac = matches!(
         kind,
         BaselineKind::Independent2d
@@ -67,19 +55,19 @@ pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliEr
         }
         BaselineKind::Golden => format!(
             "2-D void and cluster + golden ratio, exact 64-bit fixed point, first frame {}",
-            args.first_frame
+            args.baseline.first_frame
         ),
         BaselineKind::GoldenNaive => format!(
             "2-D void and cluster + golden ratio in f32 (shader formula), first frame {}",
-            args.first_frame
+            args.baseline.first_frame
         ),
         BaselineKind::GoldenMod { period } => format!(
             "2-D void and cluster + golden ratio with frame index mod {period}, first frame {}",
-            args.first_frame
+            args.baseline.first_frame
         ),
         BaselineKind::Ign => format!(
             "interleaved gradient noise (Jimenez 2014), frame mod 64 offset 5.588238, first frame {}",
-            args.first_frame
+            args.baseline.first_frame
         ),
         BaselineKind::Bayer => {
             format!("Bayer matrix {0}x{0}, static", 1u32 << config.bayer_order())
@@ -87,56 +75,43 @@ pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliEr
         BaselineKind::BayerOffset => format!(
             "Bayer matrix {0}x{0} + exact golden-ratio offset per frame, first frame {1}",
             1u32 << config.bayer_order(),
-            args.first_frame
+            args.baseline.first_frame
         ),
     };
     let manifest = Manifest {
-        manifest_version: 1,
-        kind: kind.name().into(),
-        channels: 1,
-        shape: shape.dims().to_vec(),
-        format: format.name().into(),
-        files: files.clone(),
-        values: stbn_io::values_rule(format).into(),
         sigma: if uses_vac { vec![sigma] } else { vec![] },
         toroidal: shape.toroidal().to_vec(),
         seed: args.seed,
         algorithm,
-        crate_version: env!("CARGO_PKG_VERSION").into(),
         wall_time_s: secs,
-        ..Manifest::default()
+        ..Manifest::new(kind.name(), shape.dims(), Content::Values, format, files)
     };
     finish(args, &manifest)?;
-    if !args.no_report {
+    if !args.output.no_report {
         report(&mask.quantized_u8());
     }
     Ok(())
 }
 
 pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
-    let (config, format) = configure(args)?;
-    if !matches!(
-        format,
-        stbn_io::Format::Png8 | stbn_io::Format::NpyF32 | stbn_io::Format::Exr
-    ) {
-        return Err(CliError::Usage(format!(
-            "--format {}: vector masks are written as png8 (RGBA), npy-f32 or exr",
-            format.name()
-        )));
-    }
+    let (config, format) = configure(args, Content::Vectors(2))?;
     // Check the order before spending time on the scalar mask.
     let probe = ScalarMask::new(&[1], vec![0.0])?;
-    invert(&probe, curve, args.curve_order)?;
-    let mut bar = Bar::new(args.quiet);
+    invert(&probe, curve, args.baseline.curve_order)?;
+    let mut bar = Bar::new(args.output.quiet);
     let start = Instant::now();
     let ranks = config.generate(&mut bar)?;
     bar.finish();
-    let ranks = if args.per_slice {
+    let ranks = if args.kernel.per_slice {
         ranks.per_slice()
     } else {
         ranks
     };
-    let vectors = invert(&ScalarMask::from_ranks(&ranks), curve, args.curve_order)?;
+    let vectors = invert(
+        &ScalarMask::from_ranks(&ranks),
+        curve,
+        args.baseline.curve_order,
+    )?;
     let secs = start.elapsed().as_secs_f64();
     let shape = config.shape();
     outln!(
@@ -146,7 +121,7 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
         config.groups(),
         curve.name(),
         config.seed(),
-        side = 1u32 << args.curve_order
+        side = 1u32 << args.baseline.curve_order
     );
     let stem = format!(
         "{}_vec2_{}_{}",
@@ -154,21 +129,10 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
         config.groups(),
         shape.size_string()
     );
-    let files = stbn_io::write_vectors(&args.out, &stem, &vectors, format).map_err(output)?;
+    let files =
+        stbn_io::write_vectors(&args.output.out, &stem, &vectors, format).map_err(output)?;
     let manifest = Manifest {
-        manifest_version: 1,
-        kind: curve.name().into(),
-        channels: 2,
-        shape: shape.dims().to_vec(),
-        format: format.name().into(),
-        files,
-        values: match format {
-            stbn_io::Format::Png8 => "RGBA8: floor((v*0.5+0.5)*256) per component, B 0, A 255",
-            stbn_io::Format::Exr => "f32 components as EXR channels R, G, one file per slice",
-            _ => "f32 components in [-1, 1], shape (..., Z, Y, X, C)",
-        }
-        .into(),
-        rank_domain: if args.per_slice {
+        rank_domain: if args.kernel.per_slice {
             "per-slice"
         } else {
             "global"
@@ -182,14 +146,19 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
         algorithm: format!(
             "void and cluster, then curve inversion through a {} curve of order {}",
             curve.name(),
-            args.curve_order
+            args.baseline.curve_order
         ),
-        crate_version: env!("CARGO_PKG_VERSION").into(),
         wall_time_s: secs,
-        ..Manifest::default()
+        ..Manifest::new(
+            curve.name(),
+            shape.dims(),
+            Content::Vectors(2),
+            format,
+            files,
+        )
     };
     finish(args, &manifest)?;
-    if !args.no_report {
+    if !args.output.no_report {
         for c in 0..2 {
             outln!("channel {c} ({})", ["x", "y"][c]);
             channel_report(&vectors.channel(c).quantized_u8());
@@ -198,11 +167,11 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     Ok(())
 }
 
-fn single_sigma(text: &str) -> Result<f64, CliError> {
-    let v = numbers("sigma", text)?;
+fn single_sigma(sigma: &Sigmas) -> Result<f64, CliError> {
+    let v = &sigma.0;
     if v.iter().any(|&s| s != v[0]) {
         return Err(CliError::Usage(format!(
-            "--sigma '{text}': baselines use one σ for their 2-D masks; expected a single value"
+            "--sigma {v:?}: baselines use one σ for their 2-D masks; expected a single value"
         )));
     }
     Ok(v[0])

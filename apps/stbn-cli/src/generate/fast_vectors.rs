@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 use stbn_core::swap::SwapOptimizerBuilder;
 use stbn_core::vac::{PolishBudget, ValueDistance};
 use stbn_core::{Event, FilterSpec, Flow, Observer, VectorMask, VoidAndClusterBuilder};
-use stbn_io::Format;
+use stbn_io::Content;
 
 use super::output::output_format;
 use crate::args::GenerateArgs;
@@ -39,12 +39,12 @@ impl Observer for Trace {
 }
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
-    let space = args.space.expect("called for vector spaces").space();
-    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+    let space = args.fast.space.expect("called for vector spaces").space();
+    let dims = args.size.dims().to_vec();
     let spec = FilterSpec {
-        spatial: args.filter_xy,
-        temporal: args.filter_z,
-        combine: args.combine,
+        spatial: args.fast.filter_xy,
+        temporal: args.fast.filter_z,
+        combine: args.fast.combine,
     };
     let config = VoidAndClusterBuilder::new(&dims)
         .filter(spec)
@@ -54,19 +54,14 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
         .seed(args.seed)
         .max_swaps(0)
         .build()?;
-    let format = output_format(args)?;
-    if !matches!(format, Format::Png8 | Format::NpyF32 | Format::Exr) {
-        return Err(CliError::Usage(format!(
-            "--format {}: vector masks are written as png8 (RGBA), npy-f32 or exr",
-            format.name()
-        )));
-    }
+    let format = output_format(args, Content::Vectors(space.dim()))?;
     let budget = PolishBudget {
-        swaps: args.swaps,
+        swaps: args.swap.swaps,
         time: args
+            .swap
             .swaps
             .is_none()
-            .then(|| args.polish.unwrap_or(DEFAULT_POLISH)),
+            .then(|| args.fast.polish.unwrap_or(DEFAULT_POLISH)),
         seed: args.seed,
         ..PolishBudget::default()
     };
@@ -94,7 +89,7 @@ pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
         out.accepted,
         out.loss_change
     );
-    if let Some(path) = &args.trace {
+    if let Some(path) = &args.swap.trace {
         stbn_io::write_bytes_atomic(path, trace.0.as_bytes()).map_err(output)?;
     }
     let what = super::vector::Written {

@@ -1,13 +1,11 @@
-//! What `--kind` asks for, parsed once.
+//! What `--kind` asks for, resolved once from its value enum and the kind's settings.
 
 use stbn_core::baselines::BaselineKind;
 use stbn_core::curves::Curve;
+use stbn_core::swap::SampleSpace;
 
-use crate::args::GenerateArgs;
+use crate::args::{GenerateArgs, KindArg};
 use crate::error::CliError;
-
-/// Every `--kind`.
-pub const KIND_NAMES: &str = "stbn, fast, white, indep2d, golden, golden-naive, golden-mod, ign, bayer, bayer-offset, hilbert, morton, vec1, vec2, vec3, vec4, circle, sphere, hemisphere, image";
 
 /// What `--kind` asks for.
 pub enum Kind {
@@ -16,37 +14,33 @@ pub enum Kind {
     Fast,
     Baseline(BaselineKind),
     Curve(Curve),
-    Vector(stbn_core::swap::SampleSpace),
+    Vector(SampleSpace),
 }
 
 pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
-    Ok(match args.kind.trim().to_ascii_lowercase().as_str() {
-        "stbn" => Kind::Stbn,
-        "fast" => Kind::Fast,
-        "white" => Kind::Baseline(BaselineKind::White),
-        "indep2d" => Kind::Baseline(BaselineKind::Independent2d),
-        "golden" => Kind::Baseline(BaselineKind::Golden),
-        "golden-naive" => Kind::Baseline(BaselineKind::GoldenNaive),
-        "golden-mod" => Kind::Baseline(BaselineKind::GoldenMod {
-            period: args.period,
+    use KindArg as K;
+    Ok(match args.kind {
+        K::Stbn => Kind::Stbn,
+        K::Fast => Kind::Fast,
+        K::White => Kind::Baseline(BaselineKind::White),
+        K::Indep2d => Kind::Baseline(BaselineKind::Independent2d),
+        K::Golden => Kind::Baseline(BaselineKind::Golden),
+        K::GoldenNaive => Kind::Baseline(BaselineKind::GoldenNaive),
+        K::GoldenMod => Kind::Baseline(BaselineKind::GoldenMod {
+            period: args.baseline.period,
         }),
-        "ign" => Kind::Baseline(BaselineKind::Ign),
-        "bayer" => Kind::Baseline(BaselineKind::Bayer),
-        "bayer-offset" => Kind::Baseline(BaselineKind::BayerOffset),
-        "hilbert" => Kind::Curve(Curve::Hilbert),
-        "morton" => Kind::Curve(Curve::Morton),
-        "vec1" | "vec2" | "vec3" | "vec4" => {
-            let d = args.kind.trim()[3..].parse().expect("matched");
-            Kind::Vector(stbn_core::swap::SampleSpace::Uniform(d))
-        }
-        "circle" => Kind::Vector(stbn_core::swap::SampleSpace::Circle),
-        "sphere" => Kind::Vector(stbn_core::swap::SampleSpace::Sphere),
-        "hemisphere" => Kind::Vector(stbn_core::swap::SampleSpace::Hemisphere),
-        "image" => Kind::Vector(super::vector::image_space(args)?),
-        other => {
-            return Err(CliError::Usage(format!(
-                "unknown kind '{other}'; expected one of {KIND_NAMES}"
-            )));
-        }
+        K::Ign => Kind::Baseline(BaselineKind::Ign),
+        K::Bayer => Kind::Baseline(BaselineKind::Bayer),
+        K::BayerOffset => Kind::Baseline(BaselineKind::BayerOffset),
+        K::Hilbert => Kind::Curve(Curve::Hilbert),
+        K::Morton => Kind::Curve(Curve::Morton),
+        K::Vec1 => Kind::Vector(SampleSpace::Uniform(1)),
+        K::Vec2 => Kind::Vector(SampleSpace::Uniform(2)),
+        K::Vec3 => Kind::Vector(SampleSpace::Uniform(3)),
+        K::Vec4 => Kind::Vector(SampleSpace::Uniform(4)),
+        K::Circle => Kind::Vector(SampleSpace::Circle),
+        K::Sphere => Kind::Vector(SampleSpace::Sphere),
+        K::Hemisphere => Kind::Vector(SampleSpace::Hemisphere),
+        K::Image => Kind::Vector(super::vector::image_space(args)?),
     })
 }

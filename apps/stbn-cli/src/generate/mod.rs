@@ -17,7 +17,7 @@ use kind::{Kind, parse_kind};
 
 pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
     match parse_kind(args)? {
-        Kind::Fast if args.space.is_some() => fast_vectors::run(args),
+        Kind::Fast if args.fast.space.is_some() => fast_vectors::run(args),
         Kind::Stbn | Kind::Fast => scalar::run_stbn(args),
         Kind::Baseline(k) => baseline::run_baseline(args, k),
         Kind::Curve(c) => baseline::run_curve(args, c),

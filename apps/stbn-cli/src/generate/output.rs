@@ -2,7 +2,7 @@
 //! and the quality report printed after generating.
 
 use stbn_core::{BaselineBuilder, BaselineKind, ScalarMask, Silent};
-use stbn_io::{Format, MANIFEST_NAME, Manifest};
+use stbn_io::{Content, Format, MANIFEST_NAME, Manifest};
 
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
@@ -93,31 +93,31 @@ pub fn join(v: &[f64]) -> String {
 
 pub fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
     manifest
-        .write(&args.out.join(MANIFEST_NAME))
+        .write(&args.output.out.join(MANIFEST_NAME))
         .map_err(output)?;
     let n = manifest.files.len();
     outln!(
         "wrote {n} file{} and {MANIFEST_NAME} to {} ({})",
         if n == 1 { "" } else { "s" },
-        args.out.display(),
+        args.output.out.display(),
         manifest.format
     );
     Ok(())
 }
 
-/// The `--format` and `--out` arguments, checked.
-pub fn output_format(args: &GenerateArgs) -> Result<Format, CliError> {
-    let format: Format = args
-        .format
-        .parse()
-        .map_err(|e: String| CliError::Usage(format!("--format: {e}")))?;
-    if args.out.exists() && !args.out.is_dir() {
+/// The `--format` (for `content`) and `--out` arguments, checked.
+pub fn output_format(args: &GenerateArgs, content: Content) -> Result<Format, CliError> {
+    let format = args.output.format;
+    format
+        .supports(content)
+        .map_err(|e| CliError::Usage(format!("--format: {e}")))?;
+    if args.output.out.exists() && !args.output.out.is_dir() {
         return Err(CliError::Usage(format!(
             "--out {} is a file; expected a folder (new or existing)",
-            args.out.display()
+            args.output.out.display()
         )));
     }
-    check_writable(&args.out)?;
+    check_writable(&args.output.out)?;
     Ok(format)
 }
 
@@ -144,45 +144,4 @@ pub fn check_writable(dir: &std::path::Path) -> Result<(), CliError> {
             dir.display()
         ))
     })
-}
-
-pub fn single_char(s: &str) -> Option<char> {
-    let mut it = s.trim().chars();
-    let c = it.next()?;
-    it.next().is_none().then_some(c)
-}
-
-pub fn numbers(name: &str, text: &str) -> Result<Vec<f64>, CliError> {
-    text.split(',')
-        .map(|p| {
-            p.trim().parse::<f64>().map_err(|_| {
-                CliError::Usage(format!(
-                    "--{name} '{text}': '{p}' is not a number; expected one value or one per axis, like 1.9 or 1.9,1.9,1.5"
-                ))
-            })
-        })
-        .collect()
-}
-
-pub fn bytes(text: &str) -> Result<u64, CliError> {
-    let t = text.trim();
-    let (num, mult) = [
-        ("GiB", 1u64 << 30),
-        ("MiB", 1 << 20),
-        ("KiB", 1 << 10),
-        ("B", 1),
-    ]
-    .iter()
-    .find_map(|(suffix, m)| t.strip_suffix(suffix).map(|n| (n, *m)))
-    .unwrap_or((t, 1));
-    num.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite() && *v > 0.0)
-        .map(|v| (v * mult as f64) as u64)
-        .ok_or_else(|| {
-            CliError::Usage(format!(
-                "--memory-limit '{text}' is invalid; expected a size like 8GiB, 512MiB or 1000000"
-            ))
-        })
 }

@@ -23,10 +23,10 @@ fn metric(ranks: &Ranks) -> Option<f64> {
         .map(|c| c.score())
 }
 
-/// Polishes `ranks` for `args.polish` (or `args.swaps` proposals), printing and tracing
+/// Polishes `ranks` for `args.fast.polish` (or `args.swap.swaps` proposals), printing and tracing
 /// (seconds, proposals, accepted, ΔL, FAST metric) after each segment.
 pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result<Ranks, CliError> {
-    let total = args.polish.unwrap_or_default();
+    let total = args.fast.polish.unwrap_or_default();
     let start = Instant::now();
     let mut ranks = ranks;
     let mut csv = String::from("elapsed_s,swaps,accepted,loss_change,fast_metric\n");
@@ -44,8 +44,8 @@ pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result
     let (mut swaps, mut accepted, mut change) = (0u64, 0u64, 0i64);
     for k in 0..SEGMENTS {
         let budget = PolishBudget {
-            swaps: args.swaps.map(|s| s / u64::from(SEGMENTS)),
-            time: (args.swaps.is_none()).then(|| total / SEGMENTS),
+            swaps: args.swap.swaps.map(|s| s / u64::from(SEGMENTS)),
+            time: (args.swap.swaps.is_none()).then(|| total / SEGMENTS),
             seed: args.seed.wrapping_add(u64::from(k)),
             ..PolishBudget::default()
         };
@@ -66,7 +66,7 @@ pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result
             m.map_or("-".into(), |m| format!("{m:.5}"))
         );
     }
-    if let Some(path) = &args.trace {
+    if let Some(path) = &args.swap.trace {
         stbn_io::write_bytes_atomic(path, csv.as_bytes()).map_err(output)?;
         outln!("wrote the polish trace to {}", path.display());
     }

@@ -3,33 +3,28 @@
 
 use std::time::Instant;
 
-use stbn_core::{AxisGroups, ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
-use stbn_io::{Format, MANIFEST_NAME, Manifest};
+use stbn_core::{ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
+use stbn_io::{Content, Format, Manifest};
 
 use super::kind::{Kind, parse_kind};
-use super::output::{bytes, join, numbers, output_format, report, single_char};
+use super::output::{finish, join, output_format, report};
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
 use crate::progress::Bar;
 
 pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
-    let (config, format) = configure(args)?;
-    if format == Format::Exr {
-        return Err(CliError::Usage(
-            "--format exr is for vector masks (--kind vec2, …); expected png8, png16, strip, strip16 or npy*".into(),
-        ));
-    }
-    let mut bar = Bar::new(args.quiet);
+    let (config, format) = configure(args, Content::Ranks)?;
+    let mut bar = Bar::new(args.output.quiet);
     let start = Instant::now();
     let ranks = config.generate(&mut bar)?;
     bar.finish();
     let secs = start.elapsed().as_secs_f64();
-    let ranks = if config.filter().is_some() && args.polish.is_some_and(|d| !d.is_zero()) {
+    let ranks = if config.filter().is_some() && args.fast.polish.is_some_and(|d| !d.is_zero()) {
         super::polish::run(&config, ranks, args)?
     } else {
         ranks
     };
-    let ranks = if args.per_slice {
+    let ranks = if args.kernel.per_slice {
         ranks.per_slice()
     } else {
         ranks
@@ -48,16 +43,9 @@ pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     );
 
     let stem = format!("stbn_scalar_{}_{}", config.groups(), shape.size_string());
-    let files = stbn_io::write_ranks(&args.out, &stem, &ranks, format).map_err(output)?;
+    let files = stbn_io::write_ranks(&args.output.out, &stem, &ranks, format).map_err(output)?;
     let manifest = Manifest {
-        manifest_version: 1,
-        kind: "scalar".into(),
-        channels: 1,
-        shape: shape.dims().to_vec(),
-        format: format.name().into(),
-        files: files.clone(),
-        values: format.value_rule().into(),
-        rank_domain: if args.per_slice {
+        rank_domain: if args.kernel.per_slice {
             "per-slice"
         } else {
             "global"
@@ -76,62 +64,55 @@ pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
         algorithm: match config.filter() {
             Some(_) => format!(
                 "filter-adapted void-and-cluster ({kernel}; FAST's loss), fixed-point energies{}",
-                match args.polish {
+                match args.fast.polish {
                     Some(d) if !d.is_zero() => format!(", swap polish {d:?}"),
                     _ => String::new(),
                 }
             ),
             None => "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
         },
-        crate_version: env!("CARGO_PKG_VERSION").into(),
         wall_time_s: secs,
+        ..Manifest::new("scalar", shape.dims(), Content::Ranks, format, files)
     };
-    manifest
-        .write(&args.out.join(MANIFEST_NAME))
-        .map_err(output)?;
-    outln!(
-        "wrote {} file{} and {MANIFEST_NAME} to {} ({})",
-        files.len(),
-        if files.len() == 1 { "" } else { "s" },
-        args.out.display(),
-        format.name()
-    );
+    finish(args, &manifest)?;
 
-    if !args.no_report {
+    if !args.output.no_report {
         report(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
     }
     Ok(())
 }
 
 /// Every argument checked, before anything is computed or written.
-pub fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliError> {
-    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+pub fn configure(
+    args: &GenerateArgs,
+    content: Content,
+) -> Result<(VoidAndCluster, Format), CliError> {
+    let dims = args.size.dims().to_vec();
     let mut b = VoidAndClusterBuilder::new(&dims)
-        .sigma(&numbers("sigma", &args.sigma)?)
-        .density(args.density)
+        .sigma(&args.kernel.sigma.0)
+        .density(args.kernel.density)
         .seed(args.seed)
-        .memory_limit(bytes(&args.memory_limit)?)
-        .truncation(if args.untruncated {
+        .memory_limit(args.output.memory_limit)
+        .truncation(if args.kernel.untruncated {
             Truncation::None
         } else {
-            Truncation::Cutoff(args.cutoff)
+            Truncation::Cutoff(args.kernel.cutoff)
         });
-    if let Some(g) = &args.groups {
-        b = b.groups(AxisGroups::parse(g)?);
+    if let Some(g) = &args.kernel.groups {
+        b = b.groups(g.clone());
     }
     if matches!(parse_kind(args)?, Kind::Fast) {
         b = b.filter(stbn_core::FilterSpec {
-            spatial: args.filter_xy,
-            temporal: args.filter_z,
-            combine: args.combine,
+            spatial: args.fast.filter_xy,
+            temporal: args.fast.filter_z,
+            combine: args.fast.combine,
         });
     }
-    if let Some(w) = &args.weights {
-        b = b.weights(&numbers("weights", w)?);
+    if let Some(w) = &args.kernel.weights {
+        b = b.weights(&w.0);
     }
-    for name in &args.non_toroidal {
-        let axis = single_char(name)
-            .and_then(stbn_core::axis_index)
+    for &name in &args.kernel.non_toroidal {
+        let axis = stbn_core::axis_index(name)
             .filter(|&a| a < dims.len())
             .ok_or_else(|| {
                 let names: String = stbn_core::AXIS_NAMES[..dims.len()].iter().collect();
@@ -142,6 +123,6 @@ pub fn configure(args: &GenerateArgs) -> Result<(VoidAndCluster, Format), CliErr
             })?;
         b = b.non_toroidal(axis);
     }
-    let format = output_format(args)?;
+    let format = output_format(args, content)?;
     Ok((b.build()?, format))
 }

@@ -1,17 +1,17 @@
 //! `stbn generate --kind vec1…vec4|circle|sphere|hemisphere|image`: vector masks by swap
 //! optimization, with an error-against-run-time trace and half-space quality scores.
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use stbn_analysis::{
     TemporalParams, halfspace_low_frequency_ratios, halfspace_monte_carlo,
     halfspace_temporal_metric,
 };
-use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
-use stbn_core::{AxisGroups, VectorMask};
-use stbn_io::{Format, Manifest};
+use stbn_core::VectorMask;
+use stbn_core::swap::{ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
+use stbn_io::{Content, Format, Manifest};
 
-use super::output::{channel_report, finish, numbers, output_format};
+use super::output::{channel_report, finish, output_format};
 use crate::args::GenerateArgs;
 use crate::error::{CliError, input, output};
 use crate::progress::Bar;
@@ -24,7 +24,7 @@ mod nvidia_vec2 {
 
 /// The density for `--kind image`, from `--importance`.
 pub fn image_space(args: &GenerateArgs) -> Result<SampleSpace, CliError> {
-    let path = args.importance.as_ref().ok_or_else(|| {
+    let path = args.swap.importance.as_ref().ok_or_else(|| {
         CliError::Usage(
             "--kind image needs --importance IMAGE.png (its luminance is the density)".into(),
         )
@@ -41,77 +41,34 @@ pub fn image_space(args: &GenerateArgs) -> Result<SampleSpace, CliError> {
 }
 
 /// "5s", "300ms", "2.5" (seconds).
-fn duration(text: &str) -> Result<Duration, CliError> {
-    let t = text.trim();
-    let (num, scale) = if let Some(n) = t.strip_suffix("ms") {
-        (n, 1e-3)
-    } else if let Some(n) = t.strip_suffix('s') {
-        (n, 1.0)
-    } else if let Some(n) = t.strip_suffix("min") {
-        (n, 60.0)
-    } else {
-        (t, 1.0)
-    };
-    num.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite() && *v > 0.0 && *v * scale < 1e7)
-        .map(|v| Duration::from_secs_f64(v * scale))
-        .ok_or_else(|| {
-            CliError::Usage(format!(
-                "--time-budget '{text}' is invalid; expected a duration like 5s, 300ms or 2.5"
-            ))
-        })
-}
-
-fn distance(text: &str) -> Result<Distance, CliError> {
-    Ok(match text.trim().to_ascii_lowercase().as_str() {
-        "l1" => Distance::L1,
-        "l2" => Distance::L2,
-        "linf" => Distance::LInf,
-        "negdot" => Distance::NegDot,
-        other => {
-            return Err(CliError::Usage(format!(
-                "--distance '{other}'; expected l1, l2, linf or negdot"
-            )));
-        }
-    })
-}
-
 pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
-    let dims = stbn_core::parse_size(&args.size).map_err(CliError::Usage)?;
+    let dims = args.size.dims().to_vec();
     let mut b = SwapOptimizerBuilder::new(&dims, space)
-        .sigma(&numbers("sigma", &args.sigma)?)
-        .value_sigma(args.value_sigma)
-        .distance(distance(&args.distance)?)
+        .sigma(&args.kernel.sigma.0)
+        .value_sigma(args.swap.value_sigma)
+        .distance(args.swap.distance.distance())
         .seed(args.seed)
-        .stratified_time(args.stratified_time)
-        .scope(if args.within_slice {
+        .stratified_time(args.swap.stratified_time)
+        .scope(if args.swap.within_slice {
             SwapScope::WithinSlice
         } else {
             SwapScope::Anywhere
         });
-    if let Some(g) = &args.groups {
-        b = b.groups(AxisGroups::parse(g)?);
+    if let Some(g) = &args.kernel.groups {
+        b = b.groups(g.clone());
     }
-    if let Some(t) = &args.time_budget {
-        b = b.time_budget(duration(t)?);
+    if let Some(t) = &args.swap.time_budget {
+        b = b.time_budget(*t);
     }
-    if let Some(n) = args.swaps {
+    if let Some(n) = args.swap.swaps {
         b = b.max_swaps(n);
     }
-    if let Some(e) = args.energy_target {
+    if let Some(e) = args.swap.energy_target {
         b = b.energy_target(e);
     }
     let opt = b.build()?;
-    let format = output_format(args)?;
-    if !matches!(format, Format::Png8 | Format::NpyF32 | Format::Exr) {
-        return Err(CliError::Usage(format!(
-            "--format {}: vector masks are written as png8 (RGBA), npy-f32 or exr",
-            format.name()
-        )));
-    }
-    let mut bar = Bar::new(args.quiet);
+    let format = output_format(args, Content::Vectors(opt.space().dim()))?;
+    let mut bar = Bar::new(args.output.quiet);
     let start = Instant::now();
     let out = opt.optimize(&mut bar)?;
     bar.finish();
@@ -129,7 +86,7 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
         out.trace[0].energy,
         last.energy
     );
-    if let Some(path) = &args.trace {
+    if let Some(path) = &args.swap.trace {
         let mut csv = String::from("elapsed_s,swaps,accepted,energy\n");
         for c in &out.trace {
             csv += &format!(
@@ -153,7 +110,7 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
         opt.distance().name(),
         last.proposed,
         last.accepted,
-        if args.stratified_time {
+        if args.swap.stratified_time {
             ", stratified over time"
         } else {
             ""
@@ -178,7 +135,7 @@ pub struct Written<'a> {
     pub secs: f64,
 }
 
-/// Writes a vector mask (RGBA PNG with the pdf as alpha, npy-f32 or exr) and its manifest,
+/// Writes a vector mask (RGBA PNGs carry the pdf as alpha) and its manifest,
 /// then prints its half-space report.
 pub fn write(
     args: &GenerateArgs,
@@ -195,33 +152,21 @@ pub fn write(
         .map(|v| (space.normalized_pdf(v) * 255.0).round().clamp(0.0, 255.0) as u8)
         .collect();
     let stem = format!("stbn_{}_{}_{}", space.name(), what.groups, size.join("x"));
-    let files = stbn_io::write_vectors_with_alpha(&args.out, &stem, mask, format, Some(&alpha))
-        .map_err(output)?;
+    let files =
+        stbn_io::write_vectors_with_alpha(&args.output.out, &stem, mask, format, Some(&alpha))
+            .map_err(output)?;
+    let content = Content::Vectors(space.dim());
     let manifest = Manifest {
-        manifest_version: 1,
-        kind: space.name(),
-        channels: space.dim(),
-        shape: dims.to_vec(),
-        format: format.name().into(),
-        files,
-        values: match format {
-            Format::Png8 => {
-                "RGBA8: floor((v*0.5+0.5)*256) per component, unused 0, A = normalized pdf"
-            }
-            _ => "f32 components, shape (..., Z, Y, X, C)",
-        }
-        .into(),
         groups: what.groups.clone(),
         sigma: what.sigma.clone(),
         toroidal: vec![true; dims.len()],
         seed: args.seed,
         algorithm: what.algorithm.clone(),
-        crate_version: env!("CARGO_PKG_VERSION").into(),
         wall_time_s: what.secs,
-        ..Manifest::default()
+        ..Manifest::new(space.name(), dims, content, format, files)
     };
     finish(args, &manifest)?;
-    if !args.no_report {
+    if !args.output.no_report {
         vector_report(mask, space);
     }
     Ok(())

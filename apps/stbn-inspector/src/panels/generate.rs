@@ -224,28 +224,21 @@ fn write(
 ) -> Result<String, String> {
     let size: Vec<String> = mask.dims().iter().map(|d| d.to_string()).collect();
     let stem = format!("stbn_{}", size.join("x"));
-    let (files, values) = match ranks {
+    let (files, content) = match ranks {
         Some(r) => (
             stbn_io::write_ranks(dir, &stem, r, format),
-            format.value_rule(),
+            stbn_io::Content::Ranks,
         ),
         None => (
             stbn_io::write_values(dir, &stem, mask, format),
-            stbn_io::values_rule(format),
+            stbn_io::Content::Values,
         ),
     };
     let files = files.map_err(|e| e.to_string())?;
+    let kind = if ranks.is_some() { "scalar" } else { "values" };
     let m = stbn_io::Manifest {
-        manifest_version: 1,
-        kind: if ranks.is_some() { "scalar" } else { "values" }.into(),
-        channels: 1,
-        shape: mask.dims().to_vec(),
-        format: format.name().into(),
-        files: files.clone(),
-        values: values.into(),
         algorithm: "saved by stbn-inspector".into(),
-        crate_version: env!("CARGO_PKG_VERSION").into(),
-        ..stbn_io::Manifest::default()
+        ..stbn_io::Manifest::new(kind, mask.dims(), content, format, files.clone())
     };
     m.write(&dir.join(stbn_io::MANIFEST_NAME))
         .map_err(|e| e.to_string())?;
