@@ -587,3 +587,53 @@ fn an_unwritable_output_folder_fails_before_generating_and_leaves_nothing() {
     assert!(dir.join("a/b/manifest.json").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn float_values_outside_the_unit_range_are_refused_unless_normalized() {
+    let dir = temp("range");
+    // A 16x16x4 float array spanning [-2, 3): another convention, not an STBN mask's [0, 1).
+    let values: Vec<f32> = (0..1024)
+        .map(|i| ((i * 389) % 1024) as f32 / 1024.0 * 5.0 - 2.0)
+        .collect();
+    stbn_io::write_npy(
+        &dir.join("m.npy"),
+        &[16, 16, 4],
+        &stbn_io::Samples::F32(values.clone()),
+    )
+    .unwrap();
+    let o = stbn(
+        &["analyze", "m.npy", "--only", "histogram", "--out", "never"],
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let first = values
+        .iter()
+        .position(|v| !(0.0..=1.0).contains(v))
+        .unwrap();
+    assert!(
+        err.contains(&format!("at index {first} is outside [0, 1]")) && err.contains("--normalize"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(!dir.join("never").exists());
+    // With --normalize the range maps onto [0, 1): the histogram is flat, as the values are.
+    let o = stbn(
+        &[
+            "analyze",
+            "m.npy",
+            "--only",
+            "histogram",
+            "--normalize",
+            "--out",
+            "a",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = report(&dir.join("a"));
+    assert_eq!(r["histogram"]["volume_flat"], true, "{r}");
+    let o = stbn(&["compare", "m.npy", "--normalize"], &dir);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

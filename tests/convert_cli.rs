@@ -100,6 +100,17 @@ fn a_format_of_another_sample_type_is_refused() {
         &dir,
     );
     assert!(o.status.success());
+    // A .bin whose sidecar declares 10^12 cells, and a DDS cut short.
+    std::fs::write(dir.join("lying.bin"), [0u8; 64]).unwrap();
+    std::fs::write(
+        dir.join("lying.bin.json"),
+        r#"{"shape":[1000000,1000000],"channels":1,"sample":"u8","byte_order":"little","order":"","bytes":64,"values":""}"#,
+    )
+    .unwrap();
+    let o = stbn(&["convert", "m", "dds", "--format", "dds"], &dir);
+    assert!(o.status.success());
+    let dds = std::fs::read(dir.join("dds/stbn_8x8x4.dds")).unwrap();
+    std::fs::write(dir.join("short.dds"), &dds[..dds.len() - 7]).unwrap();
     for (args, want) in [
         (
             &["convert", "m", "never", "--format", "npy-f32"][..],
@@ -109,11 +120,18 @@ fn a_format_of_another_sample_type_is_refused() {
         (&["convert", "m", "never", "--format", "bin-u32"], "bin-u32"),
         (&["convert", "m", "never", "--format", "tiff"], "tiff"),
         (&["convert", "missing", "never"], "missing"),
+        (&["convert", "lying.bin", "never"], "lying.bin.json"),
+        (&["convert", "short.dds", "never"], "short.dds"),
+        (
+            &["convert", "m", "never", "--format", "ktx2-u32"],
+            "ktx2-u32",
+        ),
     ] {
         let o = stbn(args, &dir);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(want), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
         assert!(!dir.join("never").exists(), "{args:?} wrote output");
     }
     std::fs::remove_dir_all(&dir).unwrap();

@@ -359,6 +359,10 @@ pub struct CompareArgs {
     /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
     #[arg(long)]
     pub slice_height: Option<usize>,
+    /// Map float values from their range onto [0, 1) instead of refusing values outside
+    /// [0, 1] (e.g. an array of another convention).
+    #[arg(long)]
+    pub normalize: bool,
 }
 
 #[derive(Debug, Args)]
@@ -370,7 +374,7 @@ pub struct AnalyzeArgs {
     pub out: PathBuf,
     /// Parts to compute, comma separated (default: all).
     #[arg(long, value_enum, value_delimiter = ',', ignore_case = true)]
-    pub only: Vec<crate::analyze::Part>,
+    pub only: Vec<Part>,
     /// Largest frame count of the MC and EMA curves (measured at 1, 2, 4, … and this).
     #[arg(long, default_value_t = 1024)]
     pub frames: usize,
@@ -383,4 +387,45 @@ pub struct AnalyzeArgs {
     /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
     #[arg(long)]
     pub slice_height: Option<usize>,
+    /// Map float values from their range onto [0, 1) instead of refusing values outside
+    /// [0, 1] (e.g. an array of another convention).
+    #[arg(long)]
+    pub normalize: bool,
+}
+
+/// Which analysis, in report order (`--only` values).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
+pub enum Part {
+    /// XY and Z low-frequency ratios.
+    Scores,
+    /// Radial XY spectrum and spectra along the other axes.
+    Spectrum,
+    /// Radial autocorrelation of the XY slices.
+    Autocorrelation,
+    /// Histogram of values, flatness per volume and slice.
+    Histogram,
+    /// DFT magnitude images of the XY, XZ and YZ planes.
+    Dft,
+    /// Monte Carlo convergence of thresholded frames.
+    Mc,
+    /// EMA convergence of thresholded frames.
+    Ema,
+    /// FAST's temporal metric.
+    Temporal,
+}
+
+impl Part {
+    /// The report key.
+    pub fn key(self) -> &'static str {
+        match self {
+            Part::Scores => "scores",
+            Part::Spectrum => "spectrum",
+            Part::Autocorrelation => "autocorrelation",
+            Part::Histogram => "histogram",
+            Part::Dft => "dft",
+            Part::Mc => "mc",
+            Part::Ema => "ema",
+            Part::Temporal => "temporal",
+        }
+    }
 }

@@ -7,6 +7,7 @@ use crate::quality::{fmt, fmt_temporal, scores};
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     let opts = stbn_io::LoadOptions {
         slice_height: args.slice_height,
+        normalize: args.normalize,
         ..Default::default()
     };
     let masks = args

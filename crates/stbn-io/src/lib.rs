@@ -6,25 +6,28 @@
 
 mod atomic;
 mod bin;
-mod engine;
+mod dds;
 mod error;
 mod exr;
 mod format;
+mod ktx;
 mod manifest;
 mod npy;
 mod png;
 mod read;
 mod samples;
 mod slices;
+mod texture;
 mod vectors;
 mod write;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
 pub use bin::{BinSidecar, read_bin, sidecar_path, write_bin};
-pub use engine::{Layout, MAX_TEXTURE_SAMPLES, read_dds, read_ktx2, write_dds, write_ktx2};
+pub use dds::{read_dds, write_dds};
 pub use error::IoError;
 pub use exr::{read_exr, write_exr};
 pub use format::{Container, Content, FORMAT_NAMES, Format, SampleType};
+pub use ktx::{read_ktx2, write_ktx2};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{
@@ -32,6 +35,7 @@ pub use png::{
 };
 pub use read::{LoadOptions, load, load_all};
 pub use samples::{LoadedMask, Samples};
+pub use texture::{Layout, MAX_TEXTURE_SAMPLES};
 pub use vectors::{decode_unorm8, encode_unorm8, load_vectors};
 pub use write::{
     content_of, write_loaded, write_ranks, write_values, write_vectors, write_vectors_with_alpha,

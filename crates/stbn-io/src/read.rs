@@ -17,14 +17,20 @@ pub struct LoadOptions {
     pub slice_height: Option<usize>,
     /// Channel to read from multi-channel PNGs, textures and vector masks (default 0).
     pub channel: usize,
+    /// Map float values from their range [min, max] onto [0, 1) instead of refusing values
+    /// outside [0, 1].
+    pub normalize: bool,
 }
 
 /// Loads one channel of a mask from a folder (with a manifest, or of numbered slice PNGs), a
 /// strip PNG, a `.npy`, `.npz`, `.exr`, `.dds`, `.ktx2` or `.bin` file, or a manifest.
 pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
-    let all = load_all(path, opts)?;
+    let mut all = load_all(path, opts)?;
     let vector = all.channels > 1 || Manifest::find(path).is_some_and(|m| m.is_vector());
     if !vector {
+        if let Samples::F32(v) = &mut all.samples {
+            in_unit_range(path, v, opts.normalize)?;
+        }
         return Ok(all);
     }
     if opts.channel >= all.channels {
@@ -37,6 +43,39 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
         ));
     }
     Ok(all.channel(opts.channel))
+}
+
+/// Checks that scalar float values lie in [0, 1], or (with `normalize`) maps [min, max] onto
+/// [0, 1) — the largest value just below 1, so thresholds `v < t` keep their meaning.
+fn in_unit_range(path: &Path, v: &mut [f32], normalize: bool) -> Result<(), IoError> {
+    let (lo, hi) = v
+        .iter()
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    if normalize {
+        if hi <= lo {
+            return Err(IoError::format(
+                path,
+                format!("every value is {lo}; --normalize needs at least two different values"),
+            ));
+        }
+        let scale = (1.0 - f64::from(f32::EPSILON)) / (f64::from(hi) - f64::from(lo));
+        for x in v.iter_mut() {
+            *x = ((f64::from(*x) - f64::from(lo)) * scale) as f32;
+        }
+        return Ok(());
+    }
+    if let Some(i) = v.iter().position(|x| !(0.0..=1.0).contains(x)) {
+        return Err(IoError::format(
+            path,
+            format!(
+                "value {} at index {i} is outside [0, 1] (the values span {lo} to {hi}); expected values in [0, 1], or pass --normalize to map that range onto [0, 1)",
+                v[i]
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Loads a mask with all its channels: vector masks through their manifest, multi-channel
@@ -54,8 +93,8 @@ pub fn load_all(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> 
     match path.extension().and_then(|e| e.to_str()) {
         Some("npy") => read_npy(path),
         Some("npz") => crate::npy::read_npz(path),
-        Some("dds") => crate::engine::read_dds(path),
-        Some("ktx2") => crate::engine::read_ktx2(path),
+        Some("dds") => crate::dds::read_dds(path),
+        Some("ktx2") => crate::ktx::read_ktx2(path),
         Some("bin") => crate::bin::read_bin(path),
         Some("exr") => read_exr_slices(path, &[path.to_path_buf()], None, None),
         Some("png") => {
@@ -122,8 +161,8 @@ fn load_manifest(dir: &Path, m: &Manifest, opts: &LoadOptions) -> Result<LoadedM
             }
             a
         }
-        Container::Dds | Container::DdsArray => crate::engine::read_dds(first()?)?,
-        Container::Ktx2 | Container::Ktx2Array => crate::engine::read_ktx2(first()?)?,
+        Container::Dds | Container::DdsArray => crate::dds::read_dds(first()?)?,
+        Container::Ktx2 | Container::Ktx2Array => crate::ktx::read_ktx2(first()?)?,
         Container::Bin => crate::bin::read_bin(first()?)?,
     };
     if c == 3 && mask.channels == 4 {

@@ -5,10 +5,10 @@ use std::path::Path;
 
 use stbn_core::{Ranks, ScalarMask, VectorMask};
 
-use crate::engine::Layout;
 use crate::format::{Container, Content};
 use crate::npy::write_npy;
 use crate::png::{split, write_gray_png, write_rgba_png};
+use crate::texture::Layout;
 use crate::{Format, IoError, LoadedMask, Samples};
 
 /// Writes `ranks` into `dir` (created if missing) as files named `<stem>…`; returns their
@@ -193,12 +193,12 @@ fn write_as(
         }
         Container::Dds | Container::DdsArray => {
             let layout = layout(format.container);
-            crate::engine::write_dds(&single, mask, layout)?;
+            crate::dds::write_dds(&single, mask, layout)?;
             one(format!("{stem}.dds"))
         }
         Container::Ktx2 | Container::Ktx2Array => {
             let layout = layout(format.container);
-            crate::engine::write_ktx2(&single, mask, layout)?;
+            crate::ktx::write_ktx2(&single, mask, layout)?;
             one(format!("{stem}.ktx2"))
         }
         Container::Bin => {

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use stbn_io::{LoadOptions, Samples, load, read_exr};
+use stbn_io::{LoadOptions, Samples, load_all, read_exr};
 
 fn fixture(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -13,7 +13,7 @@ fn fixture(name: &str) -> PathBuf {
 
 /// The values the fixtures hold: channel planes of 10×6.
 fn planes() -> Vec<Vec<f32>> {
-    let m = load(&fixture("exr_values.npy"), &LoadOptions::default()).unwrap();
+    let m = load_all(&fixture("exr_values.npy"), &LoadOptions::default()).unwrap();
     assert_eq!(m.dims, [10, 6, 3]);
     let Samples::F32(v) = m.samples else {
         panic!("f32")

@@ -20,6 +20,7 @@
 
 mod config;
 mod error;
+mod extras;
 mod image;
 mod measure;
 mod noise;
@@ -30,12 +31,12 @@ mod source;
 
 pub use config::{Opacity, SceneConfig, SceneConfigBuilder};
 pub use error::SceneError;
+pub use extras::{Extra, PointSets, PointsReport, Sparse, StrobeNoise, StrobeReport};
 pub use image::{Image, atrous3x3, to_srgb8};
 pub use measure::{Columns, Curve, column_frames, log_log_slope};
 pub use noise::{Noise, NoiseKind, Reads};
 pub use render::{Renderer, render_frames};
-pub use report::{Chart, Extra, NoiseReport, Picture, SceneReport, SpectrumProfile};
-pub use scenes::points::{PointSets, PointsReport, Sparse, radial_importance};
-pub use scenes::strobe::{StrobeNoise, StrobeReport};
+pub use report::{Chart, NoiseReport, Picture, SceneReport, SpectrumProfile};
+pub use scenes::points::radial_importance;
 pub use scenes::{SceneName, file_stem, run_scene, scene_renderer};
 pub use source::{NoiseCache, Source};

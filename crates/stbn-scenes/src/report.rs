@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use crate::extras::Extra;
 use crate::{Columns, Curve, Image};
 
 /// One noise through one scene.
@@ -116,14 +117,4 @@ impl SceneReport {
     pub fn noise(&self, name: &str) -> Option<&NoiseReport> {
         self.noises.iter().find(|n| n.name == name)
     }
-}
-
-/// Scene-specific results.
-#[derive(Debug, Clone, Serialize)]
-#[serde(untagged)]
-pub enum Extra {
-    /// golden-strobe.
-    Strobe(crate::scenes::strobe::StrobeReport),
-    /// points.
-    Points(crate::scenes::points::PointsReport),
 }

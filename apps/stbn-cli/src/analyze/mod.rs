@@ -16,12 +16,11 @@ use stbn_analysis::{
 use stbn_core::axis_name;
 use stbn_io::{LoadedMask, Samples};
 
-pub use report::Part;
 use report::{
     Curve, CurvesPart, HistogramPart, MaskInfo, Report, ScoresPart, SpectrumPart, TemporalPart,
 };
 
-use crate::args::AnalyzeArgs;
+use crate::args::{AnalyzeArgs, Part};
 use crate::error::{CliError, input, output};
 
 /// Bars in the histogram figure.
@@ -52,6 +51,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         &args.mask,
         &stbn_io::LoadOptions {
             slice_height: args.slice_height,
+            normalize: args.normalize,
             ..Default::default()
         },
     )

@@ -6,43 +6,6 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 use stbn_analysis::{ConvergenceCurves, Profile};
 
-/// Which analysis, in report order (`--only` values).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
-pub enum Part {
-    /// XY and Z low-frequency ratios.
-    Scores,
-    /// Radial XY spectrum and spectra along the other axes.
-    Spectrum,
-    /// Radial autocorrelation of the XY slices.
-    Autocorrelation,
-    /// Histogram of values, flatness per volume and slice.
-    Histogram,
-    /// DFT magnitude images of the XY, XZ and YZ planes.
-    Dft,
-    /// Monte Carlo convergence of thresholded frames.
-    Mc,
-    /// EMA convergence of thresholded frames.
-    Ema,
-    /// FAST's temporal metric.
-    Temporal,
-}
-
-impl Part {
-    /// The report key.
-    pub fn key(self) -> &'static str {
-        match self {
-            Part::Scores => "scores",
-            Part::Spectrum => "spectrum",
-            Part::Autocorrelation => "autocorrelation",
-            Part::Histogram => "histogram",
-            Part::Dft => "dft",
-            Part::Mc => "mc",
-            Part::Ema => "ema",
-            Part::Temporal => "temporal",
-        }
-    }
-}
-
 /// The whole report.
 #[derive(Debug, Default, Serialize)]
 pub struct Report {

@@ -9,9 +9,9 @@ use ndarray::Axis;
 use rayon::prelude::*;
 use stbn_analysis::PlaneSpectrum;
 
+use crate::extras::Extra;
 use crate::image::{gray_to_rgb, hstack, to_srgb8};
 use crate::render::render_frames;
-use crate::report::Extra;
 use crate::{
     Noise, NoiseCache, NoiseReport, Opacity, Picture, Reads, Renderer, SceneConfig, SceneError,
     SceneReport, Source, SpectrumProfile, column_frames,

@@ -4,10 +4,10 @@
 //! whose MC mean is each pixel's sampling rate.
 
 use ndarray::{Array3, ArrayView3, ArrayViewMut3, Axis, Zip};
-use serde::Serialize;
 use stbn_analysis::{ScalarMask, plane_spectrum, xy_low_frequency_ratio, z_low_frequency_ratio};
 use stbn_core::sampling::sparse_sampling;
 
+use crate::extras::{PointSets, PointsReport, Sparse};
 use crate::image::{gray_to_rgb, hstack, vstack};
 use crate::render::plane;
 use crate::{Chart, Image, Picture, Reads, Renderer, SceneConfig, SceneError, Source};
@@ -50,41 +50,6 @@ impl Renderer for Threshold {
             .and(&plane(&values, 0))
             .for_each(|o, &v| *o = f32::from(u8::from(v < t)));
     }
-}
-
-/// Point-set spectra of one noise.
-#[derive(Debug, Clone, Serialize)]
-pub struct PointSets {
-    /// The noise.
-    pub name: String,
-    /// XY low-frequency ratio of `[mask < t]` per threshold (1 = white).
-    pub xy_low_frequency: Vec<Option<f64>>,
-    /// Z low-frequency ratio of `[mask < t]` per threshold.
-    pub z_low_frequency: Vec<Option<f64>>,
-}
-
-/// Sparse sampling of one noise.
-#[derive(Debug, Clone, Serialize)]
-pub struct Sparse {
-    /// The noise.
-    pub name: String,
-    /// Fraction of pixels sampled at least once after 1, 2, … frames.
-    pub coverage: Vec<f64>,
-    /// Pixels sampled in each frame.
-    pub per_frame: Vec<u64>,
-}
-
-/// The points scene's own results.
-#[derive(Debug, Clone, Serialize)]
-pub struct PointsReport {
-    /// Thresholds t of the point sets.
-    pub thresholds: Vec<f64>,
-    /// Spectra of the point sets, per noise.
-    pub point_sets: Vec<PointSets>,
-    /// Mean of the importance map.
-    pub importance_mean: f64,
-    /// Sparse sampling, per noise.
-    pub sparse: Vec<Sparse>,
 }
 
 /// The radial importance map of fig. 16: 0.3 at the centre down to 0.02 at the corners.

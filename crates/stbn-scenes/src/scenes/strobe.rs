@@ -2,9 +2,9 @@
 //! damages some frames' spectra (strobing), and a modulo restart shows as an EMA error spike.
 //! The spectra are of the noise itself; the error curves are transparency at α 0.9.
 
-use serde::Serialize;
 use stbn_analysis::{ScalarMask, plane_spectrum, xy_low_frequency_ratios};
 
+use crate::extras::{StrobeNoise, StrobeReport};
 use crate::image::{gray_to_rgb, hstack, vstack};
 use crate::{Chart, NoiseReport, Picture, SceneConfig, SceneError, Source};
 
@@ -13,38 +13,6 @@ pub const SHOWN_FRAMES: [usize; 5] = [0, 13, 14, 21, 22];
 /// Frames before a seam whose mean EMA error is the reference, and frames after it searched
 /// for the peak.
 pub const SEAM_WINDOW: usize = 8;
-
-/// One noise's behaviour over time.
-#[derive(Debug, Clone, Serialize)]
-pub struct StrobeNoise {
-    /// The noise.
-    pub name: String,
-    /// XY low-frequency ratio of every frame (1 = white; lower is bluer).
-    pub xy_low_frequency: Vec<f64>,
-    /// The ratio at the shown frames.
-    pub at_shown_frames: Vec<f64>,
-    /// Smallest, largest and mean ratio over the frames.
-    pub min: f64,
-    /// Largest ratio.
-    pub max: f64,
-    /// Mean ratio.
-    pub mean: f64,
-    /// Frame count after which the noise repeats (its loop or restart; the mask depth for
-    /// noises that never repeat).
-    pub seam: usize,
-    /// Peak blurred EMA error in the 2·8 frames after the seam ÷ the mean over the 8 frames
-    /// before it (`None` when the run is too short): a restart shows as a spike above 1.
-    pub ema_spike: Option<f64>,
-}
-
-/// The golden-strobe scene's own results.
-#[derive(Debug, Clone, Serialize)]
-pub struct StrobeReport {
-    /// Frames shown in the figure.
-    pub shown_frames: Vec<usize>,
-    /// Per noise.
-    pub noises: Vec<StrobeNoise>,
-}
 
 pub(crate) fn extras(
     sources: &[Source],

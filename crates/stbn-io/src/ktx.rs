@@ -1,0 +1,124 @@
+//! KTX2 textures, uncompressed, one level, with a basic data format descriptor built by the
+//! `ktx2` crate (which reads but does not write files): 3D textures and 2D texture arrays.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::atomic::write_atomic;
+use crate::texture::{Layout, extent, padded, texture, texture_channels, unsupported};
+use crate::{IoError, LoadedMask, SampleType};
+
+fn ktx2_format(sample: SampleType, channels: usize) -> Option<ktx2::Format> {
+    use ktx2::Format as K;
+    Some(match (sample, channels) {
+        (SampleType::U8, 1) => K::R8_UNORM,
+        (SampleType::U8, 2) => K::R8G8_UNORM,
+        (SampleType::U8, 4) => K::R8G8B8A8_UNORM,
+        (SampleType::U16, 1) => K::R16_UNORM,
+        (SampleType::U16, 2) => K::R16G16_UNORM,
+        (SampleType::U16, 4) => K::R16G16B16A16_UNORM,
+        (SampleType::F32, 1) => K::R32_SFLOAT,
+        (SampleType::F32, 2) => K::R32G32_SFLOAT,
+        (SampleType::F32, 4) => K::R32G32B32A32_SFLOAT,
+        _ => return None,
+    })
+}
+
+/// Writes a mask's samples as an uncompressed KTX2 3D texture or 2D array, one level.
+pub fn write_ktx2(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), IoError> {
+    let (width, height, depth) = extent(path, &mask.dims)?;
+    let tc = texture_channels(mask.channels);
+    let format = ktx2_format(mask.samples.sample_type(), tc).ok_or_else(|| {
+        unsupported(
+            path,
+            format!(
+                "{} channel(s) of {}",
+                mask.channels,
+                mask.samples.type_name()
+            ),
+        )
+    })?;
+    let (basic, type_size) = ktx2::dfd::Basic::from_format(format).map_err(|e| {
+        IoError::format(
+            path,
+            format!("no data format descriptor for {format:?}: {e:?}"),
+        )
+    })?;
+    let dfd_block = ktx2::dfd::Block::Basic(basic).to_vec();
+    // The DFD is its total size (u32) then its blocks; the level data follows, aligned to
+    // the texel size (and 4 bytes, since the DFD ends on a multiple of 4).
+    let dfd_offset = ktx2::Header::LENGTH + ktx2::LevelIndex::LENGTH;
+    let dfd_length = 4 + dfd_block.len();
+    let data = padded(&mask.samples, mask.channels).to_le_bytes();
+    let data_offset = (dfd_offset + dfd_length).next_multiple_of(16);
+    let (pixel_depth, layer_count) = match layout {
+        Layout::Volume => (if depth > 1 { depth } else { 0 }, 0),
+        Layout::Array => (0, if depth > 1 { depth } else { 0 }),
+    };
+    let header = ktx2::Header {
+        format: Some(format),
+        type_size,
+        pixel_width: width,
+        pixel_height: height,
+        pixel_depth,
+        layer_count,
+        face_count: 1,
+        level_count: 1,
+        supercompression_scheme: None,
+        index: ktx2::Index {
+            dfd_byte_offset: dfd_offset as u32,
+            dfd_byte_length: dfd_length as u32,
+            kvd_byte_offset: 0,
+            kvd_byte_length: 0,
+            sgd_byte_offset: 0,
+            sgd_byte_length: 0,
+        },
+    };
+    let level = ktx2::LevelIndex {
+        byte_offset: data_offset as u64,
+        byte_length: data.len() as u64,
+        uncompressed_byte_length: data.len() as u64,
+    };
+    write_atomic(path, |w| {
+        let io = |e| IoError::io(path, e);
+        w.write_all(&header.as_bytes()).map_err(io)?;
+        w.write_all(&level.as_bytes()).map_err(io)?;
+        w.write_all(&(dfd_length as u32).to_le_bytes())
+            .map_err(io)?;
+        w.write_all(&dfd_block).map_err(io)?;
+        w.write_all(&vec![0u8; data_offset - dfd_offset - dfd_length])
+            .map_err(io)?;
+        w.write_all(&data).map_err(io)
+    })
+}
+
+/// Reads an uncompressed KTX2 2D or 3D texture or 2D array (R, RG or RGBA of 8 / 16-bit
+/// UNORM or 32-bit float).
+pub fn read_ktx2(path: &Path) -> Result<LoadedMask, IoError> {
+    let bytes = std::fs::read(path).map_err(|e| IoError::io(path, e))?;
+    let bad = |msg: String| IoError::format(path, msg);
+    let r = ktx2::Reader::new(&bytes[..])
+        .map_err(|e| bad(format!("not a readable KTX2 file: {e:?}")))?;
+    let h = r.header();
+    if h.supercompression_scheme.is_some() {
+        return Err(bad(
+            "supercompressed KTX2 is not supported; expected uncompressed texels".into(),
+        ));
+    }
+    let (sample, channels) = (1..=4)
+        .flat_map(|c| [(SampleType::U8, c), (SampleType::U16, c), (SampleType::F32, c)])
+        .find(|&(s, c)| h.format.is_some() && ktx2_format(s, c) == h.format)
+        .ok_or_else(|| {
+            bad(format!(
+                "format {:?} is not supported; expected R8/R8G8/R8G8B8A8 or R16/R16G16/R16G16B16A16 UNORM, or R32/R32G32/R32G32B32A32 SFLOAT",
+                h.format
+            ))
+        })?;
+    let (w, hh) = (h.pixel_width as usize, h.pixel_height.max(1) as usize);
+    let d = h.pixel_depth.max(1) as usize * h.layer_count.max(1) as usize;
+    let level = r
+        .levels()
+        .next()
+        .ok_or_else(|| bad("has no mip level".into()))?;
+    texture(path, [w, hh, d], sample, channels, level.data)
+}
