@@ -122,12 +122,14 @@ fn all_runs_every_scene_into_its_own_folder() {
             "12",
             "--stratified-budget",
             "200ms",
+            "--bake-times",
+            "50ms,150ms",
             "--out",
             "a",
         ],
         &dir,
     ));
-    assert!(text.contains("6 scene(s)"), "{text}");
+    assert!(text.contains("8 scene(s)"), "{text}");
     for (scene, extra) in [
         ("transparency", "truth.png"),
         ("dither", "fig2_white_vs_blue.png"),
@@ -135,6 +137,8 @@ fn all_runs_every_scene_into_its_own_folder() {
         ("golden-strobe", "dft_over_time.png"),
         ("stratified", "stratified_strip.png"),
         ("points", "sparse_coverage.png"),
+        ("ao", "bake_mc16.png"),
+        ("volume", "truth.png"),
     ] {
         let d = dir.join("a").join(scene);
         assert!(d.join("report.json").exists(), "{scene}");
@@ -217,6 +221,24 @@ fn bad_input_is_one_clear_line_exit_2_and_nothing_written() {
             "--blur-sigma NaN",
         ),
         (&["experiment", "transparency", "--alpha", "2"], "'2'"),
+        (
+            &["experiment", "ao", "--noise", "hemisphere:0s"],
+            "hemisphere bake time",
+        ),
+        (&["experiment", "ao", "--bake-times", "0s"], "--bake-times"),
+        (&["experiment", "ao", "--bake-times", "soon"], "soon"),
+        (
+            &["experiment", "ao", "--vector-tile", "2"],
+            "--vector-tile 2",
+        ),
+        (
+            &["experiment", "transparency", "--noise", "hilbert"],
+            "gives 2 values per pixel",
+        ),
+        (
+            &["experiment", "volume", "--noise", "hemisphere:1s"],
+            "reads 1",
+        ),
         (
             &["experiment", "points", "--importance", "constant:2"],
             "constant:2",

@@ -7,16 +7,16 @@
 use std::time::Instant;
 
 use stbn_bench::{CountingAlloc, measure};
-use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, SceneReport, run_scene};
+use stbn_scenes::{Noise, NoiseCache, SceneConfig, SceneName, SceneReport, run_scene};
 
 #[global_allocator]
 static ALLOC: CountingAlloc = CountingAlloc;
 
-fn noises(scene: SceneName) -> Vec<Noise> {
+fn noises(scene: SceneName, config: &SceneConfig) -> Vec<Noise> {
     scene
-        .default_noises()
-        .iter()
-        .map(|n| Noise::Kind(n.parse::<NoiseKind>().unwrap()))
+        .default_noise_kinds(config)
+        .into_iter()
+        .map(Noise::Kind)
         .collect()
 }
 
@@ -50,7 +50,7 @@ fn main() {
     let mut cold_sum = 0.0;
     let mut warm_sum = 0.0;
     for scene in SceneName::ALL {
-        let n = noises(scene);
+        let n = noises(scene, &config);
         let t = Instant::now();
         let report = run_scene(scene, &config, &n, &mut cache).unwrap();
         let cold = t.elapsed().as_secs_f64();

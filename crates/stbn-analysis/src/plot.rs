@@ -194,6 +194,12 @@ where
             .map_err(plot_err)?
             .label(&s.label)
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
+        // Few points (one per mask, say) get markers, so a single point still shows.
+        if s.points.len() <= 12 {
+            chart
+                .draw_series(s.points.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+                .map_err(plot_err)?;
+        }
     }
     if series.iter().any(|s| !s.label.is_empty()) {
         chart

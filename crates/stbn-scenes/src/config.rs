@@ -38,6 +38,15 @@ pub struct SceneConfig {
     pub importance: Option<Vec<f32>>,
     /// Swap-optimizer budget of the stratified-over-time noise.
     pub stratified_budget: Duration,
+    /// Swap-optimizer budget of vector noises that name none (`hemisphere`).
+    pub vector_budget: Duration,
+    /// Side of the tile vector masks are baked at (at most the image's), tiled over the
+    /// image as engines tile NVIDIA's 128×128 masks: a 256×256×64 vector mask would spend
+    /// every budget below a minute on its initial energies.
+    pub vector_tile: usize,
+    /// Bake times of the `ao` scene's default hemisphere masks (its error-against-bake-time
+    /// chart).
+    pub bake_times: Vec<Duration>,
 }
 
 /// Most frames a run renders.
@@ -59,6 +68,13 @@ impl SceneConfig {
             opacity: Opacity::Constant(0.9),
             importance: None,
             stratified_budget: Duration::from_secs(3),
+            vector_budget: Duration::from_secs(2),
+            vector_tile: 64,
+            bake_times: vec![
+                Duration::from_millis(500),
+                Duration::from_secs(2),
+                Duration::from_secs(10),
+            ],
         })
     }
 
@@ -132,6 +148,24 @@ impl SceneConfigBuilder {
         self
     }
 
+    /// Budget of vector noises that name none.
+    pub fn vector_budget(mut self, t: Duration) -> Self {
+        self.0.vector_budget = t;
+        self
+    }
+
+    /// Side of the tile vector masks are baked at.
+    pub fn vector_tile(mut self, side: usize) -> Self {
+        self.0.vector_tile = side;
+        self
+    }
+
+    /// Bake times of the default hemisphere masks.
+    pub fn bake_times(mut self, t: Vec<Duration>) -> Self {
+        self.0.bake_times = t;
+        self
+    }
+
     /// Checks every setting.
     pub fn build(self) -> Result<SceneConfig, SceneError> {
         let c = self.0;
@@ -167,6 +201,24 @@ impl SceneConfigBuilder {
                 "--frames",
                 k,
                 format!("1 to {MAX_FRAMES}"),
+            ));
+        }
+        if let Some(t) = c
+            .bake_times
+            .iter()
+            .find(|t| !(Duration::from_millis(1)..=Duration::from_secs(3600)).contains(t))
+        {
+            return Err(SceneError::parameter(
+                "--bake-times",
+                format!("{t:?}"),
+                "durations from 1ms to 3600s",
+            ));
+        }
+        if !(4..=MAX_SIDE).contains(&c.vector_tile) {
+            return Err(SceneError::parameter(
+                "--vector-tile",
+                c.vector_tile,
+                format!("a side from 4 to {MAX_SIDE}"),
             ));
         }
         if !(1..=4096).contains(&c.depth) {

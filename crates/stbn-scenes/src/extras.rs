@@ -79,4 +79,38 @@ pub enum Extra {
     Strobe(StrobeReport),
     /// points.
     Points(PointsReport),
+    /// ao.
+    Ao(AoReport),
+}
+
+/// The ao scene's own results.
+#[derive(Debug, Clone, Serialize)]
+pub struct AoReport {
+    /// Correlation of the two values each pixel gets in a frame, per noise (near 0 for R2
+    /// offsets of a blue-noise mask; the lag-one correlation along time for advance-z).
+    pub pair_correlation: Vec<PairCorrelation>,
+    /// Render error against the seconds the noise's mask took (the bake-time trade-off).
+    pub bake: Vec<BakePoint>,
+}
+
+/// One noise's pair correlation.
+#[derive(Debug, Clone, Serialize)]
+pub struct PairCorrelation {
+    /// The noise.
+    pub name: String,
+    /// Pearson correlation over every pixel of the first frames.
+    pub r: f64,
+}
+
+/// One noise's error for its mask time.
+#[derive(Debug, Clone, Serialize)]
+pub struct BakePoint {
+    /// The noise.
+    pub name: String,
+    /// Seconds its mask took.
+    pub mask_seconds: f64,
+    /// Blurred RMSE of the MC mean of 16 frames.
+    pub mc16_blurred: f64,
+    /// Blurred RMSE of the EMA after every frame.
+    pub ema_blurred: f64,
 }

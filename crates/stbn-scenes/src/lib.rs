@@ -21,6 +21,7 @@
 mod config;
 mod error;
 mod extras;
+mod geometry;
 mod image;
 mod measure;
 mod noise;
@@ -31,7 +32,11 @@ mod source;
 
 pub use config::{Opacity, SceneConfig, SceneConfigBuilder};
 pub use error::SceneError;
-pub use extras::{Extra, PointSets, PointsReport, Sparse, StrobeNoise, StrobeReport};
+pub use extras::{
+    AoReport, BakePoint, Extra, PairCorrelation, PointSets, PointsReport, Sparse, StrobeNoise,
+    StrobeReport,
+};
+pub use geometry::{cosine_hemisphere, cosine_hemisphere_inverse};
 pub use image::{Image, atrous3x3, to_srgb8};
 pub use measure::{Columns, Curve, column_frames, log_log_slope};
 pub use noise::{Noise, NoiseKind, Reads};

@@ -31,11 +31,19 @@ pub enum NoiseKind {
     StbnPerSlice,
     /// Blue in space, stratified per pixel over time (supplement §4.3; swap optimizer).
     Stratified,
+    /// STBN read by advancing z for each value a pixel needs (§4.1), not at R2 offsets.
+    StbnAdvanceZ,
+    /// Two values per pixel: one STBN mask through a Hilbert curve (curve inversion).
+    Hilbert,
+    /// Two values per pixel: a cosine-weighted hemisphere vector mask from the swap
+    /// optimizer, baked for this many milliseconds (default: the run's vector budget), read
+    /// back through the inverse cosine map.
+    Hemisphere(Option<u64>),
 }
 
 impl NoiseKind {
     /// Every kind, in the order tables list them.
-    pub const ALL: [NoiseKind; 10] = [
+    pub const ALL: [NoiseKind; 13] = [
         NoiseKind::White,
         NoiseKind::Independent2d,
         NoiseKind::Golden,
@@ -46,7 +54,16 @@ impl NoiseKind {
         NoiseKind::Stbn,
         NoiseKind::StbnPerSlice,
         NoiseKind::Stratified,
+        NoiseKind::StbnAdvanceZ,
+        NoiseKind::Hilbert,
+        NoiseKind::Hemisphere(None),
     ];
+
+    /// Values it gives per pixel per frame when fixed (vector kinds), `None` for scalars
+    /// read as the scene asks.
+    pub fn values_per_pixel(self) -> Option<usize> {
+        matches!(self, NoiseKind::Hilbert | NoiseKind::Hemisphere(_)).then_some(2)
+    }
 
     /// The name on the command line and in reports.
     pub fn name(self) -> String {
@@ -62,6 +79,16 @@ impl NoiseKind {
             NoiseKind::Stbn => "stbn".into(),
             NoiseKind::StbnPerSlice => "stbn-per-slice".into(),
             NoiseKind::Stratified => "stratified".into(),
+            NoiseKind::StbnAdvanceZ => "stbn-z".into(),
+            NoiseKind::Hilbert => "hilbert".into(),
+            NoiseKind::Hemisphere(None) => "hemisphere".into(),
+            NoiseKind::Hemisphere(Some(ms)) if ms % 1000 == 0 => {
+                format!("hemisphere:{}s", ms / 1000)
+            }
+            NoiseKind::Hemisphere(Some(ms)) if ms > 1000 => {
+                format!("hemisphere:{}s", ms as f64 / 1000.0)
+            }
+            NoiseKind::Hemisphere(Some(ms)) => format!("hemisphere:{ms}ms"),
         }
     }
 }
@@ -83,6 +110,25 @@ impl FromStr for NoiseKind {
                     "golden-mod period",
                     p,
                     "a whole number of frames ≥ 1",
+                )),
+            };
+        }
+        if let Some(t) = s.strip_prefix("hemisphere:") {
+            let ms = match t.strip_suffix("ms") {
+                Some(n) => n.parse::<f64>().ok(),
+                None => t
+                    .strip_suffix('s')
+                    .and_then(|n| n.parse::<f64>().ok())
+                    .map(|s| s * 1e3),
+            };
+            return match ms {
+                Some(ms) if (1.0..=3.6e6).contains(&ms) => {
+                    Ok(NoiseKind::Hemisphere(Some(ms.round() as u64)))
+                }
+                _ => Err(SceneError::parameter(
+                    "hemisphere bake time",
+                    t,
+                    "a duration from 1ms to 3600s, like 500ms or 10s",
                 )),
             };
         }
@@ -167,6 +213,23 @@ mod tests {
             NoiseKind::GoldenMod(Some(64))
         );
         assert!("golden-mod:0".parse::<NoiseKind>().is_err());
+        for (text, ms) in [
+            ("hemisphere:500ms", 500),
+            ("hemisphere:2s", 2000),
+            ("hemisphere:2.5s", 2500),
+        ] {
+            let k = text.parse::<NoiseKind>().unwrap();
+            assert_eq!(k, NoiseKind::Hemisphere(Some(ms)));
+            assert_eq!(k.name().parse::<NoiseKind>().unwrap(), k);
+        }
+        for bad in [
+            "hemisphere:0s",
+            "hemisphere:2h",
+            "hemisphere:-1s",
+            "hemisphere:",
+        ] {
+            assert!(bad.parse::<NoiseKind>().is_err(), "{bad}");
+        }
         let e = "blue".parse::<NoiseKind>().unwrap_err().to_string();
         assert!(e.contains("'blue'"), "{e}");
     }

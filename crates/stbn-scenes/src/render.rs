@@ -45,6 +45,19 @@ pub(crate) fn fill_values(
     };
     let (tw, th) = source.tile();
     let (_, h, w) = values.dim();
+    if let Some(pairs) = source.pairs(frame) {
+        // Vector sources give their own values; scenes reading them ask for two (checked).
+        for i in 0..per_pixel.min(2) {
+            for y in 0..h {
+                let row = &pairs[((y % th) * tw) * 2..][..tw * 2];
+                for x in 0..w {
+                    values[[i, y, x]] = row[(x % tw) * 2 + i];
+                }
+            }
+        }
+        return;
+    }
+    let spread = source.spread().unwrap_or(spread);
     let offsets = match spread {
         Spread::R2 => r2_offsets(per_pixel, tw, th),
         Spread::AdvanceZ => vec![(0, 0); per_pixel],

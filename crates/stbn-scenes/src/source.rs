@@ -5,22 +5,36 @@
 
 use std::collections::HashMap;
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use stbn_core::baselines::{self, golden};
+use stbn_core::curves::{Curve, invert};
 use stbn_core::rng::SplitMix64;
 use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
 use stbn_core::{BaselineBuilder, BaselineKind, ScalarMask, Silent, VoidAndClusterBuilder};
 
+use crate::geometry::cosine_hemisphere_inverse;
 use crate::{Noise, NoiseKind, SceneConfig, SceneError};
 
 #[derive(Debug, Clone)]
 enum Data {
     Volume(Arc<ScalarMask>),
-    Golden { base: Arc<Vec<f32>>, form: Form },
-    White { seed: u64 },
+    Golden {
+        base: Arc<Vec<f32>>,
+        form: Form,
+    },
+    White {
+        seed: u64,
+    },
     Ign,
-    BayerOffset { base: Arc<Vec<f32>> },
+    BayerOffset {
+        base: Arc<Vec<f32>>,
+    },
+    /// Two values in [0, 1) per cell, interleaved, looped over its slices.
+    Pairs {
+        values: Arc<Vec<f32>>,
+        slices: usize,
+    },
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -37,6 +51,8 @@ pub struct Source {
     tile: (usize, usize),
     mask_seconds: f64,
     data: Data,
+    /// How several values per pixel are read, when the noise fixes it (`stbn-z`).
+    spread: Option<stbn_core::Spread>,
 }
 
 impl Source {
@@ -59,14 +75,31 @@ impl Source {
     pub fn period(&self) -> Option<usize> {
         match &self.data {
             Data::Volume(m) => Some(m.slices()),
+            Data::Pairs { slices, .. } => Some(*slices),
             _ => None,
         }
+    }
+
+    /// How it reads several values per pixel, if the noise says (else the scene's way).
+    pub fn spread(&self) -> Option<stbn_core::Spread> {
+        self.spread
+    }
+
+    /// The two interleaved values per pixel of `frame`'s slice (vector sources only).
+    pub fn pairs(&self, frame: u64) -> Option<&[f32]> {
+        let Data::Pairs { values, slices } = &self.data else {
+            return None;
+        };
+        let s = 2 * self.tile.0 * self.tile.1;
+        let z = (frame % *slices as u64) as usize;
+        Some(&values[z * s..(z + 1) * s])
     }
 
     /// Frames after which the values repeat (a looped mask's depth, golden-mod's period).
     pub fn restart_period(&self) -> Option<u64> {
         match &self.data {
             Data::Volume(m) => Some(m.slices() as u64),
+            Data::Pairs { slices, .. } => Some(*slices as u64),
             Data::Golden {
                 form: Form::Mod(p), ..
             } => Some(*p),
@@ -82,6 +115,11 @@ impl Source {
             Data::Volume(m) => {
                 let z = (frame % m.slices() as u64) as usize;
                 return &m.values()[z * s..(z + 1) * s];
+            }
+            Data::Pairs { .. } => {
+                let pairs = self.pairs(frame).expect("a pair source");
+                buf.clear();
+                buf.extend(pairs.iter().step_by(2));
             }
             Data::Golden { base, form } => {
                 buf.clear();
@@ -124,6 +162,8 @@ impl Source {
 }
 
 type Key = (NoiseKind, usize, usize, usize, u64);
+/// Interleaved value pairs of a vector source and the seconds they took.
+type PairCache = HashMap<Key, (Arc<Vec<f32>>, f64)>;
 /// STBN ranks of (width, height, depth, seed) and the seconds they took.
 type StbnCache = HashMap<(usize, usize, usize, u64), (Arc<stbn_core::Ranks>, f64)>;
 
@@ -132,6 +172,7 @@ type StbnCache = HashMap<(usize, usize, usize, u64), (Arc<stbn_core::Ranks>, f64
 pub struct NoiseCache {
     made: HashMap<Key, (Arc<ScalarMask>, f64)>,
     stbn: StbnCache,
+    pairs: PairCache,
 }
 
 impl NoiseCache {
@@ -147,10 +188,12 @@ impl NoiseCache {
                     tile: (mask.dims()[0], mask.dims().get(1).copied().unwrap_or(1)),
                     mask_seconds: 0.0,
                     data: Data::Volume(mask.clone()),
+                    spread: None,
                 });
             }
             Noise::Kind(k) => *k,
         };
+        let mut tile = (w, h);
         let (data, secs) = match kind {
             NoiseKind::White => (Data::White { seed }, 0.0),
             NoiseKind::Ign => (Data::Ign, 0.0),
@@ -180,16 +223,48 @@ impl NoiseCache {
                 })?;
                 (Data::Volume(m), secs)
             }
-            NoiseKind::Stbn | NoiseKind::StbnPerSlice => {
+            NoiseKind::Stbn | NoiseKind::StbnPerSlice | NoiseKind::StbnAdvanceZ => {
                 let (ranks, stbn_secs) = self.stbn_ranks(w, h, d, seed)?;
-                let (m, secs) = self.made(kind, w, h, d, seed, || {
-                    Ok(if kind == NoiseKind::Stbn {
-                        ScalarMask::from_ranks(&ranks)
-                    } else {
+                let per_slice = kind == NoiseKind::StbnPerSlice;
+                let stored = if per_slice { kind } else { NoiseKind::Stbn };
+                let (m, secs) = self.made(stored, w, h, d, seed, || {
+                    Ok(if per_slice {
                         ScalarMask::from_ranks(&ranks.per_slice())
+                    } else {
+                        ScalarMask::from_ranks(&ranks)
                     })
                 })?;
                 (Data::Volume(m), stbn_secs + secs)
+            }
+            NoiseKind::Hilbert => {
+                let (ranks, stbn_secs) = self.stbn_ranks(w, h, d, seed)?;
+                let (values, secs) = self.made_pairs(kind, (w, h, d, seed), || {
+                    let v = invert(&ScalarMask::from_ranks(&ranks), Curve::Hilbert, 8)?;
+                    Ok(v.values().iter().map(|&c| unit(c * 0.5 + 0.5)).collect())
+                })?;
+                (Data::Pairs { values, slices: d }, stbn_secs + secs)
+            }
+            NoiseKind::Hemisphere(ms) => {
+                let budget = ms.map_or(config.vector_budget, Duration::from_millis);
+                let (tw, th) = (config.vector_tile.min(w), config.vector_tile.min(h));
+                tile = (tw, th);
+                let (values, secs) = self.made_pairs(kind, (tw, th, d, seed), || {
+                    let out = SwapOptimizerBuilder::new(&[tw, th, d], SampleSpace::Hemisphere)
+                        .seed(seed)
+                        .time_budget(budget)
+                        .build()?
+                        .optimize(&mut Silent)?;
+                    Ok(out
+                        .mask
+                        .values()
+                        .chunks_exact(3)
+                        .flat_map(|v| {
+                            let (u1, u2) = cosine_hemisphere_inverse([v[0], v[1], v[2]]);
+                            [u1, u2]
+                        })
+                        .collect())
+                })?;
+                (Data::Pairs { values, slices: d }, secs)
             }
             NoiseKind::Stratified => {
                 let budget = config.stratified_budget;
@@ -207,10 +282,28 @@ impl NoiseCache {
         };
         Ok(Source {
             name: kind.name(),
-            tile: (w, h),
+            tile,
             mask_seconds: secs,
             data,
+            spread: (kind == NoiseKind::StbnAdvanceZ).then_some(stbn_core::Spread::AdvanceZ),
         })
+    }
+
+    fn made_pairs(
+        &mut self,
+        kind: NoiseKind,
+        (w, h, d, seed): (usize, usize, usize, u64),
+        make: impl FnOnce() -> Result<Vec<f32>, SceneError>,
+    ) -> Result<(Arc<Vec<f32>>, f64), SceneError> {
+        let key = (kind, w, h, d, seed);
+        if let Some((v, s)) = self.pairs.get(&key) {
+            return Ok((v.clone(), *s));
+        }
+        let start = Instant::now();
+        let v = Arc::new(make()?);
+        let secs = start.elapsed().as_secs_f64();
+        self.pairs.insert(key, (v.clone(), secs));
+        Ok((v, secs))
     }
 
     fn made(
@@ -257,8 +350,13 @@ impl NoiseCache {
 
     /// Masks made so far (kind and shape), for reports and tests.
     pub fn made_count(&self) -> usize {
-        self.made.len() + self.stbn.len()
+        self.made.len() + self.stbn.len() + self.pairs.len()
     }
+}
+
+/// A value in [0, 1].
+fn unit(v: f32) -> f32 {
+    v.clamp(0.0, 1.0 - f32::EPSILON / 2.0)
 }
 
 fn baseline(dims: &[usize], kind: BaselineKind, seed: u64) -> Result<ScalarMask, SceneError> {

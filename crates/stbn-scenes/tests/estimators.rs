@@ -31,8 +31,13 @@ fn white_noise_mc_error_on_transparency_falls_like_inverse_sqrt_k() {
 }
 
 /// Mean of many frames rendered from i.i.d. uniform values, against the truth: the bias over
-/// the whole image within 5 standard errors, every pixel within 5.5.
+/// the whole image within 5 standard errors (+ `image_tol`), every pixel within 5.5 (+
+/// `pixel_tol`, for truths that are themselves estimates: AO's 1024 stratified directions).
 fn assert_unbiased(scene: SceneName, opacity: Opacity) {
+    assert_unbiased_within(scene, opacity, 0.0, 0.0);
+}
+
+fn assert_unbiased_within(scene: SceneName, opacity: Opacity, pixel_tol: f64, image_tol: f64) {
     let (w, h) = (24, 20);
     let config = SceneConfig::builder(w, h).opacity(opacity).build().unwrap();
     let r = scene_renderer(scene, &config);
@@ -59,7 +64,7 @@ fn assert_unbiased(scene: SceneName, opacity: Opacity) {
         let var = (q / n - mean * mean).max(0.0);
         let se = (var / n).sqrt();
         assert!(
-            (mean - *t as f64).abs() <= 5.5 * se + 1e-6,
+            (mean - *t as f64).abs() <= 5.5 * se + 1e-6 + pixel_tol,
             "{scene:?}: pixel mean {mean} vs truth {t} (se {se})"
         );
         bias += mean - *t as f64;
@@ -68,7 +73,7 @@ fn assert_unbiased(scene: SceneName, opacity: Opacity) {
     let cells = truth.len() as f64;
     let se_all = (var_sum / n).sqrt() / cells;
     assert!(
-        (bias / cells).abs() <= 5.0 * se_all + 1e-7,
+        (bias / cells).abs() <= 5.0 * se_all + 1e-7 + image_tol,
         "{scene:?}: mean bias {} (se {se_all})",
         bias / cells
     );
@@ -77,7 +82,14 @@ fn assert_unbiased(scene: SceneName, opacity: Opacity) {
 #[test]
 fn every_scene_estimate_is_unbiased() {
     for scene in SceneName::ALL {
-        assert_unbiased(scene, Opacity::Constant(0.9));
+        match scene {
+            // The truth is 32×32 stratified directions per pixel: an estimate itself, off by
+            // at most a few of its 1024 directions.
+            SceneName::Ao => assert_unbiased_within(scene, Opacity::Constant(0.9), 0.01, 1e-3),
+            // A 12-step march is biased against the 1024-step truth (tests/scenes2.rs).
+            SceneName::Volume => {}
+            _ => assert_unbiased(scene, Opacity::Constant(0.9)),
+        }
     }
     assert_unbiased(SceneName::Transparency, Opacity::Gradient);
     assert_unbiased(SceneName::Transparency, Opacity::Constant(0.0));

@@ -169,19 +169,16 @@ pub fn load_noises(args: &[NoiseArg]) -> Result<Vec<(PathBuf, Noise)>, CliError>
 /// The noises of `scene`: those asked for, else the scene's defaults.
 pub fn noises_for(
     scene: SceneName,
+    config: &stbn_scenes::SceneConfig,
     args: &[NoiseArg],
     files: &[(PathBuf, Noise)],
 ) -> Result<Vec<Noise>, CliError> {
     if args.is_empty() {
-        return scene
-            .default_noises()
-            .iter()
-            .map(|n| {
-                n.parse::<NoiseKind>()
-                    .map(Noise::Kind)
-                    .map_err(|e| CliError::Failed(e.to_string()))
-            })
-            .collect();
+        return Ok(scene
+            .default_noise_kinds(config)
+            .into_iter()
+            .map(Noise::Kind)
+            .collect());
     }
     Ok(args
         .iter()

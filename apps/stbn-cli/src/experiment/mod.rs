@@ -33,6 +33,10 @@ pub enum SceneArg {
     /// Point sets and sparse sampling (§4.4 figs 14, 16).
     #[value(alias = "sparse")]
     Points,
+    /// Ambient occlusion with two values per pixel (§3.4 fig. 7).
+    Ao,
+    /// Volumetric single scattering (§3.3 fig. 6).
+    Volume,
 }
 
 impl SceneArg {
@@ -45,18 +49,23 @@ impl SceneArg {
             SceneArg::GoldenStrobe => vec![SceneName::GoldenStrobe],
             SceneArg::Stratified => vec![SceneName::Stratified],
             SceneArg::Points => vec![SceneName::Points],
+            SceneArg::Ao => vec![SceneName::Ao],
+            SceneArg::Volume => vec![SceneName::Volume],
         }
     }
 }
 
 #[derive(Debug, Args)]
 pub struct ExperimentArgs {
-    /// The scene: list, all, transparency, dither, albedo, golden-strobe, stratified, points.
+    /// The scene: list, all, transparency, dither, albedo, golden-strobe, stratified, points,
+    /// ao, volume.
     #[arg(value_enum)]
     pub scene: SceneArg,
     /// Noises to compare, comma separated: white, indep2d, golden, golden-naive,
-    /// golden-mod or golden-mod:N, ign, bayer-offset, stbn, stbn-per-slice, stratified, or a mask file
-    /// or folder stbn-io reads (default: the scene's own list, see `list`).
+    /// golden-mod or golden-mod:N, ign, bayer-offset, stbn, stbn-per-slice, stratified, stbn-z
+    /// (advance z per value), and for ao hilbert and hemisphere or hemisphere:T (a vector mask
+    /// baked for T, e.g. 500ms, 10s), or a mask file or folder stbn-io reads (default: the
+    /// scene's own list, see `list`).
     #[arg(long, value_delimiter = ',', value_parser = inputs::parse_noise)]
     pub noise: Vec<NoiseArg>,
     /// Image size WxH; WxHxZ also sets --depth.
@@ -89,6 +98,16 @@ pub struct ExperimentArgs {
     /// Swap-optimizer budget of the stratified noise, e.g. 3s or 500ms.
     #[arg(long, default_value = "3s", value_parser = humantime::parse_duration)]
     pub stratified_budget: Duration,
+    /// Swap-optimizer budget of `hemisphere` without a time of its own.
+    #[arg(long, default_value = "2s", value_parser = humantime::parse_duration)]
+    pub vector_budget: Duration,
+    /// ao: bake times of its default hemisphere vector masks (the error-against-bake-time
+    /// chart), e.g. 500ms,2s,10s,60s.
+    #[arg(long, value_delimiter = ',', default_value = "500ms,2s,10s", value_parser = humantime::parse_duration)]
+    pub bake_times: Vec<Duration>,
+    /// Side of the tile hemisphere vector masks are baked at, tiled over the image.
+    #[arg(long, default_value_t = 64)]
+    pub vector_tile: usize,
     /// Output folder (`all`: one folder per scene inside it).
     #[arg(long, default_value = "stbn-experiment")]
     pub out: PathBuf,
@@ -111,7 +130,10 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         .seed(args.seed)
         .first_frame(args.first_frame)
         .opacity(args.alpha)
-        .stratified_budget(args.stratified_budget);
+        .stratified_budget(args.stratified_budget)
+        .vector_budget(args.vector_budget)
+        .vector_tile(args.vector_tile)
+        .bake_times(args.bake_times.clone());
     if let Some(k) = args.frames {
         builder = builder.frames(k);
     }
@@ -133,7 +155,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     let mut reports: Vec<SceneReport> = Vec::new();
     let start = Instant::now();
     for &scene in &scenes {
-        let noises = inputs::noises_for(scene, &args.noise, &files)?;
+        let noises = inputs::noises_for(scene, &config, &args.noise, &files)?;
         eprintln!(
             "running {} ({} noises, {} frames)…",
             scene.name(),

@@ -329,15 +329,20 @@ impl Energy {
 
     /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum).
     pub fn local_energies<const D: usize>(&self, values: &[[f32; D]]) -> Vec<f64> {
-        let mut coords = vec![0usize; self.dims.len()];
+        use rayon::prelude::*;
+        // Each cell's sum is computed alone, in the same order: the same bytes on any number
+        // of threads.
         values
-            .iter()
+            .par_iter()
             .enumerate()
-            .map(|(p, vp)| {
-                let mut s = 0f32;
-                self.for_window(p, &mut coords, |r, w| s += w * self.term(vp, &values[r]));
-                s as f64
-            })
+            .map_init(
+                || vec![0usize; self.dims.len()],
+                |coords, (p, vp)| {
+                    let mut s = 0f32;
+                    self.for_window(p, coords, |r, w| s += w * self.term(vp, &values[r]));
+                    s as f64
+                },
+            )
             .collect()
     }
 

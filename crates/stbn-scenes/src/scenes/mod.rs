@@ -1,9 +1,11 @@
 //! The scenes: what each reads, its renderer, and the run that measures every noise.
 
+pub mod ao;
 mod dither;
 pub mod points;
 pub mod strobe;
 mod transparency;
+pub mod volume;
 
 use ndarray::Axis;
 use rayon::prelude::*;
@@ -13,13 +15,15 @@ use crate::extras::Extra;
 use crate::image::{gray_to_rgb, hstack, to_srgb8};
 use crate::render::render_frames;
 use crate::{
-    Noise, NoiseCache, NoiseReport, Opacity, Picture, Reads, Renderer, SceneConfig, SceneError,
-    SceneReport, Source, SpectrumProfile, column_frames,
+    Noise, NoiseCache, NoiseKind, NoiseReport, Opacity, Picture, Reads, Renderer, SceneConfig,
+    SceneError, SceneReport, Source, SpectrumProfile, column_frames,
 };
 
+use ao::Ao;
 pub(crate) use dither::Quantize;
 pub(crate) use points::Threshold;
 pub(crate) use transparency::Transparency;
+use volume::Volume;
 
 /// The built-in scenes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -36,17 +40,23 @@ pub enum SceneName {
     Stratified,
     /// Thresholded point sets and sparse sampling (§4.4 figs 14, 16).
     Points,
+    /// Ambient occlusion, one cosine-weighted direction per pixel per frame (§3.4 fig. 7).
+    Ao,
+    /// Volumetric single scattering, a jittered ray-march start per pixel (§3.3 fig. 6).
+    Volume,
 }
 
 impl SceneName {
     /// Every scene, in the order `all` runs them.
-    pub const ALL: [SceneName; 6] = [
+    pub const ALL: [SceneName; 8] = [
         SceneName::Transparency,
         SceneName::Dither,
         SceneName::Albedo,
         SceneName::GoldenStrobe,
         SceneName::Stratified,
         SceneName::Points,
+        SceneName::Ao,
+        SceneName::Volume,
     ];
 
     /// The name on the command line.
@@ -58,6 +68,8 @@ impl SceneName {
             SceneName::GoldenStrobe => "golden-strobe",
             SceneName::Stratified => "stratified",
             SceneName::Points => "points",
+            SceneName::Ao => "ao",
+            SceneName::Volume => "volume",
         }
     }
 
@@ -82,6 +94,12 @@ impl SceneName {
             SceneName::Points => {
                 "thresholded masks t = 1/8, 1/16, 1/32 as point sets (XY, YZ spectra) and sparse sampling (§4.4 figs 14, 16)"
             }
+            SceneName::Ao => {
+                "ambient occlusion of spheres and boxes, one cosine-weighted direction per pixel per frame from two values; truth 1024 stratified (§3.4 fig. 7)"
+            }
+            SceneName::Volume => {
+                "single scattering through a procedural cloud, 12 ray-march steps from a jittered start; truth 1024 steps (§3.3 fig. 6)"
+            }
         }
     }
 
@@ -97,6 +115,10 @@ impl SceneName {
                 spread: stbn_core::Spread::R2,
             }],
             SceneName::GoldenStrobe | SceneName::Points => vec![one, Reads::Volume],
+            SceneName::Ao => vec![Reads::Scalars {
+                per_pixel: 2,
+                spread: stbn_core::Spread::R2,
+            }],
             _ => vec![one],
         }
     }
@@ -117,7 +139,35 @@ impl SceneName {
             SceneName::GoldenStrobe => &["golden", "golden-mod", "stbn"],
             SceneName::Stratified => &["white", "indep2d", "stratified", "stbn"],
             SceneName::Points => &["white", "indep2d", "golden", "stbn"],
+            SceneName::Ao => &[
+                "white",
+                "indep2d",
+                "golden",
+                "stbn",
+                "stbn-z",
+                "hilbert",
+                "hemisphere",
+            ],
+            SceneName::Volume => &["white", "indep2d", "golden", "ign", "stbn"],
         }
+    }
+
+    /// The noises it compares when none are named, for `config`: ao's `hemisphere` becomes
+    /// one vector mask per bake time.
+    pub fn default_noise_kinds(self, config: &SceneConfig) -> Vec<NoiseKind> {
+        self.default_noises()
+            .iter()
+            .flat_map(
+                |n| match n.parse::<NoiseKind>().expect("built-in names parse") {
+                    NoiseKind::Hemisphere(None) if self == SceneName::Ao => config
+                        .bake_times
+                        .iter()
+                        .map(|t| NoiseKind::Hemisphere(Some(t.as_millis().max(1) as u64)))
+                        .collect(),
+                    k => vec![k],
+                },
+            )
+            .collect()
     }
 
     /// Frames rendered when none are asked for.
@@ -139,6 +189,8 @@ pub fn scene_renderer(scene: SceneName, config: &SceneConfig) -> Box<dyn Rendere
         SceneName::Dither => Box::new(Quantize::dither(w, h)),
         SceneName::Albedo => Box::new(Quantize::albedo(w, h)),
         SceneName::Points => Box::new(Threshold::new(w, h, 1.0 / 8.0)),
+        SceneName::Ao => Box::new(Ao::new(w, h)),
+        SceneName::Volume => Box::new(Volume::new(w, h)),
     }
 }
 
@@ -175,6 +227,10 @@ pub fn run_scene(
         SceneName::Points => {
             let (r, c, p) = points::extras(&sources, config, frames)?;
             (Some(Extra::Points(r)), c, p)
+        }
+        SceneName::Ao => {
+            let (r, c) = ao::extras(&sources, &noise_reports, config, frames);
+            (Some(Extra::Ao(r)), c, Vec::new())
         }
         _ => (None, Vec::new(), Vec::new()),
     };
@@ -216,6 +272,30 @@ pub fn run_scene(
 /// File masks must animate (have frames); the analyses of the mask itself need it at the
 /// image size.
 fn check_fits(scene: SceneName, config: &SceneConfig, noise: &Noise) -> Result<(), SceneError> {
+    let wants = scene.reads().iter().find_map(|r| match r {
+        Reads::Scalars { per_pixel, .. } => Some(*per_pixel),
+        Reads::Volume => None,
+    });
+    let gives = match noise {
+        Noise::Kind(k) => k.values_per_pixel(),
+        Noise::Mask { .. } => None,
+    };
+    if let (Some(g), Some(w)) = (gives, wants)
+        && (g != w || scene.reads().contains(&Reads::Volume))
+    {
+        return Err(SceneError::Mismatch {
+            name: noise.name(),
+            scene: scene.name(),
+            why: format!(
+                "it gives {g} values per pixel and this scene reads {w}{}; vector noises fit scenes reading 2 (ao)",
+                if scene.reads().contains(&Reads::Volume) {
+                    " and the whole scalar volume"
+                } else {
+                    ""
+                }
+            ),
+        });
+    }
     let Noise::Mask { name, mask } = noise else {
         return Ok(());
     };
