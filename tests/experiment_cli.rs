@@ -129,7 +129,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ],
         &dir,
     ));
-    assert!(text.contains("8 scene(s)"), "{text}");
+    assert!(text.contains("9 scene(s)"), "{text}");
     for (scene, extra) in [
         ("transparency", "truth.png"),
         ("dither", "fig2_white_vs_blue.png"),
@@ -139,6 +139,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ("points", "sparse_coverage.png"),
         ("ao", "bake_mc16.png"),
         ("volume", "truth.png"),
+        ("heitz-belcour", "sort_stylized_strip.png"),
     ] {
         let d = dir.join("a").join(scene);
         assert!(d.join("report.json").exists(), "{scene}");

@@ -92,7 +92,10 @@ fn main() {
     for (name, f) in &cases {
         let (secs, peak, _) = measure(runs, f);
         total += secs;
-        println!("| {name} | {secs:.3} | {:.1} |", peak as f64 / (1 << 20) as f64);
+        println!(
+            "| {name} | {secs:.3} | {:.1} |",
+            peak as f64 / (1 << 20) as f64
+        );
     }
     println!("| **all of the above** | **{total:.3}** (target ≤ 3) | |");
 }

@@ -28,9 +28,13 @@ fn row(name: &str, secs: Option<f64>, mask: &ScalarMask) {
 
 fn main() {
     let dims = [128, 128, 64];
-    println!("128x128x64, seed 0, 8-bit values; FAST metric ratio against FAST's published 0.00383");
+    println!(
+        "128x128x64, seed 0, 8-bit values; FAST metric ratio against FAST's published 0.00383"
+    );
     println!();
-    println!("| mask | s | FAST metric | ÷ FAST published | MC k4 blurred | MC k16 blurred | XY LF | Z LF |");
+    println!(
+        "| mask | s | FAST metric | ÷ FAST published | MC k4 blurred | MC k16 blurred | XY LF | Z LF |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
     let reference = std::env::var_os("STBN_REFERENCE_DIR")
         .map(|d| Path::new(&d).join("nvidia_stbn_128x128x64_strip.png"))
@@ -43,7 +47,10 @@ fn main() {
         let cfg = b.build().unwrap();
         let t = Instant::now();
         let r = cfg.generate(&mut Silent).unwrap();
-        (t.elapsed().as_secs_f64(), ScalarMask::from_u8(&dims, &r.to_u8()))
+        (
+            t.elapsed().as_secs_f64(),
+            ScalarMask::from_u8(&dims, &r.to_u8()),
+        )
     };
     let (s, m) = time(VoidAndClusterBuilder::new(&dims));
     row("ours, eq. 1 STBN σ 1.9 (previous best)", Some(s), &m);

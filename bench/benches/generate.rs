@@ -28,7 +28,11 @@ fn main() {
     println!("| groups | size | median s | peak MiB | bytes/cell | XY LF ratio | Z LF ratio |");
     println!("|---|---|---|---|---|---|---|");
     for &(groups, dims, runs) in cases {
-        let size = dims.iter().map(|d| d.to_string()).collect::<Vec<_>>().join("x");
+        let size = dims
+            .iter()
+            .map(|d| d.to_string())
+            .collect::<Vec<_>>()
+            .join("x");
         if !want(&size) && !want(groups) {
             continue;
         }
@@ -75,14 +79,12 @@ fn peer_table(want: &dyn Fn(&str) -> bool) {
             .generate()
             .unwrap()
         });
-        let a = fmt(stbn_analysis::xy_low_frequency_ratio(&stbn_core::ScalarMask::from_u8(
-            &[n, n],
-            &ranks.to_u8(),
-        )));
-        let b = fmt(stbn_analysis::xy_low_frequency_ratio(&stbn_core::ScalarMask::from_u8(
-            &[n, n],
-            &res.data,
-        )));
+        let a = fmt(stbn_analysis::xy_low_frequency_ratio(
+            &stbn_core::ScalarMask::from_u8(&[n, n], &ranks.to_u8()),
+        ));
+        let b = fmt(stbn_analysis::xy_low_frequency_ratio(
+            &stbn_core::ScalarMask::from_u8(&[n, n], &res.data),
+        ));
         println!(
             "| {n}x{n} | {ours:.4} | {theirs:.3} | {:.0}x | {a} | {b} |",
             theirs / ours

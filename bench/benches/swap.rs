@@ -7,17 +7,22 @@ use std::time::Duration;
 
 use stbn_analysis::plot::{self, LinePlot, Series};
 use stbn_analysis::{
-    TemporalParams, fast_temporal_metric, halfspace_low_frequency_ratios, halfspace_temporal_metric,
-    xy_low_frequency_ratio, z_low_frequency_ratio,
+    TemporalParams, fast_temporal_metric, halfspace_low_frequency_ratios,
+    halfspace_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
 };
 use stbn_core::Silent;
 use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
 
 fn main() {
-    let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let filter: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
     let budgets = [0.1, 0.3, 1.0, 3.0, 10.0];
     let mut series = Vec::new();
-    println!("| size | budget s | swaps | accepted | energy | half-space FAST | half-space XY LF | half-space Z LF | ch0 FAST | ch0 XY LF | ch0 Z LF |");
+    println!(
+        "| size | budget s | swaps | accepted | energy | half-space FAST | half-space XY LF | half-space Z LF | ch0 FAST | ch0 XY LF | ch0 Z LF |"
+    );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for dims in [[64usize, 64, 16], [128, 128, 64]] {
         let size = format!("{}x{}x{}", dims[0], dims[1], dims[2]);
@@ -35,7 +40,9 @@ fn main() {
                 .unwrap();
             let last = out.trace.last().unwrap();
             let p = TemporalParams::default();
-            let hs = halfspace_temporal_metric(&out.mask, false, &p).unwrap().score();
+            let hs = halfspace_temporal_metric(&out.mask, false, &p)
+                .unwrap()
+                .score();
             let (hxy, hz) = halfspace_low_frequency_ratios(&out.mask, false, 64, 0);
             let ch = out.mask.channel(0).quantized_u8();
             let cf = fast_temporal_metric(&ch, &p).unwrap().score();
@@ -65,7 +72,8 @@ fn main() {
             series,
         })
         .unwrap();
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/swap-quality-vs-time.png");
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../docs/swap-quality-vs-time.png");
         stbn_io::write_rgb_png(&path, img.width as usize, img.height as usize, &img.data).unwrap();
         println!();
         println!("plot: {}", path.display());

@@ -19,7 +19,11 @@ impl Observer for Stages {
         };
         if let Some(n) = next {
             let now = Instant::now();
-            println!("{:>16}: {:.3} s", self.name, (now - self.last).as_secs_f64());
+            println!(
+                "{:>16}: {:.3} s",
+                self.name,
+                (now - self.last).as_secs_f64()
+            );
             self.last = now;
             self.name = n;
             if n == "end" {
@@ -47,7 +51,11 @@ fn main() {
         .unwrap();
     for _ in 0..args.get(2).map(|r| r.parse().unwrap()).unwrap_or(1) {
         let now = Instant::now();
-        let mut o = Stages { start: now, last: now, name: "setup" };
+        let mut o = Stages {
+            start: now,
+            last: now,
+            name: "setup",
+        };
         let r = cfg.generate(&mut o).unwrap();
         std::hint::black_box(r);
     }

@@ -113,6 +113,12 @@ pub fn lines(plot: &LinePlot) -> Result<Rgb, AnalysisError> {
             plot.title
         )));
     }
+    // A log axis over less than a decade gets no ticks from plotters: draw it linear.
+    let plot = &LinePlot {
+        log_x: plot.log_x && x1 / x0 >= 10.0,
+        log_y: plot.log_y && y1 / y0 >= 10.0,
+        ..plot.clone()
+    };
     let (x0, x1) = pad(x0, x1, plot.log_x);
     let (y0, y1) = pad(y0, y1, plot.log_y);
     let mut data = vec![255u8; (SIZE.0 * SIZE.1 * 3) as usize];

@@ -81,6 +81,18 @@ pub enum Extra {
     Points(PointsReport),
     /// ao.
     Ao(AoReport),
+    /// heitz-belcour.
+    HeitzBelcour(HeitzBelcourReport),
+}
+
+/// The heitz-belcour scene's own results.
+#[derive(Debug, Clone, Serialize)]
+pub struct HeitzBelcourReport {
+    /// Side of the tiles seeds are permuted within.
+    pub tile: usize,
+    /// Correlation of each entry's frame error with the stylized rings pattern, averaged over
+    /// frames: high for `sort:stylized` (the target shows in the error), near 0 otherwise.
+    pub stylized_correlation: Vec<PairCorrelation>,
 }
 
 /// The ao scene's own results.

@@ -33,8 +33,8 @@ mod source;
 pub use config::{Opacity, SceneConfig, SceneConfigBuilder};
 pub use error::SceneError;
 pub use extras::{
-    AoReport, BakePoint, Extra, PairCorrelation, PointSets, PointsReport, Sparse, StrobeNoise,
-    StrobeReport,
+    AoReport, BakePoint, Extra, HeitzBelcourReport, PairCorrelation, PointSets, PointsReport,
+    Sparse, StrobeNoise, StrobeReport,
 };
 pub use geometry::{cosine_hemisphere, cosine_hemisphere_inverse};
 pub use image::{Image, atrous3x3, to_srgb8};
@@ -42,6 +42,8 @@ pub use measure::{Columns, Curve, column_frames, log_log_slope};
 pub use noise::{Noise, NoiseKind, Reads};
 pub use render::{Renderer, render_frames};
 pub use report::{Chart, NoiseReport, Picture, SceneReport, SpectrumProfile};
+pub use scenes::heitz_belcour::{retarget, rings};
 pub use scenes::points::radial_importance;
+pub use scenes::volume::Volume;
 pub use scenes::{SceneName, file_stem, run_scene, scene_renderer};
 pub use source::{NoiseCache, Source};

@@ -158,3 +158,41 @@ fn thresholded_stbn_keeps_blue_spectra_and_sparse_sampling_covers_more() {
         cw[4]
     );
 }
+
+/// Mean normalized power of the error spectrum below 0.1 cycles/pixel (white noise = 1).
+fn low_power(r: &SceneReport, name: &str) -> f64 {
+    let s = &r.noise(name).unwrap().error_spectrum;
+    let low: Vec<f64> = s
+        .frequency
+        .iter()
+        .zip(&s.power)
+        .filter(|(f, _)| **f > 0.0 && **f < 0.1)
+        .map(|(_, p)| *p)
+        .collect();
+    low.iter().sum::<f64>() / low.len() as f64
+}
+
+#[test]
+fn ao_stbn_converges_faster_than_2d_blue_noise_and_both_render_blue_error() {
+    let r = run(
+        SceneName::Ao,
+        32,
+        &[White, Independent2d, Stbn],
+        &mut NoiseCache::default(),
+    );
+    // §3.4 fig. 7: both show blue-noise frequencies in the render...
+    for n in ["indep2d", "stbn"] {
+        assert!(low_power(&r, n) < 0.6, "{n}: {}", low_power(&r, n));
+    }
+    assert!(low_power(&r, "white") > 0.8);
+    // ... but STBN converges toward the real render more quickly (raw MC error at 16 frames:
+    // 2D blue noise is no better than white per pixel over time).
+    let raw = |n: &str| r.noise(n).unwrap().mc.at(16).0;
+    assert!(
+        raw("stbn") < 0.85 * raw("indep2d"),
+        "{} {}",
+        raw("stbn"),
+        raw("indep2d")
+    );
+    assert!(mc(&r, "stbn", 16) < mc(&r, "indep2d", 16));
+}

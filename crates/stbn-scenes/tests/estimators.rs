@@ -86,8 +86,8 @@ fn every_scene_estimate_is_unbiased() {
             // The truth is 32×32 stratified directions per pixel: an estimate itself, off by
             // at most a few of its 1024 directions.
             SceneName::Ao => assert_unbiased_within(scene, Opacity::Constant(0.9), 0.01, 1e-3),
-            // A 12-step march is biased against the 1024-step truth (tests/scenes2.rs).
-            SceneName::Volume => {}
+            // The truth averages 256 stratified starts: exact up to that quadrature.
+            SceneName::Volume => assert_unbiased_within(scene, Opacity::Constant(0.9), 1e-3, 1e-4),
             _ => assert_unbiased(scene, Opacity::Constant(0.9)),
         }
     }

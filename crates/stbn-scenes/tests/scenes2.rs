@@ -1,10 +1,9 @@
 //! Part 2 of the scenes: ambient occlusion, volumetrics, several values per pixel.
 
-use ndarray::Array3;
 use stbn_core::rng::SplitMix64;
 use stbn_scenes::{
     Extra, Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, cosine_hemisphere,
-    cosine_hemisphere_inverse, run_scene, scene_renderer,
+    cosine_hemisphere_inverse, run_scene,
 };
 
 #[test]
@@ -130,29 +129,25 @@ fn vector_masks_feed_ao_and_the_bake_chart_plots_error_against_mask_seconds() {
 }
 
 #[test]
-fn the_volume_march_converges_to_its_truth_up_to_a_small_step_bias() {
-    let config = SceneConfig::builder(32, 24).build().unwrap();
-    let r = scene_renderer(SceneName::Volume, &config);
-    let truth = r.truth();
-    // The estimator's expectation over the start offset, by 512 stratified offsets (no MC
-    // noise): what every noise converges to, against the 1024-step truth.
-    let frames = 512;
-    let mut sum = Array3::<f64>::zeros(truth.dim());
-    let mut out = Array3::<f32>::zeros(truth.dim());
-    for k in 0..frames {
-        let v = Array3::from_elem((1, 24, 32), (k as f32 + 0.5) / frames as f32);
-        r.render(v.view(), out.view_mut());
-        sum.zip_mut_with(&out, |s, &o| *s += f64::from(o));
-    }
+fn the_volume_estimator_is_a_small_step_bias_away_from_a_fine_march() {
+    let (w, h) = (32, 24);
+    let v = stbn_scenes::Volume::new(w, h);
+    use stbn_scenes::Renderer;
+    let truth = v.truth();
     let (mut worst, mut mean_abs) = (0f64, 0f64);
-    for (s, t) in sum.iter().zip(truth.iter()) {
-        let d = (s / frames as f64 - f64::from(*t)).abs();
-        worst = worst.max(d);
-        mean_abs += d / truth.len() as f64;
+    for y in 0..h {
+        for x in 0..w {
+            let fine = v.fine(x, y, w, h);
+            for c in 0..3 {
+                let d = f64::from((truth[[c, y, x]] - fine[c]).abs());
+                worst = worst.max(d);
+                mean_abs += d / (3 * w * h) as f64;
+            }
+        }
     }
     eprintln!("volume step bias: worst {worst:.5}, mean {mean_abs:.5}");
-    // Measured: worst 0.0123, mean 0.0022 at 32×24 — the floor no noise goes below
-    // (docs/results.md).
+    // Measured: worst 0.0123, mean 0.0022 at 32×24 — what the 12-step estimator converges to
+    // differs from a 1024-step march by this much (docs/results.md).
     assert!(
         worst < 0.015 && mean_abs < 0.003,
         "worst {worst}, mean {mean_abs}"
@@ -162,4 +157,93 @@ fn the_volume_march_converges_to_its_truth_up_to_a_small_step_bias() {
         .iter()
         .fold((f32::MAX, f32::MIN), |(a, b), &v| (a.min(v), b.max(v)));
     assert!(hi - lo > 0.3, "{lo}..{hi}");
+}
+
+#[test]
+fn retargeting_permutes_seeds_within_each_tile_in_target_order() {
+    let (w, h, tile) = (20usize, 12usize, 8usize);
+    let mut rng = SplitMix64::new(9, 0);
+    // Few distinct values (like 1-spp visibility) and distinct targets.
+    let values: Vec<f32> = (0..w * h)
+        .map(|_| (rng.next_f64() * 3.0).floor() as f32)
+        .collect();
+    let target: Vec<f32> = (0..w * h).map(|_| rng.next_f64() as f32).collect();
+    let from = stbn_scenes::retarget(&values, &target, w, h, tile);
+    let mut seen = vec![false; w * h];
+    for (q, &p) in from.iter().enumerate() {
+        assert!(!seen[p], "seed of pixel {p} given twice");
+        seen[p] = true;
+        let tile_of = |i: usize| ((i % w) / tile, (i / w) / tile);
+        assert_eq!(
+            tile_of(p),
+            tile_of(q),
+            "pixel {q} got a seed from another tile"
+        );
+    }
+    for q1 in 0..w * h {
+        for q2 in 0..w * h {
+            let same = (q1 % w) / tile == (q2 % w) / tile && (q1 / w) / tile == (q2 / w) / tile;
+            if same && target[q1] < target[q2] {
+                assert!(values[from[q1]] <= values[from[q2]], "{q1} {q2}");
+            }
+        }
+    }
+}
+
+#[test]
+fn heitz_belcour_puts_the_target_in_the_error_and_stbn_helps_it_converge() {
+    let config = SceneConfig::builder(64, 64)
+        .frames(32)
+        .depth(32)
+        .build()
+        .unwrap();
+    let noises = [
+        Noise::Kind(NoiseKind::Independent2d),
+        Noise::Kind(NoiseKind::Stbn),
+    ];
+    let r = run_scene(
+        SceneName::HeitzBelcour,
+        &config,
+        &noises,
+        &mut NoiseCache::default(),
+    )
+    .unwrap();
+    let names: Vec<&str> = r.noises.iter().map(|n| n.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "none",
+            "sort:stylized",
+            "sort:indep2d",
+            "retarget:indep2d",
+            "sort:stbn",
+            "retarget:stbn"
+        ]
+    );
+    let Some(Extra::HeitzBelcour(hb)) = &r.extra else {
+        panic!("heitz-belcour extras")
+    };
+    let corr = |n: &str| {
+        hb.stylized_correlation
+            .iter()
+            .find(|c| c.name == n)
+            .unwrap()
+            .r
+    };
+    // Measured at 64×64: 0.19 (1-spp visibility is binary, so only its order follows the
+    // rings); every other entry below 0.05.
+    assert!(corr("sort:stylized") > 0.1, "{}", corr("sort:stylized"));
+    for n in ["none", "sort:stbn", "retarget:stbn"] {
+        assert!(corr(n).abs() < 0.05, "{n} {}", corr(n));
+    }
+    let at = |n: &str, k: usize| r.noise(n).unwrap().mc.at(k).1;
+    // Sorting toward blue noise makes frame 1's error blue: lower after the blur.
+    assert!(at("sort:indep2d", 1) < at("none", 1));
+    // Toward STBN the sorted errors also cancel over frames (fig. 18).
+    assert!(
+        at("sort:stbn", 16) < at("sort:indep2d", 16),
+        "{} {}",
+        at("sort:stbn", 16),
+        at("sort:indep2d", 16)
+    );
 }

@@ -37,6 +37,8 @@ pub enum SceneArg {
     Ao,
     /// Volumetric single scattering (§3.3 fig. 6).
     Volume,
+    /// Heitz-Belcour seed sorting and retargeting toward STBN (appendix A, figs 17-18).
+    HeitzBelcour,
 }
 
 impl SceneArg {
@@ -51,6 +53,7 @@ impl SceneArg {
             SceneArg::Points => vec![SceneName::Points],
             SceneArg::Ao => vec![SceneName::Ao],
             SceneArg::Volume => vec![SceneName::Volume],
+            SceneArg::HeitzBelcour => vec![SceneName::HeitzBelcour],
         }
     }
 }
@@ -58,7 +61,7 @@ impl SceneArg {
 #[derive(Debug, Args)]
 pub struct ExperimentArgs {
     /// The scene: list, all, transparency, dither, albedo, golden-strobe, stratified, points,
-    /// ao, volume.
+    /// ao, volume, heitz-belcour.
     #[arg(value_enum)]
     pub scene: SceneArg,
     /// Noises to compare, comma separated: white, indep2d, golden, golden-naive,

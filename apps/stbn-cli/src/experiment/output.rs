@@ -16,7 +16,15 @@ pub fn print_list() {
             "| {} | {} | {} | {} |",
             s.name(),
             reads.join("; "),
-            s.default_noises().join(","),
+            s.default_noises()
+                .iter()
+                .map(|n| if *n == "hemisphere" {
+                    "hemisphere (one per --bake-times)"
+                } else {
+                    n
+                })
+                .collect::<Vec<_>>()
+                .join(","),
             s.description()
         );
     }
@@ -24,7 +32,16 @@ pub fn print_list() {
 
 fn cell(c: &Curve, k: usize) -> String {
     let (raw, blurred) = c.at(k);
-    format!("{raw:.4} / {blurred:.4}")
+    format!("{} / {}", num(raw), num(blurred))
+}
+
+/// Four decimals, or three significant digits below 0.001 (volume's errors are ~1e-4).
+fn num(v: f64) -> String {
+    if v != 0.0 && v.abs() < 0.001 {
+        format!("{v:.2e}")
+    } else {
+        format!("{v:.4}")
+    }
 }
 
 pub fn print_table(r: &SceneReport) {

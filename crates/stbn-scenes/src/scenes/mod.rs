@@ -2,6 +2,7 @@
 
 pub mod ao;
 mod dither;
+pub mod heitz_belcour;
 pub mod points;
 pub mod strobe;
 mod transparency;
@@ -23,7 +24,7 @@ use ao::Ao;
 pub(crate) use dither::Quantize;
 pub(crate) use points::Threshold;
 pub(crate) use transparency::Transparency;
-use volume::Volume;
+pub use volume::Volume;
 
 /// The built-in scenes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -44,11 +45,13 @@ pub enum SceneName {
     Ao,
     /// Volumetric single scattering, a jittered ray-march start per pixel (§3.3 fig. 6).
     Volume,
+    /// Heitz & Belcour's seed sorting and retargeting on ao at 1 spp (appendix A, figs 17-18).
+    HeitzBelcour,
 }
 
 impl SceneName {
     /// Every scene, in the order `all` runs them.
-    pub const ALL: [SceneName; 8] = [
+    pub const ALL: [SceneName; 9] = [
         SceneName::Transparency,
         SceneName::Dither,
         SceneName::Albedo,
@@ -57,6 +60,7 @@ impl SceneName {
         SceneName::Points,
         SceneName::Ao,
         SceneName::Volume,
+        SceneName::HeitzBelcour,
     ];
 
     /// The name on the command line.
@@ -70,6 +74,7 @@ impl SceneName {
             SceneName::Points => "points",
             SceneName::Ao => "ao",
             SceneName::Volume => "volume",
+            SceneName::HeitzBelcour => "heitz-belcour",
         }
     }
 
@@ -98,7 +103,10 @@ impl SceneName {
                 "ambient occlusion of spheres and boxes, one cosine-weighted direction per pixel per frame from two values; truth 1024 stratified (§3.4 fig. 7)"
             }
             SceneName::Volume => {
-                "single scattering through a procedural cloud, 12 ray-march steps from a jittered start; truth 1024 steps (§3.3 fig. 6)"
+                "single scattering through a procedural cloud, 12 ray-march steps from a jittered start; truth the march over 256 stratified starts (§3.3 fig. 6)"
+            }
+            SceneName::HeitzBelcour => {
+                "ao at 1 spp with white seeds permuted in 8x8 tiles toward a target (each noise's slice, or rings): sort and retarget (appendix A, figs 17-18)"
             }
         }
     }
@@ -149,6 +157,7 @@ impl SceneName {
                 "hemisphere",
             ],
             SceneName::Volume => &["white", "indep2d", "golden", "ign", "stbn"],
+            SceneName::HeitzBelcour => &["indep2d", "stbn"],
         }
     }
 
@@ -189,7 +198,7 @@ pub fn scene_renderer(scene: SceneName, config: &SceneConfig) -> Box<dyn Rendere
         SceneName::Dither => Box::new(Quantize::dither(w, h)),
         SceneName::Albedo => Box::new(Quantize::albedo(w, h)),
         SceneName::Points => Box::new(Threshold::new(w, h, 1.0 / 8.0)),
-        SceneName::Ao => Box::new(Ao::new(w, h)),
+        SceneName::Ao | SceneName::HeitzBelcour => Box::new(Ao::new(w, h)),
         SceneName::Volume => Box::new(Volume::new(w, h)),
     }
 }
@@ -212,13 +221,30 @@ pub fn run_scene(
     let frames = config.frames_or(scene.default_frames());
     let renderer = scene_renderer(scene, config);
     let blur = config.blur();
-    let noise_reports = sources
-        .par_iter()
-        .map(|s| {
-            let r = render_frames(renderer.as_ref(), s, config, &blur, frames)?;
-            Ok(noise_report(s, r))
-        })
-        .collect::<Result<Vec<_>, SceneError>>()?;
+    let (noise_reports, hb) = if scene == SceneName::HeitzBelcour {
+        let entries = heitz_belcour::run(renderer.as_ref(), &sources, config, &blur, frames)?;
+        let corr = entries
+            .iter()
+            .map(|e| crate::PairCorrelation {
+                name: e.name.clone(),
+                r: e.stylized_correlation,
+            })
+            .collect();
+        let reports = entries
+            .into_iter()
+            .map(|e| noise_report(&e.name, e.mask_seconds, e.rendered))
+            .collect();
+        (reports, Some(corr))
+    } else {
+        let reports = sources
+            .par_iter()
+            .map(|s| {
+                let r = render_frames(renderer.as_ref(), s, config, &blur, frames)?;
+                Ok(noise_report(s.name(), s.mask_seconds(), r))
+            })
+            .collect::<Result<Vec<_>, SceneError>>()?;
+        (reports, None)
+    };
     let (extra, charts, mut pictures) = match scene {
         SceneName::GoldenStrobe => {
             let (r, c, p) = strobe::extras(&sources, &noise_reports, config, frames)?;
@@ -232,6 +258,14 @@ pub fn run_scene(
             let (r, c) = ao::extras(&sources, &noise_reports, config, frames);
             (Some(Extra::Ao(r)), c, Vec::new())
         }
+        SceneName::HeitzBelcour => (
+            Some(Extra::HeitzBelcour(crate::HeitzBelcourReport {
+                tile: heitz_belcour::TILE,
+                stylized_correlation: hb.unwrap_or_default(),
+            })),
+            Vec::new(),
+            Vec::new(),
+        ),
         _ => (None, Vec::new(), Vec::new()),
     };
     let truth = renderer.truth().clone();
@@ -319,17 +353,17 @@ fn check_fits(scene: SceneName, config: &SceneConfig, noise: &Noise) -> Result<(
     Ok(())
 }
 
-fn noise_report(source: &Source, r: crate::render::Rendered<'_>) -> NoiseReport {
+fn noise_report(name: &str, mask_seconds: f64, r: crate::render::Rendered<'_>) -> NoiseReport {
     let m = r.measure;
     let spectrum = m.spectrum();
     let profile = spectrum
         .as_ref()
         .map(PlaneSpectrum::radial)
         .unwrap_or_default();
-    let strip = strip(source.name(), &m.snapshots, spectrum.as_ref());
+    let strip = strip(name, &m.snapshots, spectrum.as_ref());
     NoiseReport {
-        name: source.name().to_string(),
-        mask_seconds: source.mask_seconds(),
+        name: name.to_string(),
+        mask_seconds,
         render_ms_per_frame: r.seconds_per_frame * 1e3,
         frame: m.frame,
         mc: m.mc,

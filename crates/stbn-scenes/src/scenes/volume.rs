@@ -1,7 +1,9 @@
 //! Volumetric single scattering (supplement §3.3, fig. 6): a procedural cloud (Gaussian blobs
 //! shaped by hash-based fbm) in the unit cube, lit by one directional light, seen
 //! orthographically. Each pixel ray-marches `STEPS` steps whose start is jittered by one value
-//! per pixel per frame; the truth marches `TRUTH_STEPS` steps.
+//! per pixel per frame. The truth is what that estimator converges to — the march averaged
+//! over `TRUTH_OFFSETS` stratified starts — so the error is the noise's alone; its own gap to a
+//! `FINE_STEPS`-step march is a fixed step bias (tests/scenes2.rs measures it).
 
 use ndarray::{Array3, ArrayView3, ArrayViewMut3};
 use rayon::prelude::*;
@@ -10,8 +12,10 @@ use crate::{Image, Reads, Renderer};
 
 /// Ray-march steps per pixel per frame.
 pub const STEPS: usize = 12;
-/// Steps of the truth's march.
-pub const TRUTH_STEPS: usize = 1024;
+/// Stratified start offsets averaged for the truth.
+pub const TRUTH_OFFSETS: usize = 256;
+/// Steps of the fine march the estimator's step bias is measured against.
+pub const FINE_STEPS: usize = 1024;
 /// Grid cells per axis of the precomputed density and light.
 const GRID: usize = 48;
 /// Extinction of density 1 per unit length.
@@ -118,7 +122,7 @@ fn density(p: [f32; 3]) -> f32 {
 }
 
 /// The single-scattering renderer.
-pub(crate) struct Volume {
+pub struct Volume {
     /// σ_t · density.
     extinction: Grid,
     /// σ_s · density · transmittance to the light.
@@ -127,6 +131,7 @@ pub(crate) struct Volume {
 }
 
 impl Volume {
+    /// The cloud seen at `w`×`h`, with its truth (the estimator's expectation).
     pub fn new(w: usize, h: usize) -> Self {
         let extinction = Grid::from_fn(|p| SIGMA_T * density(p));
         let to_light = [-0.55f32, -0.35, 0.76];
@@ -151,10 +156,25 @@ impl Volume {
         };
         let truth: Vec<[f32; 3]> = (0..w * h)
             .into_par_iter()
-            .map(|i| v.march(i % w, i / w, w, h, TRUTH_STEPS, 0.5))
+            .map(|i| {
+                let mut sum = [0f64; 3];
+                for k in 0..TRUTH_OFFSETS {
+                    let u = (k as f32 + 0.5) / TRUTH_OFFSETS as f32;
+                    for (s, c) in sum.iter_mut().zip(v.march(i % w, i / w, w, h, STEPS, u)) {
+                        *s += f64::from(c);
+                    }
+                }
+                sum.map(|s| (s / TRUTH_OFFSETS as f64) as f32)
+            })
             .collect();
         v.truth = Array3::from_shape_fn((3, h, w), |(c, y, x)| truth[y * w + x][c]);
         v
+    }
+
+    /// The colour of pixel (x, y) marched finely: what the estimator's step bias is
+    /// measured against.
+    pub fn fine(&self, x: usize, y: usize, w: usize, h: usize) -> [f32; 3] {
+        self.march(x, y, w, h, FINE_STEPS, 0.5)
     }
 
     /// The colour of pixel (x, y) by `steps` steps starting at `offset` (in [0, 1)) of one.
