@@ -637,3 +637,58 @@ fn float_values_outside_the_unit_range_are_refused_unless_normalized() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Every file but the manifest (which records the wall time), by name.
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.file_name().unwrap() != "manifest.json")
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn the_same_bytes_for_1_2_and_8_threads() {
+    let dir = temp("threads");
+    for (kind, extra) in [
+        ("stbn", &["--size", "48x40x8"][..]),
+        ("vec2", &["--size", "32x32x4", "--swaps", "3000"]),
+        ("fast", &["--size", "24x24x8"]),
+        (
+            "hemisphere",
+            &["--size", "16x16x4", "--swaps", "500", "--format", "npy-f32"],
+        ),
+    ] {
+        let mut first = None;
+        for threads in ["1", "2", "8"] {
+            let out = dir.join(format!("{kind}-{threads}"));
+            let o = std::process::Command::new(env!("CARGO_BIN_EXE_stbn"))
+                .args(["generate", "--kind", kind, "--no-report", "-q", "--out"])
+                .arg(&out)
+                .args(extra)
+                .env("RAYON_NUM_THREADS", threads)
+                .output()
+                .unwrap();
+            assert!(
+                o.status.success(),
+                "{kind}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let files = outputs(&out);
+            assert!(!files.is_empty());
+            match &first {
+                None => first = Some(files),
+                Some(f) => assert!(*f == files, "{kind}: {threads} threads gave other bytes"),
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

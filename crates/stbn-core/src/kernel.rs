@@ -263,11 +263,34 @@ impl Kernel {
 }
 
 /// The largest fixed-point scale (at most 2^24 for 1.0) at which every entry, rounded, plus
-/// the self term sums below 2^31.
+/// the self term sums below 2^31. Weights so large that no scale fits (e.g. group weights
+/// 1e-6 and 1e6) are divided by the largest entry first: the self term is the same for every
+/// cell, so only the ratios between groups decide the ranks.
 fn quantize(
     groups: &[Vec<usize>],
     ranges_all: Vec<Vec<AxisRange>>,
     real: Vec<Vec<f64>>,
+) -> Result<Kernel, CoreError> {
+    match quantize_at(groups, ranges_all.clone(), &real) {
+        Err(CoreError::KernelTooLarge { .. }) => {
+            let biggest = real.iter().flatten().fold(0f64, |a, &v| a.max(v));
+            if biggest <= 1.0 {
+                return quantize_at(groups, ranges_all, &real);
+            }
+            let scaled: Vec<Vec<f64>> = real
+                .iter()
+                .map(|t| t.iter().map(|v| v / biggest).collect())
+                .collect();
+            quantize_at(groups, ranges_all, &scaled)
+        }
+        other => other,
+    }
+}
+
+fn quantize_at(
+    groups: &[Vec<usize>],
+    ranges_all: Vec<Vec<AxisRange>>,
+    real: &[Vec<f64>],
 ) -> Result<Kernel, CoreError> {
     let entries: u64 = real.iter().map(|t| t.len() as u64).sum();
     let total: f64 = 1.0 + real.iter().flatten().sum::<f64>();
@@ -283,7 +306,7 @@ fn quantize(
             let groups = groups
                 .iter()
                 .zip(ranges_all)
-                .zip(&real)
+                .zip(real)
                 .map(|((g, ranges), t)| GroupKernel {
                     axes: g.clone(),
                     ranges,

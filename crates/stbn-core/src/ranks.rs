@@ -19,6 +19,9 @@ pub struct Ranks {
     domain: RankDomain,
 }
 
+/// Levels from which `(rank + 0.5) / levels` in f32 maps neighbouring ranks to one value.
+pub const F32_DISTINCT_LEVELS: usize = 1 << 24;
+
 impl Ranks {
     /// Wraps ranks; `ranks.len()` must equal the shape's cell count.
     pub fn new(shape: Shape, ranks: Vec<u32>, domain: RankDomain) -> Self {
@@ -65,7 +68,21 @@ impl Ranks {
         })
     }
 
-    /// Values `(rank + 0.5) / levels` in (0, 1).
+    /// Whether [`Self::to_f32`] keeps every rank distinct: below 2^24 levels consecutive
+    /// values are more than one f32 step apart in [0.5, 1); from 2^24 on, neighbours round to
+    /// the same float (use [`Self::to_f64`] or the ranks themselves).
+    pub fn f32_distinct(&self) -> bool {
+        self.levels() < F32_DISTINCT_LEVELS
+    }
+
+    /// Values `(rank + 0.5) / levels` in (0, 1) in f64: distinct for every mask size.
+    pub fn to_f64(&self) -> Vec<f64> {
+        let l = self.levels() as f64;
+        self.ranks.iter().map(|&r| (r as f64 + 0.5) / l).collect()
+    }
+
+    /// Values `(rank + 0.5) / levels` in (0, 1); not distinct from 2^24 levels on
+    /// ([`Self::f32_distinct`]).
     pub fn to_f32(&self) -> Vec<f32> {
         let l = self.levels() as f64;
         self.ranks

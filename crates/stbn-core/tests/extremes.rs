@@ -132,3 +132,75 @@ fn snapshots_show_ranks_so_far() {
     assert!(s.0.len() > 2);
     assert!(s.0.windows(2).all(|w| w[0] < w[1]));
 }
+
+#[test]
+fn extreme_group_weights_still_give_a_permutation_and_follow_the_heavy_group() {
+    use stbn_core::{Silent, VoidAndClusterBuilder};
+    for w in [[1e-6, 1e6], [1e6, 1e-6], [1e-6, 1e-6], [1e6, 1e6]] {
+        let r = VoidAndClusterBuilder::new(&[16, 16, 8])
+            .weights(&w)
+            .seed(2)
+            .build()
+            .unwrap()
+            .generate(&mut Silent)
+            .unwrap();
+        assert!(r.is_permutation(), "weights {w:?}");
+    }
+    // A vanishing weight does not break the fixed-point energies: the heavy group still
+    // shapes the mask (XY weight 1e6 gives blue slices; XY weight 1e-6 leaves them whiter).
+    let lf = |w: [f64; 2]| {
+        let r = VoidAndClusterBuilder::new(&[32, 32, 8])
+            .weights(&w)
+            .build()
+            .unwrap()
+            .generate(&mut Silent)
+            .unwrap();
+        stbn_analysis_free_xy_ratio(&r)
+    };
+    assert!(lf([1e6, 1e-6]) < lf([1e-6, 1e6]));
+}
+
+/// The share of each XY slice's non-DC power below 0.15 cycles/pixel, by a direct DFT.
+fn stbn_analysis_free_xy_ratio(r: &stbn_core::Ranks) -> f64 {
+    let v = stbn_core::ScalarMask::from_ranks(r);
+    let (w, h) = (32usize, 32usize);
+    let mut low = 0.0;
+    let mut all = 0.0;
+    for z in 0..8 {
+        let s = &v.values()[z * w * h..(z + 1) * w * h];
+        let mean = s.iter().map(|&x| f64::from(x)).sum::<f64>() / (w * h) as f64;
+        for ky in 0..h {
+            for kx in 0..w {
+                if kx == 0 && ky == 0 {
+                    continue;
+                }
+                let (mut re, mut im) = (0.0, 0.0);
+                for y in 0..h {
+                    for x in 0..w {
+                        let a = std::f64::consts::TAU
+                            * (kx as f64 * x as f64 / w as f64 + ky as f64 * y as f64 / h as f64);
+                        let d = f64::from(s[y * w + x]) - mean;
+                        re += d * a.cos();
+                        im -= d * a.sin();
+                    }
+                }
+                let p = re * re + im * im;
+                let fx = if kx > w / 2 {
+                    kx as f64 - w as f64
+                } else {
+                    kx as f64
+                } / w as f64;
+                let fy = if ky > h / 2 {
+                    ky as f64 - h as f64
+                } else {
+                    ky as f64
+                } / h as f64;
+                all += p;
+                if fx.hypot(fy) < 0.15 {
+                    low += p;
+                }
+            }
+        }
+    }
+    low / all
+}

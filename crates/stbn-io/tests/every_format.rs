@@ -278,3 +278,49 @@ fn every_ordered_pair_of_formats_keeps_the_samples() {
     // Scalars: 8 u8, 8 u16, 2 u32, 7 f32 formats; vectors: 7 u8, 6 u16, 7 f32 (each for c = 2, 3).
     assert_eq!(pairs, 64 + 64 + 4 + 49 + 2 * (49 + 36 + 49));
 }
+
+#[test]
+fn ranks_of_2_to_the_25_cells_stay_distinct_as_f64_and_u32_and_f32_is_refused() {
+    // 8192×4096 = 2^25 cells, ranks in order: the largest mask the supplement's 64⁴ row
+    // exceeds, built directly (no generation needed to test the encodings).
+    let n = 1usize << 25;
+    let shape = stbn_core::Shape::new(&[8192, 4096]).unwrap();
+    let r = Ranks::new(
+        shape,
+        (0..n as u32).collect(),
+        stbn_core::RankDomain::Global,
+    );
+    assert!(!r.f32_distinct());
+    // f32 merges neighbours in [0.5, 1) and rounds the top rank up to 1.0, outside [0, 1)
+    // (what the check prevents)...
+    let f = r.to_f32();
+    assert!(
+        f.windows(2).any(|w| w[0] == w[1]),
+        "f32 values all distinct"
+    );
+    assert_eq!(f[n - 1], 1.0);
+    drop(f);
+    // ... f64 keeps every rank apart.
+    let d = r.to_f64();
+    assert!(d.windows(2).all(|w| w[0] < w[1]));
+    drop(d);
+    let dir = temp("big-ranks");
+    let e = write_ranks(&dir, "m", &r, Format::NPY_F32)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("33554432 levels") && e.contains("bin-u32"),
+        "{e}"
+    );
+    // The u32 path keeps them exactly.
+    let files = write_ranks(&dir, "m", &r, Format::NPY_RANKS).unwrap();
+    let back = load_all(&dir.join(&files[0]), &LoadOptions::default()).unwrap();
+    assert_eq!(back.samples, Samples::U32(r.as_slice().to_vec()));
+    std::fs::remove_dir_all(&dir).unwrap();
+    // Just below 2^24 levels f32 is still distinct.
+    let m = (1usize << 24) - 1;
+    let s = stbn_core::Shape::new(&[m]).unwrap();
+    let small = Ranks::new(s, (0..m as u32).collect(), stbn_core::RankDomain::Global);
+    assert!(small.f32_distinct());
+    assert!(small.to_f32().windows(2).all(|w| w[0] < w[1]));
+}

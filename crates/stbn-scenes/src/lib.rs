@@ -45,5 +45,5 @@ pub use report::{Chart, NoiseReport, Picture, SceneReport, SpectrumProfile};
 pub use scenes::heitz_belcour::{retarget, rings};
 pub use scenes::points::radial_importance;
 pub use scenes::volume::Volume;
-pub use scenes::{SceneName, file_stem, run_scene, scene_renderer};
+pub use scenes::{SceneName, check_noises, file_stem, run_scene, scene_renderer};
 pub use source::{NoiseCache, Source};

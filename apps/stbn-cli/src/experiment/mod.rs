@@ -156,9 +156,16 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     let scenes = args.scene.scenes();
     let mut cache = NoiseCache::default();
     let mut reports: Vec<SceneReport> = Vec::new();
-    let start = Instant::now();
+    // Every scene's noises checked before anything runs or prints.
+    let mut plan = Vec::with_capacity(scenes.len());
     for &scene in &scenes {
         let noises = inputs::noises_for(scene, &config, &args.noise, &files)?;
+        stbn_scenes::check_noises(scene, &config, &noises)
+            .map_err(|e| CliError::Usage(e.to_string()))?;
+        plan.push((scene, noises));
+    }
+    let start = Instant::now();
+    for (scene, noises) in plan {
         eprintln!(
             "running {} ({} noises, {} frames)…",
             scene.name(),

@@ -85,6 +85,7 @@ pub struct SwapOptimizerBuilder {
     energy_target: Option<f64>,
     annealing: Option<Annealing>,
     checkpoint_every: Duration,
+    resync_every: Option<u64>,
     init: Option<Init>,
 }
 
@@ -103,6 +104,7 @@ pub struct SwapOptimizer {
     energy_target: Option<f64>,
     annealing: Option<Annealing>,
     checkpoint_every: Duration,
+    resync_every: u64,
     sigma: Vec<f64>,
     value_sigma: f64,
     distance: Distance,
@@ -133,6 +135,7 @@ impl SwapOptimizerBuilder {
             energy_target: None,
             annealing: None,
             checkpoint_every: Duration::from_millis(50),
+            resync_every: None,
             init: None,
         }
     }
@@ -214,6 +217,13 @@ impl SwapOptimizerBuilder {
     /// Accept some worse swaps early on.
     pub fn annealing(mut self, a: Annealing) -> Self {
         self.annealing = Some(a);
+        self
+    }
+
+    /// Proposals between re-syncs of the running energy with a full recomputation (default
+    /// 16·N; `u64::MAX`: never), which bounds the drift of the incremental updates.
+    pub fn resync_every(mut self, proposals: u64) -> Self {
+        self.resync_every = Some(proposals.max(1));
         self
     }
 
@@ -313,6 +323,9 @@ impl SwapOptimizerBuilder {
             energy_target: self.energy_target,
             annealing: self.annealing,
             checkpoint_every: self.checkpoint_every,
+            resync_every: self
+                .resync_every
+                .unwrap_or(16 * self.dims.iter().product::<usize>() as u64),
             init,
             sigma,
             value_sigma: self.value_sigma,
@@ -532,6 +545,11 @@ impl SwapOptimizer {
                 if done {
                     break;
                 }
+            }
+            if proposed > 0 && proposed % self.resync_every == 0 {
+                // The incremental updates round; start again from the exact energies.
+                local = self.energy.local_energies(&values);
+                energy = local.iter().sum();
             }
             proposed += 1;
             let p = rng.below(n as u64) as usize;

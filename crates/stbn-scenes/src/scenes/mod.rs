@@ -211,9 +211,7 @@ pub fn run_scene(
     noises: &[Noise],
     cache: &mut NoiseCache,
 ) -> Result<SceneReport, SceneError> {
-    for n in noises {
-        check_fits(scene, config, n)?;
-    }
+    check_noises(scene, config, noises)?;
     let sources = noises
         .iter()
         .map(|n| cache.source(n, config))
@@ -301,6 +299,17 @@ pub fn run_scene(
         pictures,
         truth,
     })
+}
+
+/// Whether every noise fits `scene` (checked again by [`run_scene`]): file masks must
+/// animate, analyses of the mask itself need it at the image size, vector noises need a
+/// scene reading two values per pixel.
+pub fn check_noises(
+    scene: SceneName,
+    config: &SceneConfig,
+    noises: &[Noise],
+) -> Result<(), SceneError> {
+    noises.iter().try_for_each(|n| check_fits(scene, config, n))
 }
 
 /// File masks must animate (have frames); the analyses of the mask itself need it at the
