@@ -692,3 +692,103 @@ fn the_same_bytes_for_1_2_and_8_threads() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Starts `stbn args` in `dir`, sends SIGINT after `after`, and returns its exit code.
+#[cfg(unix)]
+fn interrupted(dir: &Path, args: &[&str], after: std::time::Duration) -> Option<i32> {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stbn"))
+        .args(args)
+        .current_dir(dir)
+        .stderr(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(after);
+    let pid = child.id().to_string();
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    child.wait().unwrap().code()
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_generate_or_convert_leaves_nothing_behind() {
+    let dir = temp("sigint");
+    // A generation of a few seconds, stopped while it runs: no new folder, no staging folder.
+    let big = [
+        "generate",
+        "--size",
+        "256x256x64",
+        "-q",
+        "--no-report",
+        "--out",
+        "new/sub",
+    ];
+    assert_eq!(
+        interrupted(&dir, &big, std::time::Duration::from_millis(800)),
+        Some(130)
+    );
+    assert_eq!(listing(&dir), Vec::<String>::new(), "left behind");
+    // Into an existing output folder: what was there stays, nothing is added.
+    std::fs::create_dir_all(dir.join("existing")).unwrap();
+    std::fs::write(dir.join("existing/keep.txt"), b"mine").unwrap();
+    let into = [
+        "generate",
+        "--size",
+        "256x256x64",
+        "-q",
+        "--no-report",
+        "--out",
+        "existing",
+    ];
+    assert_eq!(
+        interrupted(&dir, &into, std::time::Duration::from_millis(800)),
+        Some(130)
+    );
+    assert_eq!(listing(&dir), ["existing", "existing/keep.txt"]);
+    // A finished run moves its files in beside what was there.
+    let o = stbn(
+        &[
+            "generate",
+            "--size",
+            "16x16x2",
+            "-q",
+            "--no-report",
+            "--out",
+            "existing",
+        ],
+        &dir,
+    );
+    assert!(o.status.success());
+    let after = listing(&dir);
+    assert!(
+        after.contains(&"existing/keep.txt".to_string())
+            && after.contains(&"existing/manifest.json".to_string()),
+        "{after:?}"
+    );
+    assert!(
+        after.iter().all(|f| !f.contains("stbn-partial")),
+        "{after:?}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every file and folder under `dir`, relative, sorted.
+fn listing(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            out.push(p.strip_prefix(dir).unwrap().display().to_string());
+            if p.is_dir() {
+                stack.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}

@@ -52,7 +52,8 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
     }
     let size: Vec<String> = mask.dims.iter().map(ToString::to_string).collect();
     let stem = format!("stbn_{}", size.join("x"));
-    let files = stbn_io::write_loaded(&args.out, &stem, &mask, format).map_err(output)?;
+    let stage = crate::staging::Staging::new(&args.out)?;
+    let files = stbn_io::write_loaded(stage.dir(), &stem, &mask, format).map_err(output)?;
     let fresh = Manifest::new(
         match content {
             Content::Ranks => "scalar",
@@ -80,8 +81,9 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
         },
     };
     manifest
-        .write(&args.out.join(MANIFEST_NAME))
+        .write(&stage.dir().join(MANIFEST_NAME))
         .map_err(output)?;
+    stage.commit()?;
     outln!(
         "converted {} ({} of {} {}) to {} file{} ({format}) in {}",
         args.input.display(),

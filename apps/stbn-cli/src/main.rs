@@ -17,12 +17,14 @@ mod experiment;
 mod generate;
 mod progress;
 mod quality;
+mod staging;
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
 fn main() -> ExitCode {
+    staging::install_interrupt_handler();
     let cli = match args::Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

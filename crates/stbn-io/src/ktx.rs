@@ -97,6 +97,7 @@ pub fn write_ktx2(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), 
 pub fn read_ktx2(path: &Path) -> Result<LoadedMask, IoError> {
     let bytes = std::fs::read(path).map_err(|e| IoError::io(path, e))?;
     let bad = |msg: String| IoError::format(path, msg);
+    dfd_guard(&bytes).map_err(bad)?;
     let r = ktx2::Reader::new(&bytes[..])
         .map_err(|e| bad(format!("not a readable KTX2 file: {e:?}")))?;
     let h = r.header();
@@ -121,4 +122,42 @@ pub fn read_ktx2(path: &Path) -> Result<LoadedMask, IoError> {
         .next()
         .ok_or_else(|| bad("has no mip level".into()))?;
     texture(path, [w, hh, d], sample, channels, level.data)
+}
+
+/// ktx2 0.5 panics on a basic data format descriptor whose texel block dimension byte is 255
+/// (it adds 1 in u8; found by tests/fuzz_readers.rs). Such a descriptor is corrupt, so it is
+/// refused before the crate parses it; anything else malformed is left to the crate's checks.
+fn dfd_guard(bytes: &[u8]) -> Result<(), String> {
+    let word = |at: usize| {
+        bytes
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+    };
+    // Header: 48 bytes of format and extent, then the DFD's offset and length.
+    let (Some(offset), Some(len)) = (word(48), word(52)) else {
+        return Ok(());
+    };
+    let Some(mut blocks) = offset
+        .checked_add(4)
+        .zip(offset.checked_add(len))
+        .and_then(|(a, b)| bytes.get(a..b))
+    else {
+        return Ok(());
+    };
+    while blocks.len() >= 8 {
+        let kind = u32::from_le_bytes([blocks[0], blocks[1], blocks[2], blocks[3]]);
+        let version = u16::from_le_bytes([blocks[4], blocks[5]]);
+        let size = usize::from(u16::from_le_bytes([blocks[6], blocks[7]]));
+        if size < 8 || size > blocks.len() {
+            return Ok(());
+        }
+        if kind == 0 && version == 2 && blocks.get(12..16).is_some_and(|d| d.contains(&255)) {
+            return Err(
+                "corrupt data format descriptor: a texel block dimension of 256; expected 1 to 255"
+                    .into(),
+            );
+        }
+        blocks = &blocks[size..];
+    }
+    Ok(())
 }

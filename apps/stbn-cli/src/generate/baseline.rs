@@ -8,7 +8,7 @@ use stbn_core::curves::{Curve, invert};
 use stbn_core::{BaselineBuilder, ScalarMask};
 use stbn_io::{Content, Manifest};
 
-use super::output::{channel_report, finish, output_format, report};
+use super::output::{Staging, channel_report, finish, output_format, report};
 use super::scalar::configure;
 use crate::args::{GenerateArgs, Sigmas};
 use crate::error::{CliError, output};
@@ -39,7 +39,8 @@ pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliEr
         args.seed
     );
     let stem = format!("{}_{}", kind.name(), shape.size_string());
-    let files = stbn_io::write_values(&args.output.out, &stem, &mask, format).map_err(output)?;
+    let stage = Staging::new(&args.output.out)?;
+    let files = stbn_io::write_values(stage.dir(), &stem, &mask, format).map_err(output)?;
     let uses_vac = matches!(
         kind,
         BaselineKind::Independent2d
@@ -86,7 +87,7 @@ pub fn run_baseline(args: &GenerateArgs, kind: BaselineKind) -> Result<(), CliEr
         wall_time_s: secs,
         ..Manifest::new(kind.name(), shape.dims(), Content::Values, format, files)
     };
-    finish(args, &manifest)?;
+    finish(args, &manifest, stage)?;
     if !args.output.no_report {
         report(&mask.quantized_u8());
     }
@@ -129,8 +130,8 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
         config.groups(),
         shape.size_string()
     );
-    let files =
-        stbn_io::write_vectors(&args.output.out, &stem, &vectors, format).map_err(output)?;
+    let stage = Staging::new(&args.output.out)?;
+    let files = stbn_io::write_vectors(stage.dir(), &stem, &vectors, format).map_err(output)?;
     let manifest = Manifest {
         rank_domain: if args.kernel.per_slice {
             "per-slice"
@@ -157,7 +158,7 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
             files,
         )
     };
-    finish(args, &manifest)?;
+    finish(args, &manifest, stage)?;
     if !args.output.no_report {
         for c in 0..2 {
             outln!("channel {c} ({})", ["x", "y"][c]);

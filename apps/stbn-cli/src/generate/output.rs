@@ -4,6 +4,8 @@
 use stbn_core::{BaselineBuilder, BaselineKind, ScalarMask, Silent};
 use stbn_io::{Content, Format, MANIFEST_NAME, Manifest};
 
+pub use crate::staging::Staging;
+
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
 use crate::quality::{fmt, fmt_temporal, nvidia, scores};
@@ -91,10 +93,12 @@ pub fn join(v: &[f64]) -> String {
         .join(",")
 }
 
-pub fn finish(args: &GenerateArgs, manifest: &Manifest) -> Result<(), CliError> {
+/// Writes the manifest beside the staged files and moves them all into `--out`.
+pub fn finish(args: &GenerateArgs, manifest: &Manifest, stage: Staging) -> Result<(), CliError> {
     manifest
-        .write(&args.output.out.join(MANIFEST_NAME))
+        .write(&stage.dir().join(MANIFEST_NAME))
         .map_err(output)?;
+    stage.commit()?;
     let n = manifest.files.len();
     outln!(
         "wrote {n} file{} and {MANIFEST_NAME} to {} ({})",

@@ -7,7 +7,7 @@ use stbn_core::{ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
 use stbn_io::{Content, Format, Manifest};
 
 use super::kind::{Kind, parse_kind};
-use super::output::{finish, join, output_format, report};
+use super::output::{Staging, finish, join, output_format, report};
 use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
 use crate::progress::Bar;
@@ -43,7 +43,8 @@ pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
     );
 
     let stem = format!("stbn_scalar_{}_{}", config.groups(), shape.size_string());
-    let files = stbn_io::write_ranks(&args.output.out, &stem, &ranks, format).map_err(output)?;
+    let stage = Staging::new(&args.output.out)?;
+    let files = stbn_io::write_ranks(stage.dir(), &stem, &ranks, format).map_err(output)?;
     let manifest = Manifest {
         rank_domain: if args.kernel.per_slice {
             "per-slice"
@@ -74,7 +75,7 @@ pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
         wall_time_s: secs,
         ..Manifest::new("scalar", shape.dims(), Content::Ranks, format, files)
     };
-    finish(args, &manifest)?;
+    finish(args, &manifest, stage)?;
 
     if !args.output.no_report {
         report(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));

@@ -11,7 +11,7 @@ use stbn_core::VectorMask;
 use stbn_core::swap::{ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
 use stbn_io::{Content, Format, Manifest};
 
-use super::output::{channel_report, finish, output_format};
+use super::output::{Staging, channel_report, finish, output_format};
 use crate::args::GenerateArgs;
 use crate::error::{CliError, input, output};
 use crate::progress::Bar;
@@ -152,9 +152,9 @@ pub fn write(
         .map(|v| (space.normalized_pdf(v) * 255.0).round().clamp(0.0, 255.0) as u8)
         .collect();
     let stem = format!("stbn_{}_{}_{}", space.name(), what.groups, size.join("x"));
-    let files =
-        stbn_io::write_vectors_with_alpha(&args.output.out, &stem, mask, format, Some(&alpha))
-            .map_err(output)?;
+    let stage = Staging::new(&args.output.out)?;
+    let files = stbn_io::write_vectors_with_alpha(stage.dir(), &stem, mask, format, Some(&alpha))
+        .map_err(output)?;
     let content = Content::Vectors(space.dim());
     let manifest = Manifest {
         groups: what.groups.clone(),
@@ -165,7 +165,7 @@ pub fn write(
         wall_time_s: what.secs,
         ..Manifest::new(space.name(), dims, content, format, files)
     };
-    finish(args, &manifest)?;
+    finish(args, &manifest, stage)?;
     if !args.output.no_report {
         vector_report(mask, space);
     }
