@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{stbn, temp};
+use common::{listing, stbn, temp};
 
 /// (exit code, message fragment, arguments) of every case.
 fn cases() -> Vec<(i32, String, Vec<String>)> {
@@ -40,23 +40,6 @@ fn copy_dir(from: &Path, to: &Path) {
             std::fs::copy(e.path(), dst).unwrap();
         }
     }
-}
-
-/// Every file and folder under `dir`, relative, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            out.push(p.strip_prefix(dir).unwrap().display().to_string());
-            if p.is_dir() {
-                stack.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
 }
 
 #[test]

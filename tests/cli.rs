@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{stbn, temp};
+use common::{listing, stbn, temp};
 use std::path::{Path, PathBuf};
 
 #[test]
@@ -774,21 +774,4 @@ fn an_interrupted_generate_or_convert_leaves_nothing_behind() {
         "{after:?}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-/// Every file and folder under `dir`, relative, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            out.push(p.strip_prefix(dir).unwrap().display().to_string());
-            if p.is_dir() {
-                stack.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
 }

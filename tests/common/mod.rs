@@ -36,3 +36,20 @@ pub fn assert_refused(args: &[&str], want: &str, dir: &Path) {
     assert!(!err.contains("panicked"), "{args:?}: {err}");
     assert!(!dir.join("never").exists(), "{args:?} wrote output");
 }
+
+/// Every file and folder under `dir`, relative, sorted.
+pub fn listing(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            out.push(p.strip_prefix(dir).unwrap().display().to_string());
+            if p.is_dir() {
+                stack.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}

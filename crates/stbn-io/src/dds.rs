@@ -2,42 +2,16 @@
 
 use std::path::Path;
 
-use ddsfile::{AlphaMode, Caps2, D3D10ResourceDimension, Dds, DxgiFormat, NewDxgiParams};
+use ddsfile::{AlphaMode, Caps2, D3D10ResourceDimension, Dds, NewDxgiParams};
 
 use crate::atomic::write_atomic;
-use crate::texture::{Layout, extent, padded, texture, texture_channels, unsupported};
-use crate::{IoError, LoadedMask, SampleType};
-
-fn dxgi_format(sample: SampleType, channels: usize) -> Option<DxgiFormat> {
-    use DxgiFormat as D;
-    Some(match (sample, channels) {
-        (SampleType::U8, 1) => D::R8_UNorm,
-        (SampleType::U8, 2) => D::R8G8_UNorm,
-        (SampleType::U8, 4) => D::R8G8B8A8_UNorm,
-        (SampleType::U16, 1) => D::R16_UNorm,
-        (SampleType::U16, 2) => D::R16G16_UNorm,
-        (SampleType::U16, 4) => D::R16G16B16A16_UNorm,
-        (SampleType::F32, 1) => D::R32_Float,
-        (SampleType::F32, 2) => D::R32G32_Float,
-        (SampleType::F32, 4) => D::R32G32B32A32_Float,
-        _ => return None,
-    })
-}
+use crate::texture::{Layout, TEXEL_FORMATS, extent, padded, texel_format, texture};
+use crate::{IoError, LoadedMask};
 
 /// Writes a mask's samples (`channels` per cell) as a DDS 3D texture or 2D texture array.
 pub fn write_dds(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), IoError> {
     let (width, height, depth) = extent(path, &mask.dims)?;
-    let tc = texture_channels(mask.channels);
-    let format = dxgi_format(mask.samples.sample_type(), tc).ok_or_else(|| {
-        unsupported(
-            path,
-            format!(
-                "{} channel(s) of {}",
-                mask.channels,
-                mask.samples.type_name()
-            ),
-        )
-    })?;
+    let format = texel_format(path, mask)?.2;
     let (depth, layers, caps2, dimension) = match layout {
         Layout::Volume => (
             Some(depth),
@@ -67,19 +41,6 @@ pub fn write_dds(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), I
     })
 }
 
-/// The sample type and channel count of a DXGI format we read.
-fn dxgi_texel(format: Option<DxgiFormat>) -> Option<(SampleType, usize)> {
-    (1..=4)
-        .flat_map(|c| {
-            [
-                (SampleType::U8, c),
-                (SampleType::U16, c),
-                (SampleType::F32, c),
-            ]
-        })
-        .find(|&(s, c)| format.is_some() && dxgi_format(s, c) == format)
-}
-
 /// Reads a DDS 3D texture, 2D texture or 2D texture array (R, RG or RGBA of 8 / 16-bit
 /// UNORM or 32-bit float; depth or layers become the third axis).
 pub fn read_dds(path: &Path) -> Result<LoadedMask, IoError> {
@@ -94,7 +55,11 @@ pub fn read_dds(path: &Path) -> Result<LoadedMask, IoError> {
     );
     let layers = dds.get_num_array_layers().max(1) as usize;
     let format = dds.get_dxgi_format();
-    let (sample, channels) = dxgi_texel(format).ok_or_else(|| {
+    let (sample, channels) = TEXEL_FORMATS
+        .iter()
+        .find(|t| Some(t.2) == format)
+        .map(|t| (t.0, t.1))
+        .ok_or_else(|| {
         bad(format!(
             "DXGI format {format:?} is not supported; expected R8/R8G8/R8G8B8A8 or R16/R16G16/R16G16B16A16 UNORM, or R32/R32G32/R32G32B32A32 FLOAT"
         ))

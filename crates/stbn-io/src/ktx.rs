@@ -5,39 +5,13 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::atomic::write_atomic;
-use crate::texture::{Layout, extent, padded, texture, texture_channels, unsupported};
-use crate::{IoError, LoadedMask, SampleType};
-
-fn ktx2_format(sample: SampleType, channels: usize) -> Option<ktx2::Format> {
-    use ktx2::Format as K;
-    Some(match (sample, channels) {
-        (SampleType::U8, 1) => K::R8_UNORM,
-        (SampleType::U8, 2) => K::R8G8_UNORM,
-        (SampleType::U8, 4) => K::R8G8B8A8_UNORM,
-        (SampleType::U16, 1) => K::R16_UNORM,
-        (SampleType::U16, 2) => K::R16G16_UNORM,
-        (SampleType::U16, 4) => K::R16G16B16A16_UNORM,
-        (SampleType::F32, 1) => K::R32_SFLOAT,
-        (SampleType::F32, 2) => K::R32G32_SFLOAT,
-        (SampleType::F32, 4) => K::R32G32B32A32_SFLOAT,
-        _ => return None,
-    })
-}
+use crate::texture::{Layout, TEXEL_FORMATS, extent, padded, texel_format, texture};
+use crate::{IoError, LoadedMask};
 
 /// Writes a mask's samples as an uncompressed KTX2 3D texture or 2D array, one level.
 pub fn write_ktx2(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), IoError> {
     let (width, height, depth) = extent(path, &mask.dims)?;
-    let tc = texture_channels(mask.channels);
-    let format = ktx2_format(mask.samples.sample_type(), tc).ok_or_else(|| {
-        unsupported(
-            path,
-            format!(
-                "{} channel(s) of {}",
-                mask.channels,
-                mask.samples.type_name()
-            ),
-        )
-    })?;
+    let format = texel_format(path, mask)?.3;
     let (basic, type_size) = ktx2::dfd::Basic::from_format(format).map_err(|e| {
         IoError::format(
             path,
@@ -106,9 +80,10 @@ pub fn read_ktx2(path: &Path) -> Result<LoadedMask, IoError> {
             "supercompressed KTX2 is not supported; expected uncompressed texels".into(),
         ));
     }
-    let (sample, channels) = (1..=4)
-        .flat_map(|c| [(SampleType::U8, c), (SampleType::U16, c), (SampleType::F32, c)])
-        .find(|&(s, c)| h.format.is_some() && ktx2_format(s, c) == h.format)
+    let (sample, channels) = TEXEL_FORMATS
+        .iter()
+        .find(|t| Some(t.3) == h.format)
+        .map(|t| (t.0, t.1))
         .ok_or_else(|| {
             bad(format!(
                 "format {:?} is not supported; expected R8/R8G8/R8G8B8A8 or R16/R16G16/R16G16B16A16 UNORM, or R32/R32G32/R32G32B32A32 SFLOAT",

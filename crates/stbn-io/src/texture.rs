@@ -5,7 +5,51 @@
 
 use std::path::Path;
 
+use ddsfile::DxgiFormat as D;
+use ktx2::Format as K;
+
 use crate::{IoError, LoadedMask, SampleType, Samples};
+
+/// Every texel format stbn reads and writes: sample type, texture channels (R, RG, RGBA), and
+/// its DXGI (DDS) and Vulkan (KTX2) names. UNORM for integers, never SNORM.
+pub(crate) const TEXEL_FORMATS: [(SampleType, usize, D, K); 9] = [
+    (SampleType::U8, 1, D::R8_UNorm, K::R8_UNORM),
+    (SampleType::U8, 2, D::R8G8_UNorm, K::R8G8_UNORM),
+    (SampleType::U8, 4, D::R8G8B8A8_UNorm, K::R8G8B8A8_UNORM),
+    (SampleType::U16, 1, D::R16_UNorm, K::R16_UNORM),
+    (SampleType::U16, 2, D::R16G16_UNorm, K::R16G16_UNORM),
+    (
+        SampleType::U16,
+        4,
+        D::R16G16B16A16_UNorm,
+        K::R16G16B16A16_UNORM,
+    ),
+    (SampleType::F32, 1, D::R32_Float, K::R32_SFLOAT),
+    (SampleType::F32, 2, D::R32G32_Float, K::R32G32_SFLOAT),
+    (
+        SampleType::F32,
+        4,
+        D::R32G32B32A32_Float,
+        K::R32G32B32A32_SFLOAT,
+    ),
+];
+
+/// The texel format `mask` is written in (three components as RGBA).
+pub(crate) fn texel_format(
+    path: &Path,
+    mask: &LoadedMask,
+) -> Result<&'static (SampleType, usize, D, K), IoError> {
+    let (sample, tc) = (mask.samples.sample_type(), texture_channels(mask.channels));
+    TEXEL_FORMATS
+        .iter()
+        .find(|t| t.0 == sample && t.1 == tc)
+        .ok_or_else(|| {
+            unsupported(
+                path,
+                format!("{} channel(s) of {}", mask.channels, sample.name()),
+            )
+        })
+}
 
 /// Most texels (× channels) a texture may declare before it is read: 2^30 samples.
 pub const MAX_TEXTURE_SAMPLES: usize = 1 << 30;

@@ -165,13 +165,25 @@ fn long_fuzz() {
         .collect();
     assert!(!picks.is_empty(), "unknown target {target}");
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
-    let (mut runs, mut crashes) = (0u64, 0u64);
-    let mut runner = TestRunner::new(Config {
-        cases: 1000,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let runs = std::cell::Cell::new(0u64);
+    let mut crashes = 0u64;
+    let mut round = 0u64;
     while std::time::Instant::now() < deadline {
+        // A fresh runner per round of 1000 cases, each with its own seed.
+        round += 1;
+        let mut seed = [0u8; 32];
+        seed[..8].copy_from_slice(&round.to_le_bytes());
+        let mut runner = TestRunner::new_with_rng(
+            Config {
+                cases: 1000,
+                failure_persistence: None,
+                ..Config::default()
+            },
+            proptest::test_runner::TestRng::from_seed(
+                proptest::test_runner::RngAlgorithm::ChaCha,
+                &seed,
+            ),
+        );
         let strategy = (
             proptest::sample::select(picks.clone()),
             proptest::collection::vec(edit(), 1..8),
@@ -180,14 +192,15 @@ fn long_fuzz() {
         let result = runner.run(&strategy, |(which, edits, case)| {
             let (ext, bytes) = &seeds[which];
             read(case as usize, ext, &apply(bytes.clone(), &edits));
+            runs.set(runs.get() + 1);
             Ok(())
         });
-        runs += 1000;
         if let Err(e) = result {
             crashes += 1;
             eprintln!("crash: {e}");
         }
     }
+    let runs = runs.get();
     eprintln!("fuzz {target}: {runs} executions in {secs} s, {crashes} crashes");
     assert_eq!(crashes, 0);
 }
