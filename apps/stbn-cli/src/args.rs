@@ -349,6 +349,10 @@ pub struct ConvertArgs {
     /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
     #[arg(long)]
     pub slice_height: Option<usize>,
+    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
+    /// 8GiB or 512MiB.
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
 }
 
 #[derive(Debug, Args)]
@@ -363,6 +367,10 @@ pub struct CompareArgs {
     /// [0, 1] (e.g. an array of another convention).
     #[arg(long)]
     pub normalize: bool,
+    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
+    /// 8GiB or 512MiB.
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
 }
 
 #[derive(Debug, Args)]
@@ -391,6 +399,10 @@ pub struct AnalyzeArgs {
     /// [0, 1] (e.g. an array of another convention).
     #[arg(long)]
     pub normalize: bool,
+    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
+    /// 8GiB or 512MiB.
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
 }
 
 /// Which analysis, in report order (`--only` values).

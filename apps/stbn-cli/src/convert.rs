@@ -7,6 +7,9 @@ use stbn_io::{Content, Format, MANIFEST_NAME, Manifest, SampleType};
 use crate::args::ConvertArgs;
 use crate::error::{CliError, input, output};
 
+/// Bytes a converted sample costs at most: its f32 or u32 in memory and the encoded copy.
+const CONVERT_BYTES_PER_SAMPLE: u64 = 8;
+
 pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
     if args.out.is_file() {
         return Err(CliError::Usage(format!(
@@ -18,6 +21,7 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
         slice_height: args.slice_height,
         ..Default::default()
     };
+    crate::error::check_memory(&args.input, CONVERT_BYTES_PER_SAMPLE, args.memory_limit)?;
     let mask = stbn_io::load_all(&args.input, &opts).map_err(input)?;
     let source = Manifest::find(&args.input);
     let content = match &source {

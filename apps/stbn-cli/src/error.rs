@@ -46,3 +46,23 @@ pub fn input(e: stbn_io::IoError) -> CliError {
 pub fn output(e: stbn_io::IoError) -> CliError {
     CliError::Failed(e.to_string())
 }
+
+/// Refuses `path` if loading it would need more than `limit` bytes at `bytes_per_sample`
+/// (an estimate from its headers and size, made before anything is read).
+pub fn check_memory(
+    path: &std::path::Path,
+    bytes_per_sample: u64,
+    limit: u64,
+) -> Result<(), CliError> {
+    let samples = stbn_io::estimate_samples(path).map_err(input)?;
+    let need = samples.saturating_mul(bytes_per_sample);
+    if need > limit {
+        return Err(CliError::Usage(format!(
+            "{}: would need about {} ({samples} samples × {bytes_per_sample} bytes), above the limit of {}; expected a smaller input or a larger --memory-limit",
+            path.display(),
+            bytesize::ByteSize(need),
+            bytesize::ByteSize(limit)
+        )));
+    }
+    Ok(())
+}

@@ -112,3 +112,41 @@ fn vector_pngs_carry_nvidias_encoding() {
     assert!(write_values(&dir, "m", &mask.channel(0), Format::NPY_RANKS).is_err());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn sample_estimates_bound_what_loading_decodes() {
+    let dir = temp("estimate");
+    let ranks = VoidAndClusterBuilder::new(&[16, 8, 4])
+        .build()
+        .unwrap()
+        .generate(&mut Silent)
+        .unwrap();
+    for (name, format) in [
+        ("png", Format::PNG8),
+        ("strip", Format::STRIP8),
+        ("npy", Format::NPY_RANKS),
+        ("exr", Format::EXR),
+        ("dds", "dds16".parse().unwrap()),
+    ] {
+        let d = dir.join(name);
+        let files = write_ranks(&d, "m", &ranks, format).unwrap();
+        // The first file alone (slice folders: the folder of numbered PNGs) and with a manifest.
+        let alone = if format.per_slice() && format != Format::EXR {
+            d.clone()
+        } else {
+            d.join(&files[0])
+        };
+        let est = stbn_io::estimate_samples(&alone).unwrap();
+        let loaded = stbn_io::load_all(&alone, &LoadOptions::default()).unwrap();
+        assert!(
+            est >= loaded.samples.len() as u64,
+            "{name}: {est} < {}",
+            loaded.samples.len()
+        );
+        assert!(
+            est <= 16 * 512 + 4096,
+            "{name}: {est} is far above the 512 samples"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -26,6 +26,10 @@ use crate::error::{CliError, input, output};
 /// Bars in the histogram figure.
 const FIGURE_BINS: usize = 64;
 
+/// Bytes an analyzed sample costs at most: the stored sample, its f32 value, an FFT buffer
+/// (complex f32) and the convergence accumulators.
+const ANALYZE_BYTES_PER_SAMPLE: u64 = 32;
+
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let parts: BTreeSet<Part> = if args.only.is_empty() {
         <Part as clap::ValueEnum>::value_variants()
@@ -47,6 +51,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
             args.out.display()
         )));
     }
+    crate::error::check_memory(&args.mask, ANALYZE_BYTES_PER_SAMPLE, args.memory_limit)?;
     let loaded = stbn_io::load(
         &args.mask,
         &stbn_io::LoadOptions {
