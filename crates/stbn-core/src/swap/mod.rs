@@ -5,11 +5,11 @@
 
 mod energy;
 mod optimizer;
+mod options;
 mod space;
 mod strata;
 
 pub use energy::{Distance, Energy, reference_total};
-pub use optimizer::{
-    Annealing, Checkpoint, Init, SwapOptimizer, SwapOptimizerBuilder, SwapOutcome, SwapScope,
-};
+pub use optimizer::{SwapOptimizer, SwapOptimizerBuilder};
+pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
 pub use space::{ImportanceMap, SampleSpace};

@@ -1,0 +1,63 @@
+//! The swap optimizer's plain settings (where swaps are proposed, where values start,
+//! annealing) and what a run returns (its trace and the mask).
+
+use std::time::Duration;
+
+use crate::VectorMask;
+
+/// Which pairs are proposed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SwapScope {
+    /// Any two cells of the volume (NVIDIA's generator).
+    Anywhere,
+    /// Two cells of the same XY slice: every slice keeps its initial values (and their
+    /// stratification).
+    WithinSlice,
+}
+
+/// Where the values start.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Init {
+    /// Stratified per slice, in random order (NVIDIA's start).
+    Stratified,
+    /// From a scalar STBN mask of the same shape: the rank picks the value, through the
+    /// sample space's one parameter or a Hilbert curve over its two (supplement §4.5), with
+    /// a seeded jitter. Already blue in space and time, so swaps start from good quality.
+    /// Spaces of more than two parameters fall back to `Stratified`.
+    Stbn,
+    /// For vecN: each component from its own scalar STBN mask (seeds derived from the seed),
+    /// so every channel is scalar STBN on its own; the swaps then work on the joint values.
+    StbnChannels,
+}
+
+/// Simulated annealing: accept a worse swap with probability exp(−ΔE / T), T falling
+/// geometrically from `start` by `decay` per swap.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Annealing {
+    /// Initial temperature, in energy units.
+    pub start: f64,
+    /// Factor per proposed swap (e.g. 0.999999).
+    pub decay: f64,
+}
+
+/// One point of the error-against-run-time trace.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Checkpoint {
+    /// Time since the optimization started (initial values and energy included).
+    pub elapsed: Duration,
+    /// Swaps proposed so far.
+    pub proposed: u64,
+    /// Swaps accepted so far.
+    pub accepted: u64,
+    /// Energy now.
+    pub energy: f64,
+}
+
+/// What an optimization returns.
+#[derive(Debug, Clone)]
+pub struct SwapOutcome {
+    /// The optimized values.
+    pub mask: VectorMask,
+    /// Checkpoints from the start to the end.
+    pub trace: Vec<Checkpoint>,
+}

@@ -1,0 +1,200 @@
+//! What `stbn` promises about its outputs: float inputs range-checked (or normalized), the
+//! same bytes on any number of threads, and no partial output when a run is interrupted.
+
+mod common;
+
+use std::path::Path;
+
+use common::{listing, stbn, temp};
+
+fn report(dir: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn float_values_outside_the_unit_range_are_refused_unless_normalized() {
+    let dir = temp("range");
+    // A 16x16x4 float array spanning [-2, 3): another convention, not an STBN mask's [0, 1).
+    let values: Vec<f32> = (0..1024)
+        .map(|i| ((i * 389) % 1024) as f32 / 1024.0 * 5.0 - 2.0)
+        .collect();
+    stbn_io::write_npy(
+        &dir.join("m.npy"),
+        &[16, 16, 4],
+        &stbn_io::Samples::F32(values.clone()),
+    )
+    .unwrap();
+    let o = stbn(
+        &["analyze", "m.npy", "--only", "histogram", "--out", "never"],
+        &dir,
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let first = values
+        .iter()
+        .position(|v| !(0.0..=1.0).contains(v))
+        .unwrap();
+    assert!(
+        err.contains(&format!("at index {first} is outside [0, 1]")) && err.contains("--normalize"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(!dir.join("never").exists());
+    // With --normalize the range maps onto [0, 1): the histogram is flat, as the values are.
+    let o = stbn(
+        &[
+            "analyze",
+            "m.npy",
+            "--only",
+            "histogram",
+            "--normalize",
+            "--out",
+            "a",
+        ],
+        &dir,
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r = report(&dir.join("a"));
+    assert_eq!(r["histogram"]["volume_flat"], true, "{r}");
+    let o = stbn(&["compare", "m.npy", "--normalize"], &dir);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every file but the manifest (which records the wall time), by name.
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.file_name().unwrap() != "manifest.json")
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn the_same_bytes_for_1_2_and_8_threads() {
+    let dir = temp("threads");
+    for (kind, extra) in [
+        ("stbn", &["--size", "48x40x8"][..]),
+        ("vec2", &["--size", "32x32x4", "--swaps", "3000"]),
+        ("fast", &["--size", "24x24x8"]),
+        (
+            "hemisphere",
+            &["--size", "16x16x4", "--swaps", "500", "--format", "npy-f32"],
+        ),
+    ] {
+        let mut first = None;
+        for threads in ["1", "2", "8"] {
+            let out = dir.join(format!("{kind}-{threads}"));
+            let o = std::process::Command::new(env!("CARGO_BIN_EXE_stbn"))
+                .args(["generate", "--kind", kind, "--no-report", "-q", "--out"])
+                .arg(&out)
+                .args(extra)
+                .env("RAYON_NUM_THREADS", threads)
+                .output()
+                .unwrap();
+            assert!(
+                o.status.success(),
+                "{kind}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+            let files = outputs(&out);
+            assert!(!files.is_empty());
+            match &first {
+                None => first = Some(files),
+                Some(f) => assert!(*f == files, "{kind}: {threads} threads gave other bytes"),
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Starts `stbn args` in `dir`, sends SIGINT after `after`, and returns its exit code.
+#[cfg(unix)]
+fn interrupted(dir: &Path, args: &[&str], after: std::time::Duration) -> Option<i32> {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_stbn"))
+        .args(args)
+        .current_dir(dir)
+        .stderr(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(after);
+    let pid = child.id().to_string();
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    child.wait().unwrap().code()
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_generate_or_convert_leaves_nothing_behind() {
+    let dir = temp("sigint");
+    // A generation of a few seconds, stopped while it runs: no new folder, no staging folder.
+    let big = [
+        "generate",
+        "--size",
+        "256x256x64",
+        "-q",
+        "--no-report",
+        "--out",
+        "new/sub",
+    ];
+    assert_eq!(
+        interrupted(&dir, &big, std::time::Duration::from_millis(800)),
+        Some(130)
+    );
+    assert_eq!(listing(&dir), Vec::<String>::new(), "left behind");
+    // Into an existing output folder: what was there stays, nothing is added.
+    std::fs::create_dir_all(dir.join("existing")).unwrap();
+    std::fs::write(dir.join("existing/keep.txt"), b"mine").unwrap();
+    let into = [
+        "generate",
+        "--size",
+        "256x256x64",
+        "-q",
+        "--no-report",
+        "--out",
+        "existing",
+    ];
+    assert_eq!(
+        interrupted(&dir, &into, std::time::Duration::from_millis(800)),
+        Some(130)
+    );
+    assert_eq!(listing(&dir), ["existing", "existing/keep.txt"]);
+    // A finished run moves its files in beside what was there.
+    let o = stbn(
+        &[
+            "generate",
+            "--size",
+            "16x16x2",
+            "-q",
+            "--no-report",
+            "--out",
+            "existing",
+        ],
+        &dir,
+    );
+    assert!(o.status.success());
+    let after = listing(&dir);
+    assert!(
+        after.contains(&"existing/keep.txt".to_string())
+            && after.contains(&"existing/manifest.json".to_string()),
+        "{after:?}"
+    );
+    assert!(
+        after.iter().all(|f| !f.contains("stbn-partial")),
+        "{after:?}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
