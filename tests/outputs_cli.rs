@@ -5,7 +5,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{listing, stbn, temp};
+use common::{listing, outputs, stbn, temp};
 
 fn report(dir: &Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap()
@@ -59,23 +59,6 @@ fn float_values_outside_the_unit_range_are_refused_unless_normalized() {
     let o = stbn(&["compare", "m.npy", "--normalize"], &dir);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-/// Every file but the manifest (which records the wall time), by name.
-fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.file_name().unwrap() != "manifest.json")
-        .map(|p| {
-            (
-                p.file_name().unwrap().to_string_lossy().into(),
-                std::fs::read(&p).unwrap(),
-            )
-        })
-        .collect();
-    v.sort();
-    v
 }
 
 #[test]

@@ -98,4 +98,34 @@ write("missing_files/manifest.json", json.dumps(m).encode())
 write("unknown_format/manifest.json", json.dumps(dict(m, format="webp")).encode())
 write("mixed_sizes/a_0.png", png)
 write("mixed_sizes/a_1.png", strip)
+# checkpoints (`stbn resume`): the header of crates/stbn-io/src/checkpoint.rs around payloads
+# in postcard's encoding of RunCheckpoint {cwd, args, state: None}.
+import zlib
+def varint(n):
+    out = b""
+    while True:
+        b = n & 0x7F
+        n >>= 7
+        out += bytes([b | (0x80 if n else 0)])
+        if not n:
+            return out
+def pstr(s):
+    return varint(len(s.encode())) + s.encode()
+def run_checkpoint(cwd, args):
+    return pstr(cwd) + varint(len(args)) + b"".join(pstr(a) for a in args) + b"\x00"
+def checkpoint(payload, version=1, declared=None, crc=None):
+    d = len(payload) if declared is None else declared
+    c = zlib.crc32(payload) if crc is None else crc
+    return b"STBNCKPT" + struct.pack("<IQI", version, d, c) + payload
+good = run_checkpoint(".", ["generate", "--size", "8x8", "--checkpoint", "x.ckpt"])
+write("junk.ckpt", b"not a checkpoint, just text\n")
+write("version.ckpt", checkpoint(good, version=7))
+write("lying_length.ckpt", checkpoint(good, declared=1 << 60))
+write("truncated.ckpt", checkpoint(good)[:-3])
+write("bad_crc.ckpt", checkpoint(good, crc=zlib.crc32(good) ^ 1))
+write("damaged.ckpt", checkpoint(b"\xff" * 40))
+write("args.ckpt", checkpoint(run_checkpoint(".", ["generate", "--bogus"])))
+write("analyze.ckpt", checkpoint(run_checkpoint(".", ["analyze", "x.png"])))
+write("no_checkpoint.ckpt", checkpoint(run_checkpoint(".", ["generate", "--size", "8x8"])))
+write("cwd.ckpt", checkpoint(run_checkpoint("/nonexistent/stbn-run", ["generate"])))
 print("wrote", sum(len(fs) for _, _, fs in os.walk(files)), "files")

@@ -25,6 +25,18 @@ pub enum Command {
     Convert(ConvertArgs),
     /// The supplement's rendering experiments: `list`, `all`, or one scene.
     Experiment(Box<crate::experiment::ExperimentArgs>),
+    /// Continue a `generate --checkpoint FILE` run that stopped, with its arguments and in
+    /// its folder, to the bytes it would have written.
+    Resume(ResumeArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ResumeArgs {
+    /// The run's checkpoint file.
+    pub file: PathBuf,
+    /// Largest checkpoint accepted, e.g. 8GiB, 512MiB or bytes.
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
 }
 
 #[derive(Debug, Args)]
@@ -49,6 +61,21 @@ pub struct GenerateArgs {
     pub swap: SwapArgs,
     #[command(flatten)]
     pub fast: FastArgs,
+    #[command(flatten)]
+    pub checkpoint: CheckpointArgs,
+}
+
+/// Saving a long run's state, to continue it with `stbn resume`.
+#[derive(Debug, Args)]
+#[command(next_help_heading = "Checkpoints")]
+pub struct CheckpointArgs {
+    /// Save the run's state to FILE as it goes (void and cluster, swap optimization);
+    /// `stbn resume FILE` continues a stopped run to the same bytes. Removed on success.
+    #[arg(long, value_name = "FILE")]
+    pub checkpoint: Option<PathBuf>,
+    /// Time between checkpoints, e.g. 100ms, 30s, 5min.
+    #[arg(long, default_value = "30s", value_parser = duration, value_name = "DURATION")]
+    pub checkpoint_every: std::time::Duration,
 }
 
 /// Every `--kind`.

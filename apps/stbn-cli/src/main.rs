@@ -10,6 +10,7 @@ macro_rules! outln {
 
 mod analyze;
 mod args;
+mod checkpoint;
 mod compare;
 mod convert;
 mod error;
@@ -56,10 +57,11 @@ fn main() -> ExitCode {
 
 fn run(cli: args::Cli) -> Result<(), error::CliError> {
     match cli.command {
-        args::Command::Generate(a) => generate::run(&a),
+        args::Command::Generate(a) => generate::run(&a, checkpoint::Start::Fresh),
         args::Command::Analyze(a) => analyze::run(&a),
         args::Command::Compare(a) => compare::run(&a),
         args::Command::Convert(a) => convert::run(&a),
         args::Command::Experiment(a) => experiment::run(&a),
+        args::Command::Resume(a) => checkpoint::resume(&a),
     }
 }

@@ -37,7 +37,10 @@ impl Observer for Bar {
             Event::Started { total } => self.bar.set_length(total),
             Event::Phase(p) => self.bar.set_message(p.name()),
             Event::Progress { done, .. } => self.bar.set_position(done),
-            Event::Snapshot { .. } | Event::Finished { .. } | Event::Checkpoint { .. } => {}
+            Event::Snapshot { .. }
+            | Event::Finished { .. }
+            | Event::Checkpoint { .. }
+            | Event::State(_) => {}
         }
         Flow::Continue
     }

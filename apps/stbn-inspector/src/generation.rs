@@ -241,7 +241,7 @@ impl Observer for ChannelObserver {
             Event::Checkpoint {
                 elapsed, energy, ..
             } => self.send(Msg::Checkpoint(elapsed.as_secs_f64(), energy), false),
-            Event::Finished { .. } => {}
+            Event::Finished { .. } | Event::State(_) => {}
         }
         if self.cancel.load(Ordering::Relaxed) {
             Flow::Cancel

@@ -30,6 +30,9 @@ pub enum CoreError {
         /// Cells of the shape.
         cells: usize,
     },
+    /// A saved state does not belong to this configuration or is damaged.
+    #[error("the checkpoint cannot continue this run: {0}")]
+    Resume(String),
     /// The memory estimate is above the configured limit.
     #[error("generating this shape needs about {needed} bytes, above the limit of {limit} bytes")]
     MemoryLimit {

@@ -59,6 +59,9 @@ pub enum Event<'a> {
         /// Energy now.
         energy: f64,
     },
+    /// Where the run stands, sent when the observer [wants it](Observer::wants_state): enough
+    /// to continue it later to the same bytes.
+    State(crate::ResumeState),
     /// The run ended successfully.
     Finished {
         /// Wall time of the run.
@@ -82,6 +85,12 @@ pub trait Observer {
 
     /// Whether the next progress report should come with a snapshot of the ranks.
     fn wants_snapshot(&self) -> bool {
+        false
+    }
+
+    /// Whether the generator should send its [state](crate::ResumeState) at its next safe
+    /// point (void and cluster: after phase 1, every 1024 ranks; swaps: every 256 proposals).
+    fn wants_state(&self) -> bool {
         false
     }
 }

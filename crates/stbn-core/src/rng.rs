@@ -18,6 +18,16 @@ impl SplitMix64 {
         s
     }
 
+    /// The whole state, to continue the stream later with [`SplitMix64::from_state`].
+    pub fn state(&self) -> u64 {
+        self.state
+    }
+
+    /// The generator whose [`state`](SplitMix64::state) was `state`.
+    pub fn from_state(state: u64) -> Self {
+        Self { state }
+    }
+
     /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);

@@ -367,13 +367,14 @@ fn drift(swaps: u64, resync: Option<u64>) -> (f64, u64) {
 fn the_running_energy_is_resynchronized_and_stays_close_over_long_runs() {
     // 5·10^5 proposals (≈ 60 per cell, most of the accepted swaps of a run): the energy an
     // energy-target stop reads, re-synced every 16·N proposals, against a full recomputation.
-    // Measured: 3.5e-9 after 10^6 proposals and 3.5e-10 after 3·10^6 — above the 1e-9 target
-    // at 10^6, from the f32 sums of the window terms between re-syncs (docs/reliability.md).
+    // The window terms are summed in f64, so the drift is rounding of f64 sums (the f32 sums
+    // of earlier versions drifted by 1.9e-9 here); 10^8 proposals: `cargo bench --bench swap`.
     let (synced, accepted) = drift(500_000, None);
     let (free, _) = drift(500_000, Some(u64::MAX));
     eprintln!(
         "drift after 5e5 proposals ({accepted} accepted): re-synced {synced:.3e}, never {free:.3e}"
     );
     assert!(accepted > 5_000, "{accepted}");
-    assert!(synced <= 1e-8, "re-synced drift {synced:.3e}");
+    assert!(synced <= 1e-9, "re-synced drift {synced:.3e}");
+    assert!(free <= 1e-9, "drift without re-syncs {free:.3e}");
 }

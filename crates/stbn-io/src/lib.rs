@@ -6,6 +6,7 @@
 
 mod atomic;
 mod bin;
+mod checkpoint;
 mod dds;
 mod error;
 mod estimate;
@@ -24,6 +25,9 @@ mod write;
 
 pub use atomic::{write_atomic, write_bytes_atomic};
 pub use bin::{BinSidecar, read_bin, sidecar_path, write_bin};
+pub use checkpoint::{
+    CHECKPOINT_MAGIC, CHECKPOINT_VERSION, RunCheckpoint, read_checkpoint, write_checkpoint,
+};
 pub use dds::{read_dds, write_dds};
 pub use error::IoError;
 pub use estimate::estimate_samples;

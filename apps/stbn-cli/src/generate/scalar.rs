@@ -3,21 +3,25 @@
 
 use std::time::Instant;
 
-use stbn_core::{ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
+use stbn_core::{ResumeState, ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
 use stbn_io::{Content, Format, Manifest};
 
 use super::kind::{Kind, parse_kind};
 use super::output::{Staging, finish, join, output_format, report};
 use crate::args::GenerateArgs;
+use crate::checkpoint::{Saver, Start, mismatched};
 use crate::error::{CliError, output};
-use crate::progress::Bar;
 
-pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
+pub fn run_stbn(args: &GenerateArgs, start: Start) -> Result<(), CliError> {
     let (config, format) = configure(args, Content::Ranks)?;
-    let mut bar = Bar::new(args.output.quiet);
+    let mut saver = Saver::new(args, start)?;
     let start = Instant::now();
-    let ranks = config.generate(&mut bar)?;
-    bar.finish();
+    let ranks = match saver.take_state() {
+        None => config.generate(&mut saver),
+        Some(ResumeState::VoidAndCluster(s)) => config.resume(s, &mut saver),
+        Some(ResumeState::Swap(_)) => return Err(mismatched()),
+    };
+    let ranks = saver.result(ranks)?;
     let secs = start.elapsed().as_secs_f64();
     let ranks = if config.filter().is_some() && args.fast.polish.is_some_and(|d| !d.is_zero()) {
         super::polish::run(&config, ranks, args)?
@@ -76,6 +80,7 @@ pub fn run_stbn(args: &GenerateArgs) -> Result<(), CliError> {
         ..Manifest::new("scalar", shape.dims(), Content::Ranks, format, files)
     };
     finish(args, &manifest, stage)?;
+    saver.done();
 
     if !args.output.no_report {
         report(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));

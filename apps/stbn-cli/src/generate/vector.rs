@@ -7,14 +7,14 @@ use stbn_analysis::{
     TemporalParams, halfspace_low_frequency_ratios, halfspace_monte_carlo,
     halfspace_temporal_metric,
 };
-use stbn_core::VectorMask;
 use stbn_core::swap::{ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
+use stbn_core::{ResumeState, VectorMask};
 use stbn_io::{Content, Format, Manifest};
 
 use super::output::{Staging, channel_report, finish, output_format};
 use crate::args::GenerateArgs;
+use crate::checkpoint::{Saver, Start, mismatched};
 use crate::error::{CliError, input, output};
-use crate::progress::Bar;
 use crate::quality::{fmt, fmt_temporal};
 
 /// NVIDIA's vec2 2Dx1D 64×64×16 result, run over 64 frames (issue 4).
@@ -41,7 +41,7 @@ pub fn image_space(args: &GenerateArgs) -> Result<SampleSpace, CliError> {
 }
 
 /// "5s", "300ms", "2.5" (seconds).
-pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
+pub fn run(args: &GenerateArgs, space: SampleSpace, start: Start) -> Result<(), CliError> {
     let dims = args.size.dims().to_vec();
     let mut b = SwapOptimizerBuilder::new(&dims, space)
         .sigma(&args.kernel.sigma.0)
@@ -68,10 +68,14 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
     }
     let opt = b.build()?;
     let format = output_format(args, Content::Vectors(opt.space().dim()))?;
-    let mut bar = Bar::new(args.output.quiet);
+    let mut saver = Saver::new(args, start)?;
     let start = Instant::now();
-    let out = opt.optimize(&mut bar)?;
-    bar.finish();
+    let out = match saver.take_state() {
+        None => opt.optimize(&mut saver),
+        Some(ResumeState::Swap(s)) => opt.resume(s, &mut saver),
+        Some(ResumeState::VoidAndCluster(_)) => return Err(mismatched()),
+    };
+    let out = saver.result(out)?;
     let secs = start.elapsed().as_secs_f64();
     let last = *out.trace.last().expect("at least the final checkpoint");
     let space = opt.space();
@@ -123,7 +127,9 @@ pub fn run(args: &GenerateArgs, space: SampleSpace) -> Result<(), CliError> {
         algorithm,
         secs,
     };
-    write(args, &out.mask, format, &what)
+    write(args, &out.mask, format, &what)?;
+    saver.done();
+    Ok(())
 }
 
 /// How a vector mask was made, for its file names and manifest.

@@ -284,20 +284,20 @@ impl Energy {
         coords: &mut [usize],
     ) -> f64 {
         let (vp, vq) = (values[p], values[q]);
-        let mut delta = 0f32;
+        let mut delta = 0f64;
         self.for_window(p, coords, |r, w| {
             if r != q {
                 let vr = &values[r];
-                delta += w * (self.term(&vq, vr) - self.term(&vp, vr));
+                delta += (w * self.term(&vq, vr)) as f64 - (w * self.term(&vp, vr)) as f64;
             }
         });
         self.for_window(q, coords, |r, w| {
             if r != p {
                 let vr = &values[r];
-                delta += w * (self.term(&vp, vr) - self.term(&vq, vr));
+                delta += (w * self.term(&vp, vr)) as f64 - (w * self.term(&vq, vr)) as f64;
             }
         });
-        2.0 * delta as f64
+        2.0 * delta
     }
 
     /// Σ w·f(v, v_r) over the window of `cell` without `skip`, in f64; each (cell, w, w·f) is
@@ -313,18 +313,18 @@ impl Energy {
         buf: &mut Vec<(usize, f32, f32)>,
     ) -> (f64, f32) {
         buf.clear();
-        let mut sum = 0f32;
+        let mut sum = 0f64;
         let mut w_skip = 0f32;
         self.for_window(cell, coords, |r, w| {
             if r == skip {
                 w_skip = w;
             } else {
                 let t = w * self.term(v, &values[r]);
-                sum += t;
+                sum += t as f64;
                 buf.push((r, w, t));
             }
         });
-        (sum as f64, w_skip)
+        (sum, w_skip)
     }
 
     /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum).
@@ -338,9 +338,11 @@ impl Energy {
             .map_init(
                 || vec![0usize; self.dims.len()],
                 |coords, (p, vp)| {
-                    let mut s = 0f32;
-                    self.for_window(p, coords, |r, w| s += w * self.term(vp, &values[r]));
-                    s as f64
+                    let mut s = 0f64;
+                    self.for_window(p, coords, |r, w| {
+                        s += (w * self.term(vp, &values[r])) as f64
+                    });
+                    s
                 },
             )
             .collect()

@@ -4,6 +4,7 @@
 //! checkpoints and stops on a swap count, a time budget or an energy target.
 
 mod energy;
+mod init;
 mod optimizer;
 mod options;
 mod space;

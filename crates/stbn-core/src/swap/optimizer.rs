@@ -9,7 +9,10 @@ use super::{Distance, Energy, SampleSpace};
 use crate::kernel::{Kernel, Truncation};
 use crate::progress::proceed;
 use crate::rng::SplitMix64;
-use crate::{AxisGroups, CoreError, Event, Observer, Shape, VectorMask, default_groups};
+use crate::{
+    AxisGroups, CoreError, Event, Observer, ResumeState, Shape, SwapState, VectorMask,
+    default_groups,
+};
 
 /// Collects settings; [`SwapOptimizerBuilder::build`] checks them.
 #[derive(Debug, Clone)]
@@ -36,23 +39,23 @@ pub struct SwapOptimizerBuilder {
 /// A checked swap-optimization configuration.
 #[derive(Debug, Clone)]
 pub struct SwapOptimizer {
-    shape: Shape,
-    groups: AxisGroups,
-    space: SampleSpace,
-    energy: Energy,
-    seed: u64,
-    scope: SwapScope,
-    stratified_time: bool,
-    max_swaps: Option<u64>,
-    time_budget: Option<Duration>,
-    energy_target: Option<f64>,
-    annealing: Option<Annealing>,
-    checkpoint_every: Duration,
-    resync_every: u64,
-    sigma: Vec<f64>,
-    value_sigma: f64,
-    distance: Distance,
-    init: Init,
+    pub(super) shape: Shape,
+    pub(super) groups: AxisGroups,
+    pub(super) space: SampleSpace,
+    pub(super) energy: Energy,
+    pub(super) seed: u64,
+    pub(super) scope: SwapScope,
+    pub(super) stratified_time: bool,
+    pub(super) max_swaps: Option<u64>,
+    pub(super) time_budget: Option<Duration>,
+    pub(super) energy_target: Option<f64>,
+    pub(super) annealing: Option<Annealing>,
+    pub(super) checkpoint_every: Duration,
+    pub(super) resync_every: u64,
+    pub(super) sigma: Vec<f64>,
+    pub(super) value_sigma: f64,
+    pub(super) distance: Distance,
+    pub(super) init: Init,
 }
 
 /// Default σ of the value term.
@@ -330,107 +333,44 @@ impl SwapOptimizer {
         self.init
     }
 
-    /// Initial values: from a scalar STBN mask, or stratified per slice (per pixel over time
-    /// when stratified over time); from the seed.
-    pub fn initial_values(&self) -> Vec<f32> {
-        let v = match self.init {
-            Init::Stbn => self.stbn_values(),
-            Init::StbnChannels => self.stbn_channel_values(),
-            Init::Stratified => return self.stratified_values(),
-        };
-        v.unwrap_or_else(|_| self.stratified_values())
-    }
-
-    fn scalar_ranks(&self, stream: u64) -> Result<crate::Ranks, CoreError> {
-        crate::VoidAndClusterBuilder::new(self.shape.dims())
-            .groups(self.groups.clone())
-            .sigma(&self.sigma)
-            .seed(SplitMix64::new(self.seed, 0x5A_1000 + stream).next_u64())
-            .build()?
-            .generate(&mut crate::Silent)
-    }
-
-    fn stbn_channel_values(&self) -> Result<Vec<f32>, CoreError> {
-        let d = self.space.dim();
-        let n = self.shape.cells();
-        let mut out = vec![0f32; n * d];
-        let mut rng = SplitMix64::new(self.seed, 0x5A_0004);
-        for c in 0..d {
-            let ranks = self.scalar_ranks(c as u64)?;
-            for (i, &r) in ranks.as_slice().iter().enumerate() {
-                let t = (r as f64 + rng.next_f64()) / n as f64;
-                out[i * d + c] = (2.0 * t - 1.0) as f32;
-            }
-        }
-        Ok(out)
-    }
-
-    fn stbn_values(&self) -> Result<Vec<f32>, CoreError> {
-        let ranks = self.scalar_ranks(0)?;
-        let n = self.shape.cells() as f64;
-        let mut rng = SplitMix64::new(self.seed, 0x5A_0003);
-        let k = self.space.params();
-        let order = ((n.log2() / 2.0).ceil() as u32).clamp(1, 12);
-        let side = (1u64 << order) as f64;
-        let cells = (1u64 << (2 * order)) as f64;
-        let mut out = Vec::with_capacity(self.shape.cells() * self.space.dim());
-        let mut u = [0f64; 2];
-        for &r in ranks.as_slice() {
-            let t = (r as f64 + rng.next_f64()) / n;
-            if k == 1 {
-                u[0] = t;
-            } else {
-                let d = ((t * cells) as u64).min(cells as u64 - 1);
-                let (x, y) = crate::curves::Curve::Hilbert.point(d, order);
-                u = [
-                    (x as f64 + rng.next_f64()) / side,
-                    (y as f64 + rng.next_f64()) / side,
-                ];
-            }
-            self.space.warp_params(&u[..k], &mut out);
-        }
-        Ok(out)
-    }
-
-    fn stratified_values(&self) -> Vec<f32> {
-        let d = self.space.dim();
-        let n = self.shape.cells();
-        let s = self.shape.slice_cells();
-        let slices = n / s;
-        let mut rng = SplitMix64::new(self.seed, 0x5A_0001);
-        if self.stratified_time {
-            // Each pixel's sequence over the slices is one stratified set.
-            let mut v = vec![0f32; n * d];
-            for p in 0..s {
-                let seq = self.space.stratified_first(slices, &mut rng);
-                for z in 0..slices {
-                    v[(z * s + p) * d..(z * s + p + 1) * d]
-                        .copy_from_slice(&seq[z * d..(z + 1) * d]);
-                }
-            }
-            v
-        } else {
-            (0..slices)
-                .flat_map(|_| self.space.stratified(s, &mut rng))
-                .collect()
-        }
-    }
-
     /// Runs until a budget is spent (swap count, time, energy target; without a swap count
     /// or time budget at most 0.001·N² swaps) or the observer cancels. Checkpoints go to the observer as
     /// [`Event::Checkpoint`] and into the outcome. Deterministic for a seed: one thread, one
     /// random stream, so a swap budget gives the same bytes everywhere, and a time budget
     /// gives a prefix of that same sequence.
     pub fn optimize(&self, observer: &mut dyn Observer) -> Result<SwapOutcome, CoreError> {
+        self.dispatch(None, observer)
+    }
+
+    /// Continues the run that sent `state` (same configuration): with a swap budget, to the
+    /// bytes it would have given; time budgets count the time before the stop too.
+    pub fn resume(
+        &self,
+        state: SwapState,
+        observer: &mut dyn Observer,
+    ) -> Result<SwapOutcome, CoreError> {
+        state.check(self.shape.cells(), self.space.dim())?;
+        self.dispatch(Some(state), observer)
+    }
+
+    fn dispatch(
+        &self,
+        state: Option<SwapState>,
+        observer: &mut dyn Observer,
+    ) -> Result<SwapOutcome, CoreError> {
         match self.space.dim() {
-            1 => self.run::<1>(observer),
-            2 => self.run::<2>(observer),
-            3 => self.run::<3>(observer),
-            _ => self.run::<4>(observer),
+            1 => self.run::<1>(state, observer),
+            2 => self.run::<2>(state, observer),
+            3 => self.run::<3>(state, observer),
+            _ => self.run::<4>(state, observer),
         }
     }
 
-    fn run<const D: usize>(&self, observer: &mut dyn Observer) -> Result<SwapOutcome, CoreError> {
+    fn run<const D: usize>(
+        &self,
+        resume: Option<SwapState>,
+        observer: &mut dyn Observer,
+    ) -> Result<SwapOutcome, CoreError> {
         let start = Instant::now();
         let n = self.shape.cells();
         let d = D;
@@ -444,24 +384,44 @@ impl SwapOptimizer {
         };
         let total = if max_swaps == u64::MAX { 0 } else { max_swaps };
         proceed(observer.event(Event::Started { total }))?;
-        let mut values: Vec<[f32; D]> = super::energy::as_arrays(&self.initial_values());
+        let st = match resume {
+            Some(st) => st,
+            None => {
+                let values = self.initial_values();
+                let local = self
+                    .energy
+                    .local_energies(&super::energy::as_arrays::<D>(&values));
+                SwapState {
+                    energy: local.iter().sum(),
+                    values,
+                    local,
+                    rng: SplitMix64::new(self.seed, 0x5A_0002).state(),
+                    proposed: 0,
+                    accepted: 0,
+                    temperature: self.annealing.map(|a| a.start),
+                    trace: Vec::new(),
+                    elapsed: Duration::ZERO,
+                    next_checkpoint: Duration::ZERO,
+                }
+            }
+        };
+        let mut values: Vec<[f32; D]> = super::energy::as_arrays(&st.values);
         // Each cell's energy, so a proposal needs only the new values' terms.
-        let mut local = self.energy.local_energies(&values);
-        let mut energy: f64 = local.iter().sum();
+        let (mut local, mut energy) = (st.local, st.energy);
         let (mut buf_p, mut buf_q) = (Vec::new(), Vec::new());
         let mut strata = self
             .stratified_time
             .then(|| Strata::new(&self.shape, &self.space, &values));
-        let mut rng = SplitMix64::new(self.seed, 0x5A_0002);
+        let mut rng = SplitMix64::from_state(st.rng);
         let mut coords = vec![0usize; self.shape.ndim()];
-        let mut trace = Vec::new();
-        let (mut proposed, mut accepted) = (0u64, 0u64);
-        let mut temperature = self.annealing.map(|a| a.start);
-        let mut next_checkpoint = Duration::ZERO;
+        let mut trace = st.trace;
+        let (mut proposed, mut accepted) = (st.proposed, st.accepted);
+        let mut temperature = st.temperature;
+        let mut next_checkpoint = st.next_checkpoint;
         let slices = (n / s) as u64;
         loop {
             if proposed % 256 == 0 || proposed >= max_swaps {
-                let elapsed = start.elapsed();
+                let elapsed = st.elapsed + start.elapsed();
                 let done = proposed >= max_swaps
                     || self.time_budget.is_some_and(|t| elapsed >= t)
                     || self.energy_target.is_some_and(|e| energy <= e)
@@ -488,6 +448,21 @@ impl SwapOptimizer {
                 }
                 if done {
                     break;
+                }
+                if observer.wants_state() {
+                    let state = SwapState {
+                        values: values.iter().flatten().copied().collect(),
+                        local: local.clone(),
+                        energy,
+                        rng: rng.state(),
+                        proposed,
+                        accepted,
+                        temperature,
+                        trace: trace.clone(),
+                        elapsed,
+                        next_checkpoint,
+                    };
+                    proceed(observer.event(Event::State(ResumeState::Swap(state))))?;
                 }
             }
             if proposed > 0 && proposed % self.resync_every == 0 {
@@ -528,10 +503,10 @@ impl SwapOptimizer {
             if accept {
                 // Neighbours lose their term with the old value and gain the new one.
                 for &(r, w, t) in &buf_p {
-                    local[r] += (t - w * e.pair(&vp, &values[r])) as f64;
+                    local[r] += t as f64 - (w * e.pair(&vp, &values[r])) as f64;
                 }
                 for &(r, w, t) in &buf_q {
-                    local[r] += (t - w * e.pair(&vq, &values[r])) as f64;
+                    local[r] += t as f64 - (w * e.pair(&vq, &values[r])) as f64;
                 }
                 local[p] = a + pair;
                 local[q] = b + pair;
@@ -544,7 +519,7 @@ impl SwapOptimizer {
             }
         }
         proceed(observer.event(Event::Finished {
-            elapsed: start.elapsed(),
+            elapsed: st.elapsed + start.elapsed(),
         }))?;
         Ok(SwapOutcome {
             mask: VectorMask::new(self.shape.dims(), d, values.into_iter().flatten().collect())?,

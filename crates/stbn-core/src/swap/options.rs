@@ -42,6 +42,7 @@ pub struct Annealing {
 
 /// One point of the error-against-run-time trace.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Checkpoint {
     /// Time since the optimization started (initial values and energy included).
     pub elapsed: Duration,

@@ -6,89 +6,21 @@
 //! through [`dispatch`], compiled for AVX-512 or AVX2 where the CPU has them
 //! ([`super::simd`]); the ranks are the same on every path.
 
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
 use std::time::Instant;
 
 use super::simd::{Isa, Job, Portable, dispatch};
-use super::tree::{Cells, FLAG, LEAF, MinTree};
-use super::window::{SLACK, Scratch, Window};
+use super::tree::{Cells, FLAG, MinTree};
+use super::window::{Scratch, Window};
+use super::words::{Marks, Words};
 use super::{initial_cells, relax_limit, tie_keys};
 use crate::progress::proceed;
-use crate::{CoreError, Event, Observer, Phase, RankDomain, Ranks, VoidAndCluster};
+use crate::{
+    CoreError, Event, Observer, Phase, RankDomain, Ranks, ResumeState, VacState, VoidAndCluster,
+};
 
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
-
-/// Cell words, starting on a cache line (so a leaf block covers whole lines), followed by
-/// [`SLACK`] spare zero words for the window's padded rows.
-struct Words {
-    buf: Vec<u32>,
-    off: usize,
-    cells: usize,
-}
-
-impl Words {
-    fn zeroed(cells: usize) -> Self {
-        let buf = vec![0u32; cells + SLACK + 16];
-        let misalign = buf.as_ptr() as usize % 64;
-        let off = ((64 - misalign) % 64) / 4;
-        Self { buf, off, cells }
-    }
-
-    fn copy(&self) -> Self {
-        let mut w = Self::zeroed(self.cells);
-        w.all_mut().copy_from_slice(self.all());
-        w
-    }
-
-    /// The cells and the spare words.
-    #[inline(always)]
-    fn all(&self) -> &[u32] {
-        &self.buf[self.off..self.off + self.cells + SLACK]
-    }
-
-    #[inline(always)]
-    fn all_mut(&mut self) -> &mut [u32] {
-        &mut self.buf[self.off..self.off + self.cells + SLACK]
-    }
-}
-
-/// The blocks a window update touched (`touched`) and those among them whose tree winner
-/// changed energy (`dirty`). A block may be listed twice; repairing it again is a no-op.
-struct Marks {
-    touched: Vec<u32>,
-    dirty: Vec<u32>,
-}
-
-impl Marks {
-    fn new() -> Self {
-        Self {
-            touched: Vec::with_capacity(256),
-            dirty: Vec::with_capacity(256),
-        }
-    }
-
-    /// Marks every block of the run `s..e` as touched, and as dirty if `grow`'s winner of
-    /// the block lies in the run.
-    #[inline(always)]
-    fn run<const TOUCHED: bool>(&mut self, grow: &MinTree, s: usize, e: usize) {
-        for b in s / LEAF..=(e - 1) / LEAF {
-            if TOUCHED {
-                self.touched.push(b as u32);
-            }
-            let a = grow.block_arg(b);
-            if a >= s && a < e {
-                self.dirty.push(b as u32);
-            }
-        }
-    }
-
-    #[inline(always)]
-    fn clear(&mut self) {
-        self.touched.clear();
-        self.dirty.clear();
-    }
-}
 
 /// Relaxation: one array of words, both trees, cells moving both ways.
 struct Relax<'a, I> {
@@ -241,9 +173,27 @@ impl VoidAndCluster {
     /// Ranks every cell. Deterministic: the same configuration and seed give the same ranks
     /// on every machine (phases 1 and 2 run on two threads, on separate copies).
     pub fn generate(&self, observer: &mut dyn Observer) -> Result<Ranks, CoreError> {
+        self.run(None, observer)
+    }
+
+    /// Continues the run that sent `state` (same configuration) to the ranks it would have
+    /// given; a state from another configuration is refused.
+    pub fn resume(&self, state: VacState, observer: &mut dyn Observer) -> Result<Ranks, CoreError> {
+        self.run(Some(state), observer)
+    }
+
+    fn run(
+        &self,
+        resume: Option<VacState>,
+        observer: &mut dyn Observer,
+    ) -> Result<Ranks, CoreError> {
         let start = Instant::now();
         let n = self.shape.cells();
         let total = n as u64;
+        let ones = self.initial_ones();
+        if let Some(st) = &resume {
+            st.check(n, ones, self.kernel.max_energy)?;
+        }
         proceed(observer.event(Event::Started { total }))?;
         proceed(observer.event(Event::Phase(Phase::InitialPattern)))?;
         if n == 1 {
@@ -254,59 +204,100 @@ impl VoidAndCluster {
         }
         let win = Window::new(&self.shape, &self.kernel);
         let tie = tie_keys(n, self.seed);
-        let ones = self.initial_ones();
-        let relax = dispatch(Relaxation {
-            config: self,
-            win: &win,
-            tie: &tie,
-            ones,
-            observer: &mut *observer,
-        })?;
-
-        let mut ranks = vec![u32::MAX; n];
         let cancel = AtomicBool::new(false);
-        let removed = AtomicU64::new(0);
-        let (words, voids, clusters) = relax;
-        let cluster_words = words.copy();
-        let result = std::thread::scope(|s| {
-            let phase1 = s.spawn(|| {
-                dispatch(RemoveClusters {
+        let (order, mut ranks) = match resume {
+            Some(st) => {
+                let mut words = Words::zeroed(n);
+                words.all_mut()[..n].copy_from_slice(&st.words);
+                let order: Vec<AtomicU32> = st.order.iter().map(|&c| AtomicU32::new(c)).collect();
+                let removed = AtomicU64::new(ones as u64);
+                let mut ranks = st.ranks;
+                dispatch(FillVoids {
+                    config: self,
                     win: &win,
                     tie: &tie,
-                    words: cluster_words,
-                    tree: clusters,
-                    ones,
+                    words,
+                    tree: None,
+                    ranks: &mut ranks,
+                    from: st.next_rank as usize,
+                    second_half: st.second_half,
+                    order: &order,
+                    observer,
                     cancel: &cancel,
                     removed: &removed,
-                })
-            });
-            let r = dispatch(FillVoids {
-                config: self,
-                win: &win,
-                tie: &tie,
-                words,
-                tree: voids,
-                ranks: &mut ranks,
-                ones,
-                observer,
-                cancel: &cancel,
-                removed: &removed,
-            });
-            if r.is_err() {
-                cancel.store(true, Ordering::Relaxed);
+                })?;
+                (order, ranks)
             }
-            let order = phase1.join().expect("phase 1 thread panicked");
-            r.map(|()| order)
-        })?;
-        let order = result.ok_or(CoreError::Cancelled)?;
-        for (k, &c) in order.iter().enumerate() {
-            ranks[c as usize] = (ones - 1 - k) as u32;
+            None => self.run_all(&win, &tie, ones, &cancel, observer)?,
+        };
+        for (k, c) in order.iter().enumerate() {
+            ranks[c.load(Ordering::Relaxed) as usize] = (ones - 1 - k) as u32;
         }
         proceed(observer.event(Event::Progress { done: total, total }))?;
         proceed(observer.event(Event::Finished {
             elapsed: start.elapsed(),
         }))?;
         Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
+    }
+
+    /// Relaxation, then phase 1 on a second thread beside phases 2 and 3: the removal order
+    /// and the ranks of phases 2 and 3.
+    fn run_all(
+        &self,
+        win: &Window,
+        tie: &[u32],
+        ones: usize,
+        cancel: &AtomicBool,
+        observer: &mut dyn Observer,
+    ) -> Result<(Vec<AtomicU32>, Vec<u32>), CoreError> {
+        let n = tie.len();
+        let (words, voids, clusters) = dispatch(Relaxation {
+            config: self,
+            win,
+            tie,
+            ones,
+            observer: &mut *observer,
+        })?;
+        let mut ranks = vec![u32::MAX; n];
+        let removed = AtomicU64::new(0);
+        let order: Vec<AtomicU32> = (0..ones).map(|_| AtomicU32::new(0)).collect();
+        let cluster_words = words.copy();
+        let complete = std::thread::scope(|s| {
+            let phase1 = s.spawn(|| {
+                dispatch(RemoveClusters {
+                    win,
+                    tie,
+                    words: cluster_words,
+                    tree: clusters,
+                    order: &order,
+                    cancel,
+                    removed: &removed,
+                })
+            });
+            let r = dispatch(FillVoids {
+                config: self,
+                win,
+                tie,
+                words,
+                tree: Some(voids),
+                ranks: &mut ranks,
+                from: ones,
+                second_half: false,
+                order: &order,
+                observer,
+                cancel,
+                removed: &removed,
+            });
+            if r.is_err() {
+                cancel.store(true, Ordering::Relaxed);
+            }
+            let complete = phase1.join().expect("phase 1 thread panicked");
+            r.map(|()| complete)
+        })?;
+        if !complete {
+            return Err(CoreError::Cancelled);
+        }
+        Ok((order, ranks))
     }
 
     /// The initial pattern, relaxed by moving the tightest cluster to the largest void until
@@ -346,24 +337,28 @@ impl VoidAndCluster {
         Ok((st.words, st.voids, st.clusters))
     }
 
-    /// Phases 2 and 3 on the calling thread.
+    /// Phases 2 and 3 on the calling thread, from rank `from` on; sends its state when the
+    /// observer wants it, once phase 1 (`order`) is complete.
     #[inline(always)]
     fn fill_voids<I: Isa>(
         &self,
         mut search: Search<'_, I, false>,
         ranks: &mut [u32],
-        ones: usize,
+        from: usize,
+        mut second_half: bool,
+        phase1: Phase1<'_>,
         observer: &mut dyn Observer,
-        cancel: &AtomicBool,
-        removed: &AtomicU64,
     ) -> Result<(), CoreError> {
         let n = ranks.len();
         let total = n as u64;
         let half = n / 2;
+        let ones = phase1.order.len();
         let non_toroidal = self.shape.toroidal().iter().any(|t| !t);
         proceed(observer.event(Event::Phase(Phase::FillVoids)))?;
-        let mut second_half = false;
-        for rank in ones..n {
+        if second_half {
+            proceed(observer.event(Event::Phase(Phase::SecondHalf)))?;
+        }
+        for rank in from..n {
             if !second_half && rank >= half {
                 second_half = true;
                 proceed(observer.event(Event::Phase(Phase::SecondHalf)))?;
@@ -377,13 +372,31 @@ impl VoidAndCluster {
                 }
             }
             if rank % REPORT_EVERY == 0 {
-                if cancel.load(Ordering::Relaxed) {
+                if phase1.cancel.load(Ordering::Relaxed) {
                     return Err(CoreError::Cancelled);
                 }
-                let done = (rank - ones) as u64 + removed.load(Ordering::Relaxed);
+                let done = (rank - ones) as u64 + phase1.removed.load(Ordering::Relaxed);
                 proceed(observer.event(Event::Progress { done, total }))?;
                 if observer.wants_snapshot() {
                     proceed(observer.event(Event::Snapshot { ranks }))?;
+                }
+                if observer.wants_state() {
+                    // Phase 1 (a tenth of the ranks, on its own thread) finishes first.
+                    while phase1.removed.load(Ordering::Acquire) < ones as u64 {
+                        std::thread::yield_now();
+                    }
+                    let state = VacState {
+                        order: phase1
+                            .order
+                            .iter()
+                            .map(|c| c.load(Ordering::Relaxed))
+                            .collect(),
+                        words: search.words.all()[..n].to_vec(),
+                        ranks: ranks.to_vec(),
+                        next_rank: rank as u64,
+                        second_half,
+                    };
+                    proceed(observer.event(Event::State(ResumeState::VoidAndCluster(state))))?;
                 }
             }
             let v = search.best().expect("a candidate remains while ranks do");
@@ -394,28 +407,32 @@ impl VoidAndCluster {
     }
 }
 
-/// Phase 1: removal order of the initial pattern's cells, or `None` if cancelled.
+/// Phase 1's shared progress: the removal order (written by phase 1), how much of it is
+/// written (published with release ordering), and the cancel flag.
+#[derive(Clone, Copy)]
+struct Phase1<'a> {
+    order: &'a [AtomicU32],
+    removed: &'a AtomicU64,
+    cancel: &'a AtomicBool,
+}
+
+/// Phase 1: writes the removal order of the initial pattern's cells; false if cancelled.
 #[inline(always)]
-fn remove_clusters<I: Isa>(
-    mut search: Search<'_, I, true>,
-    ones: usize,
-    cancel: &AtomicBool,
-    removed: &AtomicU64,
-) -> Option<Vec<u32>> {
-    let mut order = Vec::with_capacity(ones);
+fn remove_clusters<I: Isa>(mut search: Search<'_, I, true>, phase1: Phase1<'_>) -> bool {
+    let ones = phase1.order.len();
     for k in 0..ones {
         if k % REPORT_EVERY == 0 {
-            if cancel.load(Ordering::Relaxed) {
-                return None;
+            if phase1.cancel.load(Ordering::Relaxed) {
+                return false;
             }
-            removed.store(k as u64, Ordering::Relaxed);
+            phase1.removed.store(k as u64, Ordering::Release);
         }
         let c = search.best().expect("a candidate remains while ranks do");
-        order.push(c as u32);
+        phase1.order[k].store(c as u32, Ordering::Relaxed);
         search.take(c);
     }
-    removed.store(ones as u64, Ordering::Relaxed);
-    Some(order)
+    phase1.removed.store(ones as u64, Ordering::Release);
+    true
 }
 
 /// [`VoidAndCluster::relax`] as a [`Job`].
@@ -436,15 +453,17 @@ impl Job for Relaxation<'_> {
     }
 }
 
-/// [`VoidAndCluster::fill_voids`] as a [`Job`].
+/// [`VoidAndCluster::fill_voids`] as a [`Job`]; without a tree, one is built (resuming).
 struct FillVoids<'s> {
     config: &'s VoidAndCluster,
     win: &'s Window,
     tie: &'s [u32],
     words: Words,
-    tree: MinTree,
+    tree: Option<MinTree>,
     ranks: &'s mut [u32],
-    ones: usize,
+    from: usize,
+    second_half: bool,
+    order: &'s [AtomicU32],
     observer: &'s mut dyn Observer,
     cancel: &'s AtomicBool,
     removed: &'s AtomicU64,
@@ -454,13 +473,25 @@ impl Job for FillVoids<'_> {
     type Out = Result<(), CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
+        let tree = self.tree.unwrap_or_else(|| {
+            let at = Cells {
+                words: self.words.all(),
+                tie: self.tie,
+            };
+            MinTree::build(isa, self.words.cells, 0, at)
+        });
+        let phase1 = Phase1 {
+            order: self.order,
+            removed: self.removed,
+            cancel: self.cancel,
+        };
         self.config.fill_voids(
-            Search::new(isa, self.win, self.tie, self.words, self.tree),
+            Search::new(isa, self.win, self.tie, self.words, tree),
             self.ranks,
-            self.ones,
+            self.from,
+            self.second_half,
+            phase1,
             self.observer,
-            self.cancel,
-            self.removed,
         )
     }
 }
@@ -471,17 +502,22 @@ struct RemoveClusters<'s> {
     tie: &'s [u32],
     words: Words,
     tree: MinTree,
-    ones: usize,
+    order: &'s [AtomicU32],
     cancel: &'s AtomicBool,
     removed: &'s AtomicU64,
 }
 
 impl Job for RemoveClusters<'_> {
-    type Out = Option<Vec<u32>>;
+    type Out = bool;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
         let search = Search::new(isa, self.win, self.tie, self.words, self.tree);
-        remove_clusters(search, self.ones, self.cancel, self.removed)
+        let phase1 = Phase1 {
+            order: self.order,
+            removed: self.removed,
+            cancel: self.cancel,
+        };
+        remove_clusters(search, phase1)
     }
 }
 

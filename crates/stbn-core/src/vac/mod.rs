@@ -21,6 +21,7 @@ mod simd;
 mod tree;
 mod vector_polish;
 mod window;
+mod words;
 
 pub use fast::incremental_energy;
 pub use polish::{PolishBudget, PolishOutcome, fast_loss, swap_delta};

@@ -1,0 +1,217 @@
+//! `--checkpoint FILE`: the generator's observer that saves the run's state every
+//! `--checkpoint-every`, and `stbn resume FILE`, which continues a saved run with its
+//! original arguments, in its original folder, to the bytes an uninterrupted run writes.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use clap::Parser;
+use stbn_core::{Event, Flow, Observer, ResumeState};
+use stbn_io::RunCheckpoint;
+
+use crate::args::{Cli, Command, GenerateArgs, ResumeArgs};
+use crate::error::{CliError, input, output};
+use crate::progress::Bar;
+
+/// Where a run starts: afresh from this process's command line, or from a checkpoint.
+pub enum Start {
+    Fresh,
+    Resumed(RunCheckpoint),
+}
+
+/// A checkpoint whose state is of the other generator than its arguments ask for.
+pub fn mismatched() -> CliError {
+    CliError::Usage(
+        "the checkpoint's state is of another generator than its arguments ask for".into(),
+    )
+}
+
+/// `stbn resume FILE`.
+pub fn resume(a: &ResumeArgs) -> Result<(), CliError> {
+    let ck = stbn_io::read_checkpoint(&a.file, a.memory_limit).map_err(input)?;
+    std::env::set_current_dir(&ck.cwd).map_err(|e| {
+        CliError::Usage(format!(
+            "{}: the run's folder {} cannot be entered ({e})",
+            a.file.display(),
+            ck.cwd
+        ))
+    })?;
+    let argv = std::iter::once("stbn".to_string()).chain(ck.args.iter().cloned());
+    let cli = Cli::try_parse_from(argv).map_err(|e| {
+        let first = e.render().to_string();
+        CliError::Usage(format!(
+            "{}: the saved arguments do not parse: {}",
+            a.file.display(),
+            first.lines().next().unwrap_or_default()
+        ))
+    })?;
+    let Command::Generate(g) = cli.command else {
+        return Err(CliError::Usage(format!(
+            "{}: the saved command is not `stbn generate`",
+            a.file.display()
+        )));
+    };
+    if g.checkpoint.checkpoint.is_none() {
+        return Err(CliError::Usage(format!(
+            "{}: the saved arguments have no --checkpoint",
+            a.file.display()
+        )));
+    }
+    match &ck.state {
+        Some(s) => {
+            let (done, total) = s.progress();
+            let of = if total > 0 {
+                format!(" of {total}")
+            } else {
+                String::new()
+            };
+            let unit = match s {
+                ResumeState::VoidAndCluster(_) => "ranks",
+                ResumeState::Swap(_) => "swaps proposed",
+            };
+            outln!(
+                "resuming `stbn {}`: {done}{of} {unit} done",
+                ck.args.join(" ")
+            );
+        }
+        None => outln!(
+            "resuming `stbn {}`: no state saved yet, starting again",
+            ck.args.join(" ")
+        ),
+    }
+    crate::generate::run(&g, Start::Resumed(ck))
+}
+
+/// The run's observer: the progress bar, plus saving states to `--checkpoint` when due.
+pub struct Saver {
+    pub bar: Bar,
+    to: Option<Target>,
+    state: Option<ResumeState>,
+    error: Option<CliError>,
+}
+
+struct Target {
+    path: PathBuf,
+    every: Duration,
+    last: Instant,
+    cwd: String,
+    args: Vec<String>,
+}
+
+impl Saver {
+    /// Checks that the checkpoint can be written (writing the first one, with no state, on a
+    /// fresh run) before anything is generated.
+    pub fn new(args: &GenerateArgs, start: Start) -> Result<Self, CliError> {
+        let bar = Bar::new(args.output.quiet);
+        let Some(path) = args.checkpoint.checkpoint.clone() else {
+            return Ok(Self {
+                bar,
+                to: None,
+                state: None,
+                error: None,
+            });
+        };
+        let (cwd, argv, state) = match start {
+            Start::Resumed(ck) => (ck.cwd, ck.args, ck.state),
+            Start::Fresh => {
+                let (cwd, argv) = invocation()?;
+                let first = RunCheckpoint {
+                    cwd: cwd.clone(),
+                    args: argv.clone(),
+                    state: None,
+                };
+                stbn_io::write_checkpoint(&path, &first).map_err(|e| {
+                    CliError::Usage(format!("--checkpoint: {e}; expected a writable file"))
+                })?;
+                (cwd, argv, None)
+            }
+        };
+        Ok(Self {
+            bar,
+            to: Some(Target {
+                path,
+                every: args.checkpoint.checkpoint_every,
+                last: Instant::now(),
+                cwd,
+                args: argv,
+            }),
+            state,
+            error: None,
+        })
+    }
+
+    /// The saved state to continue from, if any (once).
+    pub fn take_state(&mut self) -> Option<ResumeState> {
+        self.state.take()
+    }
+
+    /// The generator's result, with a failed checkpoint write named instead of "cancelled".
+    pub fn result<T>(&mut self, r: Result<T, stbn_core::CoreError>) -> Result<T, CliError> {
+        self.bar.finish();
+        match (r, self.error.take()) {
+            (Err(_), Some(e)) => Err(e),
+            (r, _) => Ok(r?),
+        }
+    }
+
+    /// After the outputs are written: the checkpoint has served and is removed.
+    pub fn done(self) {
+        if let Some(t) = self.to {
+            let _ = std::fs::remove_file(&t.path);
+        }
+    }
+}
+
+/// This process's folder and arguments, as a resume needs them.
+fn invocation() -> Result<(String, Vec<String>), CliError> {
+    let utf8 = |s: std::ffi::OsString| {
+        s.into_string().map_err(|s| {
+            CliError::Usage(format!(
+                "--checkpoint: {} is not UTF-8; a checkpoint stores the command line as text",
+                s.to_string_lossy()
+            ))
+        })
+    };
+    let cwd = std::env::current_dir()
+        .map_err(|e| CliError::Failed(format!("the current folder: {e}")))?;
+    let cwd = utf8(cwd.into_os_string())?;
+    let args = std::env::args_os()
+        .skip(1)
+        .map(utf8)
+        .collect::<Result<_, _>>()?;
+    Ok((cwd, args))
+}
+
+impl Observer for Saver {
+    fn event(&mut self, event: Event<'_>) -> Flow {
+        let Event::State(state) = event else {
+            return self.bar.event(event);
+        };
+        let Some(t) = &mut self.to else {
+            return Flow::Continue;
+        };
+        let ck = RunCheckpoint {
+            cwd: t.cwd.clone(),
+            args: t.args.clone(),
+            state: Some(state),
+        };
+        t.last = Instant::now();
+        match stbn_io::write_checkpoint(&t.path, &ck) {
+            Ok(()) => Flow::Continue,
+            Err(e) => {
+                self.error = Some(output(e));
+                Flow::Cancel
+            }
+        }
+    }
+
+    fn wants_snapshot(&self) -> bool {
+        self.bar.wants_snapshot()
+    }
+
+    fn wants_state(&self) -> bool {
+        self.to
+            .as_ref()
+            .is_some_and(|t| t.last.elapsed() >= t.every)
+    }
+}

@@ -1,0 +1,75 @@
+//! The cell words of a search and the blocks an update marked for repair.
+
+use super::tree::{LEAF, MinTree};
+use super::window::SLACK;
+
+/// Cell words, starting on a cache line (so a leaf block covers whole lines), followed by
+/// [`SLACK`] spare zero words for the window's padded rows.
+pub(super) struct Words {
+    buf: Vec<u32>,
+    off: usize,
+    pub(super) cells: usize,
+}
+
+impl Words {
+    pub(super) fn zeroed(cells: usize) -> Self {
+        let buf = vec![0u32; cells + SLACK + 16];
+        let misalign = buf.as_ptr() as usize % 64;
+        let off = ((64 - misalign) % 64) / 4;
+        Self { buf, off, cells }
+    }
+
+    pub(super) fn copy(&self) -> Self {
+        let mut w = Self::zeroed(self.cells);
+        w.all_mut().copy_from_slice(self.all());
+        w
+    }
+
+    /// The cells and the spare words.
+    #[inline(always)]
+    pub(super) fn all(&self) -> &[u32] {
+        &self.buf[self.off..self.off + self.cells + SLACK]
+    }
+
+    #[inline(always)]
+    pub(super) fn all_mut(&mut self) -> &mut [u32] {
+        &mut self.buf[self.off..self.off + self.cells + SLACK]
+    }
+}
+
+/// The blocks a window update touched (`touched`) and those among them whose tree winner
+/// changed energy (`dirty`). A block may be listed twice; repairing it again is a no-op.
+pub(super) struct Marks {
+    pub(super) touched: Vec<u32>,
+    pub(super) dirty: Vec<u32>,
+}
+
+impl Marks {
+    pub(super) fn new() -> Self {
+        Self {
+            touched: Vec::with_capacity(256),
+            dirty: Vec::with_capacity(256),
+        }
+    }
+
+    /// Marks every block of the run `s..e` as touched, and as dirty if `grow`'s winner of
+    /// the block lies in the run.
+    #[inline(always)]
+    pub(super) fn run<const TOUCHED: bool>(&mut self, grow: &MinTree, s: usize, e: usize) {
+        for b in s / LEAF..=(e - 1) / LEAF {
+            if TOUCHED {
+                self.touched.push(b as u32);
+            }
+            let a = grow.block_arg(b);
+            if a >= s && a < e {
+                self.dirty.push(b as u32);
+            }
+        }
+    }
+
+    #[inline(always)]
+    pub(super) fn clear(&mut self) {
+        self.touched.clear();
+        self.dirty.clear();
+    }
+}
