@@ -208,7 +208,7 @@ pub struct SwapArgs {
     /// Stop once the energy is at or below this.
     #[arg(long, allow_hyphen_values = true)]
     pub energy_target: Option<f64>,
-    /// Write (elapsed, swaps, accepted, energy) checkpoints to this CSV.
+    /// Write (elapsed, swaps, accepted, energy) trace points (error against run time) to this CSV.
     #[arg(long)]
     pub trace: Option<PathBuf>,
     /// σ of the value term.

@@ -51,7 +51,7 @@ pub use kernel::Truncation;
 pub use mask::ScalarMask;
 pub use progress::{Event, Flow, Observer, Phase, Silent};
 pub use ranks::{F32_DISTINCT_LEVELS, RankDomain, Ranks};
-pub use resume::{ResumeState, SwapState, VacState};
+pub use resume::{ResumeState, STATE_BYTES_PER_CELL, SwapState, VacState};
 pub use sampling::Spread;
 pub use shape::{AXIS_NAMES, MAX_CELLS, Shape, axis_index, axis_name, parse_size};
 pub use vector_mask::VectorMask;

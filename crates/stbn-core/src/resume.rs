@@ -12,6 +12,10 @@ use std::time::Duration;
 use crate::CoreError;
 use crate::swap::Checkpoint;
 
+/// Bytes per cell a void-and-cluster state adds while it is saved (its copies of the words
+/// and ranks, and one array's encoding at a time), beyond [`crate::BYTES_PER_CELL`].
+pub const STATE_BYTES_PER_CELL: u64 = 12;
+
 /// A void-and-cluster run after phase 1, during phases 2 and 3.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]

@@ -5,7 +5,7 @@
 //! its CRC-32 (u32), all little-endian, then the payload: a [`RunCheckpoint`] in postcard's
 //! serde encoding. Written atomically (a reader sees the previous checkpoint or the new one).
 
-use std::io::Write;
+use std::io::{Seek, SeekFrom, Write};
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -32,20 +32,47 @@ pub struct RunCheckpoint {
     pub state: Option<ResumeState>,
 }
 
-/// Writes `checkpoint` to `path`, replacing the previous one atomically.
+/// Writes `checkpoint` to `path`, replacing the previous one atomically. The payload is
+/// streamed to the file (no second copy of the state in memory), then the header written.
 pub fn write_checkpoint(path: &Path, checkpoint: &RunCheckpoint) -> Result<(), IoError> {
-    let payload = postcard::to_stdvec(checkpoint)
-        .map_err(|e| IoError::format(path, format!("cannot encode the checkpoint: {e}")))?;
     write_atomic(path, |w| {
+        let io = |e: std::io::Error| IoError::io(path, e);
+        w.write_all(&[0; HEADER]).map_err(io)?;
+        let mut sum = Summing {
+            inner: &mut *w,
+            crc: crc32fast::Hasher::new(),
+            len: 0,
+        };
+        postcard::to_io(checkpoint, &mut sum)
+            .map_err(|e| IoError::format(path, format!("cannot write the checkpoint: {e}")))?;
+        let (len, crc) = (sum.len, sum.crc.finalize());
         let mut head = Vec::with_capacity(HEADER);
         head.extend_from_slice(CHECKPOINT_MAGIC);
         head.extend_from_slice(&CHECKPOINT_VERSION.to_le_bytes());
-        head.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        head.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
-        w.write_all(&head)
-            .and_then(|()| w.write_all(&payload))
-            .map_err(|e| IoError::io(path, e))
+        head.extend_from_slice(&len.to_le_bytes());
+        head.extend_from_slice(&crc.to_le_bytes());
+        w.seek(SeekFrom::Start(0)).map_err(io)?;
+        w.write_all(&head).map_err(io)
     })
+}
+
+/// A writer that counts and checksums what passes through it.
+struct Summing<W> {
+    inner: W,
+    crc: crc32fast::Hasher,
+    len: u64,
+}
+
+impl<W: Write> Write for Summing<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.crc.update(&buf[..n]);
+        self.len += n as u64;
+        Ok(n)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
 }
 
 /// Reads a checkpoint, refusing files above `memory_limit` bytes before reading them, and

@@ -130,5 +130,17 @@ pub fn configure(
         b = b.non_toroidal(axis);
     }
     let format = output_format(args, content)?;
-    Ok((b.build()?, format))
+    let config = b.build()?;
+    if args.checkpoint.checkpoint.is_some() {
+        let per_cell = stbn_core::BYTES_PER_CELL + stbn_core::STATE_BYTES_PER_CELL;
+        let needed = (config.shape().cells() as u64).saturating_mul(per_cell);
+        if needed > args.output.memory_limit {
+            return Err(CliError::Usage(format!(
+                "generating this shape with --checkpoint needs about {} ({per_cell} bytes per cell), above the limit of {}",
+                bytesize::ByteSize(needed),
+                bytesize::ByteSize(args.output.memory_limit)
+            )));
+        }
+    }
+    Ok((config, format))
 }
