@@ -11,6 +11,7 @@ use stbn_core::{Ranks, ScalarMask};
 
 use crate::generation::{Generation, LiveStatus};
 use crate::jobs::Jobs;
+use crate::live::Live;
 use crate::panels;
 use crate::settings::Settings;
 use crate::view::Plane;
@@ -35,6 +36,7 @@ pub struct Inspector {
     pub(crate) plane: Plane,
     pub(crate) jobs: Jobs,
     pub(crate) generation: Option<Generation>,
+    pub(crate) live: Live,
     pub(crate) error: Option<String>,
     pub(crate) notice: Option<String>,
     pub(crate) open_dialog: Option<String>,
@@ -67,6 +69,7 @@ impl Inspector {
             plane: Plane::default_for(&[1, 1]),
             jobs: Jobs::default(),
             generation: None,
+            live: Live::default(),
             error: None,
             notice: None,
             open_dialog: None,
@@ -144,6 +147,11 @@ impl Inspector {
         self.jobs.running()
     }
 
+    /// Live refreshes started during generations, and the cells ranked in the last one.
+    pub fn live_refreshes(&self) -> (u64, usize) {
+        (self.live.refreshes, self.live.ranked.0)
+    }
+
     pub(crate) fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
         self.plane.fit(mask.dims());
         let mask = Arc::new(mask);
@@ -196,12 +204,16 @@ impl Inspector {
             if g.status == LiveStatus::Running {
                 ctx.request_repaint_after(Duration::from_millis(100));
             }
+            if Live::follows(Some(g)) {
+                self.live.update(g, self.settings.live_view);
+            }
             if let Some((mask, ranks)) = g.result.take() {
                 let name = format!("generated {}", self.settings.generator.kind.label());
                 self.show_mask(name, mask, ranks);
             }
         }
         self.jobs.poll();
+        self.live.jobs.poll();
         if std::mem::take(&mut self.start_pending) {
             self.start_generation(ctx);
         }
@@ -219,12 +231,8 @@ impl Inspector {
         if self.settings.panels.generate {
             panels::generate::show(self, ui);
         }
-        panels::slice::show(self, ui);
+        egui::CentralPanel::default().show(ui, |ui| crate::dashboard::show(self, ui));
         panels::open_dialog::show(self, &ctx);
-        panels::dft::show(self, &ctx);
-        panels::spectrum::show(self, &ctx);
-        panels::histogram::show(self, &ctx);
-        panels::convergence::show(self, &ctx);
     }
 }
 

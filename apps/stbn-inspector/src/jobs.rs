@@ -68,6 +68,8 @@ pub struct Jobs {
     mask: Option<Arc<ScalarMask>>,
     pending: HashMap<JobKind, Receiver<JobResult>>,
     done: HashMap<JobKind, JobResult>,
+    /// Results for an earlier mask, shown until this mask's arrive (live views).
+    previous: HashMap<JobKind, JobResult>,
 }
 
 impl Jobs {
@@ -76,6 +78,16 @@ impl Jobs {
         self.mask = mask;
         self.pending.clear();
         self.done.clear();
+        self.previous.clear();
+    }
+
+    /// Works on `mask` from now on, answering with the results of the mask before until
+    /// its own are done (a view following a generation does not flicker).
+    pub fn replace_mask_keeping_results(&mut self, mask: Arc<ScalarMask>) {
+        self.mask = Some(mask);
+        self.pending.clear();
+        let done = std::mem::take(&mut self.done);
+        self.previous.extend(done);
     }
 
     /// The result of `kind`, starting it if needed; `None` while it runs.
@@ -93,7 +105,7 @@ impl Jobs {
             });
             self.pending.insert(kind, rx);
         }
-        self.done.get(&kind)
+        self.done.get(&kind).or_else(|| self.previous.get(&kind))
     }
 
     /// Moves finished results in; never blocks.

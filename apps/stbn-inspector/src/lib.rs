@@ -6,8 +6,10 @@
 //! state (the mask, jobs, the running generation).
 
 mod app;
+mod dashboard;
 mod generation;
 mod jobs;
+mod live;
 mod panels;
 mod settings;
 pub mod view;
@@ -34,5 +36,7 @@ pub fn install_fonts(ctx: &egui::Context) {
     }
     ctx.set_fonts(fonts);
 }
+pub use dashboard::{Pane, default_layout, is_visible};
 pub use generation::{GenKind, LiveStatus};
+pub use live::{LIVE_EVERY, LiveView};
 pub use settings::{GeneratorSettings, Panels, Settings};

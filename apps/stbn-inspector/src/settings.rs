@@ -6,6 +6,8 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 
 use crate::GenKind;
+use crate::dashboard::Pane;
+use crate::live::LiveView;
 
 /// Persisted settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -17,8 +19,14 @@ pub struct Settings {
     pub panels: Panels,
     /// The generation panel's fields.
     pub generator: GeneratorSettings,
-    /// Nearest-neighbour zoom of the slice view.
+    /// The dashboard's tiles and their arrangement.
+    pub layout: egui_tiles::Tree<Pane>,
+    /// Fit the slice to its tile (else `zoom`).
+    pub fit: bool,
+    /// Nearest-neighbour zoom of the slice view when not fitted.
     pub zoom: f32,
+    /// What the live views analyse during a generation.
+    pub live_view: LiveView,
     /// Show the slice 2×2 tiled (seams).
     pub tile: bool,
     /// Show the point set below the threshold instead of the values.
@@ -37,7 +45,10 @@ impl Default for Settings {
             recent: Vec::new(),
             panels: Panels::default(),
             generator: GeneratorSettings::default(),
+            layout: crate::dashboard::default_layout(),
+            fit: true,
             zoom: 3.0,
+            live_view: LiveView::Pattern,
             tile: false,
             show_points: false,
             threshold: 0.1,
@@ -56,7 +67,7 @@ impl Settings {
     }
 }
 
-/// Open panels.
+/// Which panels are shown (the tiles of the dashboard, and the generation side panel).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Panels {
@@ -76,10 +87,10 @@ impl Default for Panels {
     fn default() -> Self {
         Self {
             generate: true,
-            dft: false,
-            spectrum: false,
-            histogram: false,
-            convergence: false,
+            dft: true,
+            spectrum: true,
+            histogram: true,
+            convergence: true,
         }
     }
 }

@@ -1,60 +1,14 @@
 //! The inspector driven through egui_kittest: open a mask, move the slice slider, switch to
 //! the DFT view, start and cancel a live generation, open a corrupt file.
 
-use std::path::PathBuf;
-use std::time::{Duration, Instant};
+mod common;
 
+use std::time::Duration;
+
+use common::{harness, small_mask, step_until, temp};
 use eframe::egui;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use stbn_inspector::{GenKind, Inspector, LiveStatus, Settings};
-
-fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("stbn-inspector-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// A 16×16×4 STBN mask written as PNG slices with a manifest.
-fn small_mask(dir: &std::path::Path) -> PathBuf {
-    let ranks = stbn_core::VoidAndClusterBuilder::new(&[16, 16, 4])
-        .build()
-        .unwrap()
-        .generate(&mut stbn_core::Silent)
-        .unwrap();
-    let out = dir.join("mask");
-    let format = stbn_io::Format::PNG8;
-    let files = stbn_io::write_ranks(&out, "m", &ranks, format).unwrap();
-    stbn_io::Manifest::new(
-        "scalar",
-        &[16, 16, 4],
-        stbn_io::Content::Ranks,
-        format,
-        files,
-    )
-    .write(&out.join(stbn_io::MANIFEST_NAME))
-    .unwrap();
-    out
-}
-
-fn harness(app: Inspector) -> Harness<'static, Inspector> {
-    Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_context_setup(stbn_inspector::install_fonts)
-        .build_ui_state(|ui, app: &mut Inspector| app.show(ui), app)
-}
-
-/// Steps until `done` holds (workers finish on their own threads), at most `limit`.
-fn step_until(h: &mut Harness<'_, Inspector>, limit: Duration, done: impl Fn(&Inspector) -> bool) {
-    let start = Instant::now();
-    while !done(h.state()) {
-        assert!(start.elapsed() < limit, "timed out");
-        h.step();
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    h.step();
-}
 
 #[test]
 fn open_a_mask_move_the_slider_and_see_the_slice_change() {
@@ -85,15 +39,17 @@ fn the_dft_view_computes_off_the_ui_thread_and_shows_its_images() {
     app.open(&path);
     let mut h = harness(app);
     step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
-    assert!(h.query_by_label("DFT XY").is_none());
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "DFT")
-        .click();
-    h.run_steps(3);
+    // Every tile is open by default: the DFT planes compute on their threads and show.
     h.get_by_label("DFT XY");
-    step_until(&mut h, Duration::from_secs(10), |a| a.jobs_running() == 0);
+    step_until(&mut h, Duration::from_secs(20), |a| a.jobs_running() == 0);
     h.get_by_label("DFT XZ");
     h.get_by_label("DFT YZ");
     assert!(h.query_by_label_contains("computing").is_none());
+    // The toolbar's toggle hides the tile.
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "DFT")
+        .click();
+    h.run_steps(3);
+    assert!(h.query_by_label("DFT XY").is_none());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

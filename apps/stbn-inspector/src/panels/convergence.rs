@@ -7,47 +7,42 @@ use egui_plot::{Legend, Line, Plot};
 use crate::Inspector;
 use crate::jobs::{JobKind, JobResult};
 
-pub fn show(app: &mut Inspector, ctx: &egui::Context) {
-    let mut open = app.settings.panels.convergence;
-    egui::Window::new("Convergence")
-        .open(&mut open)
-        .show(ctx, |ui| {
-            if app.shown.is_none() {
-                ui.label("no mask");
-                return;
+pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
+    if app.shown.is_none() {
+        ui.label("no mask");
+        return;
+    }
+    let repaint = Inspector::repaint(ui.ctx());
+    match app.jobs.request(JobKind::Convergence, repaint) {
+        None => super::computing(ui, "convergence against baselines"),
+        Some(JobResult::Convergence(curves)) => {
+            let h = ((ui.available_height() - 3.0 * ui.spacing().interact_size.y) / 2.0).max(60.0);
+            for (title, ema) in [("Monte Carlo mean", false), ("EMA (α 0.1)", true)] {
+                ui.label(format!(
+                    "{title}: log10 blurred RMSE of [mask < t] against log2 frames"
+                ));
+                Plot::new(title)
+                    .height(h)
+                    .custom_x_axes(super::x_axis("log2 frames"))
+                    .legend(Legend::default())
+                    .show(ui, |p| {
+                        for c in curves {
+                            let ys = if ema { &c.ema } else { &c.mc };
+                            let pts: Vec<[f64; 2]> = c
+                                .frames
+                                .iter()
+                                .zip(ys)
+                                .filter(|(_, y)| **y > 0.0)
+                                .map(|(&k, &y)| [k.log2(), y.log10()])
+                                .collect();
+                            p.line(Line::new(c.name.clone(), pts));
+                        }
+                    });
             }
-            let repaint = Inspector::repaint(ui.ctx());
-            match app.jobs.request(JobKind::Convergence, repaint) {
-                None => super::computing(ui, "convergence against baselines"),
-                Some(JobResult::Convergence(curves)) => {
-                    for (title, ema) in [("Monte Carlo mean", false), ("EMA (α 0.1)", true)] {
-                        ui.label(format!(
-                            "{title}: log10 blurred RMSE of [mask < t] against log2 frames"
-                        ));
-                        Plot::new(title)
-                            .height(170.0)
-                            .width(420.0)
-                            .legend(Legend::default())
-                            .show(ui, |p| {
-                                for c in curves {
-                                    let ys = if ema { &c.ema } else { &c.mc };
-                                    let pts: Vec<[f64; 2]> = c
-                                        .frames
-                                        .iter()
-                                        .zip(ys)
-                                        .filter(|(_, y)| **y > 0.0)
-                                        .map(|(&k, &y)| [k.log2(), y.log10()])
-                                        .collect();
-                                    p.line(Line::new(c.name.clone(), pts));
-                                }
-                            });
-                    }
-                }
-                Some(JobResult::Failed(e)) => {
-                    ui.label(format!("failed: {e}"));
-                }
-                Some(_) => {}
-            }
-        });
-    app.settings.panels.convergence = open;
+        }
+        Some(JobResult::Failed(e)) => {
+            ui.label(format!("failed: {e}"));
+        }
+        Some(_) => {}
+    }
 }

@@ -1,69 +1,95 @@
-//! DFT magnitude of XY and, for masks with frames, XZ and YZ (averaged over the other axes),
-//! computed off the UI thread.
+//! DFT magnitude of the XY plane and, for masks with frames, XZ and YZ (and ZW for 4-D
+//! masks), averaged over the other axes, computed off the UI thread. During a generation:
+//! of the live pattern or ranks so far. Each plane is drawn square (frequency from −½ to ½
+//! cycles per cell on both axes), as large as the tile allows.
 
 use eframe::egui;
+use stbn_core::axis_name;
 
 use crate::Inspector;
 use crate::jobs::{JobKind, JobResult};
+use crate::live::Live;
 
-pub fn show(app: &mut Inspector, ctx: &egui::Context) {
-    let mut open = app.settings.panels.dft;
-    egui::Window::new("DFT magnitude")
-        .open(&mut open)
-        .show(ctx, |ui| {
-            let Some((dims, id)) = app.shown.as_ref().map(|s| (s.mask.dims().to_vec(), s.id))
-            else {
-                ui.label("no mask");
-                return;
-            };
-            let mut planes = vec![];
-            if dims.len() >= 2 {
-                planes.push([0, 1]);
-            }
-            if dims.len() >= 3 {
-                planes.extend([[0, 2], [1, 2]]);
-            }
-            ui.label("log |DFT|, DC at the centre, averaged over the other axes");
-            ui.horizontal_wrapped(|ui| {
-                for axes in planes {
-                    let name = format!(
-                        "{}{}",
-                        stbn_core::axis_name(axes[0]).to_ascii_uppercase(),
-                        stbn_core::axis_name(axes[1]).to_ascii_uppercase()
-                    );
-                    ui.vertical(|ui| {
-                        ui.label(format!("DFT {name}"));
-                        let repaint = Inspector::repaint(ui.ctx());
-                        match app.jobs.request(JobKind::Dft(axes), repaint) {
-                            None => super::computing(ui, &format!("the {name} DFT")),
-                            Some(JobResult::Dft { size, pixels }) => {
-                                let cached = app
-                                    .dft_textures
-                                    .iter()
-                                    .find(|(a, i, _)| *a == axes && *i == id)
-                                    .map(|(_, _, t)| t.clone());
-                                let tex = cached.unwrap_or_else(|| {
-                                    let img = egui::ColorImage::from_gray(*size, pixels);
-                                    let t = ui.ctx().load_texture(
-                                        format!("dft-{name}"),
-                                        img,
-                                        egui::TextureOptions::NEAREST,
-                                    );
-                                    app.dft_textures.retain(|(a, _, _)| *a != axes);
-                                    app.dft_textures.push((axes, id, t.clone()));
-                                    t
-                                });
-                                let scale = (256.0 / size[0].max(size[1]) as f32).max(1.0);
-                                ui.add(egui::Image::new((tex.id(), tex.size_vec2() * scale)));
-                            }
-                            Some(JobResult::Failed(e)) => {
-                                ui.label(format!("failed: {e}"));
-                            }
-                            Some(_) => {}
-                        }
-                    });
+/// The planes shown for a mask of `ndim` axes.
+pub fn planes(ndim: usize) -> Vec<[usize; 2]> {
+    let mut p = Vec::new();
+    if ndim >= 2 {
+        p.push([0, 1]);
+    }
+    if ndim >= 4 {
+        p.push([2, 3]);
+    }
+    if ndim >= 3 {
+        p.extend([[0, 2], [1, 2]]);
+    }
+    p
+}
+
+/// "XY", "ZW".
+pub fn plane_name(axes: [usize; 2]) -> String {
+    format!("{}{}", axis_name(axes[0]), axis_name(axes[1])).to_ascii_uppercase()
+}
+
+pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
+    let live = Live::follows(app.generation.as_ref());
+    let (dims, id) = match (&app.generation, &app.shown) {
+        (Some(g), _) if live => (g.dims.clone(), app.live.texture_id()),
+        (_, Some(s)) => (s.mask.dims().to_vec(), s.id),
+        _ => {
+            ui.label("no mask");
+            return;
+        }
+    };
+    super::live_caption(app, ui, live);
+    ui.label("log |DFT|, DC at the centre, averaged over the other axes; f from −½ to ½");
+    let planes = planes(dims.len());
+    let gap = ui.spacing().item_spacing.x;
+    let side = ((ui.available_width() - gap * planes.len() as f32) / planes.len() as f32)
+        .min(ui.available_height() - 2.0 * ui.spacing().interact_size.y)
+        .max(32.0);
+    let repaint = Inspector::repaint(ui.ctx());
+    ui.horizontal_top(|ui| {
+        for axes in planes {
+            let name = plane_name(axes);
+            ui.vertical(|ui| {
+                ui.label(format!("DFT {name}"));
+                let jobs = if live {
+                    &mut app.live.jobs
+                } else {
+                    &mut app.jobs
+                };
+                match jobs.request(JobKind::Dft(axes), repaint.clone()) {
+                    None => super::computing(ui, &format!("the {name} DFT")),
+                    Some(JobResult::Dft { size, pixels }) => {
+                        let cached = app
+                            .dft_textures
+                            .iter()
+                            .find(|(a, i, _)| *a == axes && *i == id)
+                            .map(|(_, _, t)| t.clone());
+                        let tex = cached.unwrap_or_else(|| {
+                            let img = egui::ColorImage::from_gray(*size, pixels);
+                            let t = ui.ctx().load_texture(
+                                format!("dft-{name}"),
+                                img,
+                                egui::TextureOptions::NEAREST,
+                            );
+                            app.dft_textures.retain(|(a, _, _)| *a != axes);
+                            app.dft_textures.push((axes, id, t.clone()));
+                            t
+                        });
+                        ui.add(egui::Image::new((tex.id(), egui::vec2(side, side))));
+                        ui.label(format!(
+                            "f{} →, f{} ↑",
+                            axis_name(axes[0]),
+                            axis_name(axes[1])
+                        ));
+                    }
+                    Some(JobResult::Failed(e)) => {
+                        ui.label(format!("failed: {e}"));
+                    }
+                    Some(_) => {}
                 }
             });
-        });
-    app.settings.panels.dft = open;
+        }
+    });
 }

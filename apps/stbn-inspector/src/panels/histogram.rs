@@ -6,43 +6,36 @@ use egui_plot::{Bar, BarChart, Plot};
 use crate::Inspector;
 use crate::jobs::{JobKind, JobResult};
 
-pub fn show(app: &mut Inspector, ctx: &egui::Context) {
-    let mut open = app.settings.panels.histogram;
-    egui::Window::new("Histogram")
-        .open(&mut open)
-        .show(ctx, |ui| {
-            if app.shown.is_none() {
-                ui.label("no mask");
-                return;
-            }
-            let repaint = Inspector::repaint(ui.ctx());
-            match app.jobs.request(JobKind::Histogram, repaint) {
-                None => super::computing(ui, "the histogram"),
-                Some(JobResult::Histogram(h)) => {
-                    ui.label(format!(
-                        "volume flat: {} · every slice flat: {} · largest slice deviation {:.1} %",
-                        h.volume_flat(),
-                        h.slices_flat(),
-                        100.0 * h.slice_max_deviation()
-                    ));
-                    let n = h.volume.len() as f64;
-                    let bars: Vec<Bar> = h
-                        .volume
-                        .iter()
-                        .enumerate()
-                        .map(|(i, &c)| Bar::new((i as f64 + 0.5) / n, c as f64).width(1.0 / n))
-                        .collect();
-                    Plot::new("histogram")
-                        .height(200.0)
-                        .width(420.0)
-                        .x_axis_label("value")
-                        .show(ui, |p| p.bar_chart(BarChart::new("count", bars)));
-                }
-                Some(JobResult::Failed(e)) => {
-                    ui.label(format!("failed: {e}"));
-                }
-                Some(_) => {}
-            }
-        });
-    app.settings.panels.histogram = open;
+pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
+    if app.shown.is_none() {
+        ui.label("no mask");
+        return;
+    }
+    let repaint = Inspector::repaint(ui.ctx());
+    match app.jobs.request(JobKind::Histogram, repaint) {
+        None => super::computing(ui, "the histogram"),
+        Some(JobResult::Histogram(h)) => {
+            ui.label(format!(
+                "volume flat: {} · every slice flat: {} · largest slice deviation {:.1} %",
+                h.volume_flat(),
+                h.slices_flat(),
+                100.0 * h.slice_max_deviation()
+            ));
+            let n = h.volume.len() as f64;
+            let bars: Vec<Bar> = h
+                .volume
+                .iter()
+                .enumerate()
+                .map(|(i, &c)| Bar::new((i as f64 + 0.5) / n, c as f64).width(1.0 / n))
+                .collect();
+            Plot::new("histogram")
+                .height((ui.available_height() - 4.0).max(60.0))
+                .custom_x_axes(super::x_axis("value"))
+                .show(ui, |p| p.bar_chart(BarChart::new("count", bars)));
+        }
+        Some(JobResult::Failed(e)) => {
+            ui.label(format!("failed: {e}"));
+        }
+        Some(_) => {}
+    }
 }

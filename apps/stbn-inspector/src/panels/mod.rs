@@ -11,6 +11,35 @@ pub mod spectrum;
 
 use eframe::egui;
 
+/// During a generation, what the live views show and a switch between the pattern and
+/// the ranks so far.
+pub(crate) fn live_caption(app: &mut crate::Inspector, ui: &mut egui::Ui, live: bool) {
+    if !live {
+        return;
+    }
+    use crate::live::LiveView;
+    ui.horizontal_wrapped(|ui| {
+        let (k, n) = app.live.ranked;
+        ui.label(format!("live: {k} of {n} cells ranked"));
+        ui.radio_value(
+            &mut app.settings.live_view,
+            LiveView::Pattern,
+            "pattern so far",
+        );
+        ui.radio_value(&mut app.settings.live_view, LiveView::Ranks, "ranks so far");
+    });
+}
+
+/// An x axis titled `label` whose tick labels show from 18 points apart (egui_plot's
+/// default, 60, leaves a tile-sized plot with one label).
+pub(crate) fn x_axis(label: &str) -> Vec<egui_plot::AxisHints<'static>> {
+    vec![
+        egui_plot::AxisHints::new_x()
+            .label(label.to_string())
+            .label_spacing(18.0..=30.0),
+    ]
+}
+
 /// A spinner with a caption, shown while a worker computes.
 pub(crate) fn computing(ui: &mut egui::Ui, what: &str) {
     ui.horizontal(|ui| {

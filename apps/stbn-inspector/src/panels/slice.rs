@@ -1,5 +1,6 @@
-//! Central panel: one plane of the mask (or of the live generation), with axis choice,
-//! sliders for the other axes, zoom, 2×2 tiling and the point set below a threshold.
+//! The slice tile: one plane of the mask (or of the live generation), with axis choice,
+//! sliders for the other axes, fitted to the tile (integer steps from 1×) or zoomed, 2×2
+//! tiling and the point set below a threshold.
 
 use eframe::egui;
 use stbn_core::axis_name;
@@ -9,8 +10,8 @@ use crate::app::SliceKey;
 use crate::generation::LiveStatus;
 use crate::view::{Plane, extract, ranks_to_values, tile_2x2, to_rgba};
 
-pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
-    egui::CentralPanel::default().show(ui, |ui| {
+pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
+    {
         // The live snapshot while a generation runs, else the mask shown.
         let live = app
             .generation
@@ -21,7 +22,7 @@ pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
             (Some(g), _) => (g.dims.clone(), u64::MAX - g.snapshot_version),
             (None, Some(s)) => (s.mask.dims().to_vec(), s.id),
             (None, None) => {
-                ui.centered_and_justified(|ui| ui.label("nothing to show yet"));
+                ui.label("nothing to show yet");
                 return;
             }
         };
@@ -67,12 +68,19 @@ pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
             }
         }
         if let Some((_, tex)) = &app.slice_texture {
-            let size = tex.size_vec2() * app.settings.zoom;
+            let size = tex.size_vec2();
+            let room = ui.available_size();
+            let scale = if app.settings.fit {
+                let s = (room.x / size.x).min(room.y / size.y);
+                if s >= 1.0 { s.floor() } else { s.max(0.05) }
+            } else {
+                app.settings.zoom
+            };
             egui::ScrollArea::both().show(ui, |ui| {
-                ui.add(egui::Image::new((tex.id(), size)));
+                ui.add(egui::Image::new((tex.id(), size * scale)));
             });
         }
-    });
+    }
 }
 
 fn controls(app: &mut Inspector, ui: &mut egui::Ui, dims: &[usize]) {
@@ -107,7 +115,11 @@ fn controls(app: &mut Inspector, ui: &mut egui::Ui, dims: &[usize]) {
         }
     });
     ui.horizontal_wrapped(|ui| {
-        ui.add(egui::Slider::new(&mut app.settings.zoom, 1.0..=16.0).text("zoom"));
+        ui.checkbox(&mut app.settings.fit, "fit");
+        ui.add_enabled(
+            !app.settings.fit,
+            egui::Slider::new(&mut app.settings.zoom, 1.0..=16.0).text("zoom"),
+        );
         ui.checkbox(&mut app.settings.tile, "tile 2×2");
         ui.checkbox(&mut app.settings.show_points, "point set below");
         ui.add_enabled(

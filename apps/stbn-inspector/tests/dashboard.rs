@@ -1,0 +1,102 @@
+//! The dashboard (issue 16): the layout persists across a restart, the live spectrum is
+//! served during a generation, any plane of a 4-D mask can be chosen, and the UI thread's
+//! frames stay short while a generation runs with every tile open.
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+use common::{harness, mask_of, step_until, temp};
+use eframe::egui;
+use egui_kittest::kittest::Queryable;
+use stbn_inspector::{Inspector, LiveStatus, Pane, Settings, is_visible};
+
+#[test]
+fn the_layout_and_hidden_tiles_persist_across_a_restart() {
+    let mut h = harness(Inspector::new(Settings::default()));
+    h.run_steps(2);
+    for p in Pane::ALL {
+        assert!(is_visible(&h.state().settings.layout, p), "{p:?} hidden");
+    }
+    // Hide the histogram from the toolbar, then "restart": what eframe stores, read back.
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Histogram")
+        .click();
+    h.run_steps(2);
+    assert!(!is_visible(&h.state().settings.layout, Pane::Histogram));
+    let stored = serde_json::to_string(&h.state().settings).unwrap();
+    let restored: Settings = serde_json::from_str(&stored).unwrap();
+    assert_eq!(restored.layout, h.state().settings.layout);
+    let mut h2 = harness(Inspector::new(restored));
+    h2.run_steps(2);
+    assert!(!is_visible(&h2.state().settings.layout, Pane::Histogram));
+    assert!(is_visible(&h2.state().settings.layout, Pane::Spectrum));
+    h2.get_by_label("Spectrum and autocorrelation");
+    assert!(h2.query_by_label("Histogram of values").is_none());
+}
+
+#[test]
+fn the_live_spectrum_is_served_during_a_generation_and_frames_stay_short() {
+    let mut settings = Settings::default();
+    settings.generator.size = "256x256x32".into();
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("Start").click();
+    h.step();
+    assert_eq!(h.state().live_status(), Some(&LiveStatus::Running));
+    let (start, mut worst) = (Instant::now(), Duration::ZERO);
+    let mut served_while_running = false;
+    while h.state().live_status() == Some(&LiveStatus::Running) {
+        assert!(start.elapsed() < Duration::from_secs(60), "timed out");
+        let t = Instant::now();
+        h.step();
+        worst = worst.max(t.elapsed());
+        let (refreshes, ranked) = h.state().live_refreshes();
+        if refreshes >= 2
+            && ranked > 0
+            && h.state().live_status() == Some(&LiveStatus::Running)
+            && h.query_by_label("radial power of XY slices (white noise = 1)")
+                .is_some()
+            && h.query_all_by_label_contains("cells ranked")
+                .next()
+                .is_some()
+        {
+            served_while_running = true;
+        }
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    eprintln!("worst UI frame during the generation: {worst:?}");
+    assert!(served_while_running, "no live spectrum while generating");
+    // Software rendering aside, a frame is layout and painting only: well under the 150 ms
+    // between snapshots even on a loaded 2-core CI machine.
+    assert!(worst < Duration::from_millis(150), "a frame took {worst:?}");
+}
+
+#[test]
+fn any_plane_of_a_4d_mask_can_be_shown_and_its_zw_dft_is_drawn() {
+    let dir = temp("plane4d");
+    let path = mask_of(&dir, &[8, 8, 6, 5], "2Dx2D");
+    let mut app = Inspector::new(Settings::default());
+    app.open(&path);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    h.get_by_label("showing x×y at z 0, w 0");
+    h.get_by_label("DFT ZW");
+    // Choose z across and w up: the x and y sliders appear.
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "horizontal")
+        .click();
+    h.run_steps(2);
+    // The open combo box's entry (a button; the slider of the same name is not).
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "z")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "vertical")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "w")
+        .click();
+    h.run_steps(3);
+    h.get_by_label("showing z×w at x 0, y 0");
+    step_until(&mut h, Duration::from_secs(20), |a| a.jobs_running() == 0);
+    assert!(h.query_by_label_contains("computing").is_none());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
