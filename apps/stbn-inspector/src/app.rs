@@ -33,6 +33,14 @@ pub struct Inspector {
     /// What persists between runs.
     pub settings: Settings,
     pub(crate) shown: Option<Shown>,
+    /// A second mask compared with the first (A/B), and its analyses.
+    pub(crate) b: Option<Shown>,
+    pub(crate) b_jobs: Jobs,
+    pub(crate) loading_b: Option<(PathBuf, Receiver<Result<ScalarMask, String>>)>,
+    /// The open dialog opens B, not A.
+    pub(crate) open_as_b: bool,
+    /// Axes asked for before a mask was open (applied to the next mask that has them).
+    pub(crate) plane_requested: Option<[usize; 2]>,
     pub(crate) plane: Plane,
     pub(crate) jobs: Jobs,
     pub(crate) generation: Option<Generation>,
@@ -44,7 +52,9 @@ pub struct Inspector {
     pub(crate) saving: Option<Receiver<Result<String, String>>>,
     pub(crate) start_pending: bool,
     pub(crate) slice_texture: Option<(SliceKey, egui::TextureHandle)>,
-    pub(crate) dft_textures: Vec<([usize; 2], u64, egui::TextureHandle)>,
+    pub(crate) slice_texture_b: Option<(SliceKey, egui::TextureHandle)>,
+    /// DFT images by plane, mask id and slot (0 = A, 1 = B).
+    pub(crate) dft_textures: Vec<([usize; 2], u64, u8, egui::TextureHandle)>,
     next_id: u64,
 }
 
@@ -66,6 +76,11 @@ impl Inspector {
         Self {
             settings,
             shown: None,
+            b: None,
+            b_jobs: Jobs::default(),
+            loading_b: None,
+            open_as_b: false,
+            plane_requested: None,
             plane: Plane::default_for(&[1, 1]),
             jobs: Jobs::default(),
             generation: None,
@@ -77,6 +92,7 @@ impl Inspector {
             saving: None,
             start_pending: false,
             slice_texture: None,
+            slice_texture_b: None,
             dft_textures: Vec::new(),
             next_id: 1,
         }
@@ -84,16 +100,26 @@ impl Inspector {
 
     /// Starts loading `path` (any layout stbn-io reads) on a worker thread.
     pub fn open(&mut self, path: &Path) {
-        let (tx, rx) = bounded(1);
-        let p = path.to_path_buf();
-        std::thread::spawn(move || {
-            let r = stbn_io::load(&p, &stbn_io::LoadOptions::default())
-                .map(|m| m.to_scalar())
-                .map_err(|e| e.to_string());
-            let _ = tx.send(r);
-        });
-        self.loading = Some((path.to_path_buf(), rx));
+        self.loading = Some((path.to_path_buf(), load(path)));
         self.error = None;
+    }
+
+    /// Starts loading `path` as B, compared side by side with the mask shown (A).
+    pub fn open_b(&mut self, path: &Path) {
+        self.loading_b = Some((path.to_path_buf(), load(path)));
+        self.error = None;
+    }
+
+    /// Closes B.
+    pub fn close_b(&mut self) {
+        self.b = None;
+        self.b_jobs.set_mask(None);
+        self.slice_texture_b = None;
+    }
+
+    /// Axis sizes of B, if one is open.
+    pub fn b_dims(&self) -> Option<&[usize]> {
+        self.b.as_ref().map(|s| s.mask.dims())
     }
 
     /// Starts the generator set up in the settings at the next frame.
@@ -137,14 +163,25 @@ impl Inspector {
         self.generation.as_ref().and_then(|g| g.cancel_latency)
     }
 
+    /// Shows the plane of axes `axes` (checked against each mask's axis count when drawn).
+    pub fn set_plane_axes(&mut self, axes: [usize; 2]) {
+        self.plane.axes = axes;
+        self.plane_requested = Some(axes);
+    }
+
     /// Index of the shown plane along every axis.
     pub fn slice_indices(&self) -> &[usize] {
         &self.plane.fixed
     }
 
-    /// Analyses still running.
+    /// Analyses still running (of A and B).
     pub fn jobs_running(&self) -> usize {
-        self.jobs.running()
+        self.jobs.running() + self.b_jobs.running()
+    }
+
+    /// Whether a mask (A or B) is being loaded.
+    pub fn is_loading_any(&self) -> bool {
+        self.loading.is_some() || self.loading_b.is_some()
     }
 
     /// Live refreshes started during generations, and the cells ranked in the last one.
@@ -153,6 +190,12 @@ impl Inspector {
     }
 
     pub(crate) fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
+        if let Some(axes) = self.plane_requested
+            && axes.iter().all(|&a| a < mask.dims().len())
+        {
+            self.plane.axes = axes;
+            self.plane_requested = None;
+        }
         self.plane.fit(mask.dims());
         let mask = Arc::new(mask);
         self.jobs.set_mask(Some(mask.clone()));
@@ -192,6 +235,25 @@ impl Inspector {
                 ctx.request_repaint_after(Duration::from_millis(30));
             }
         }
+        if let Some((path, rx)) = &self.loading_b
+            && let Ok(r) = rx.try_recv()
+        {
+            let path = path.clone();
+            self.loading_b = None;
+            match r {
+                Ok(mask) => {
+                    let mask = Arc::new(mask);
+                    self.b_jobs.set_mask(Some(mask.clone()));
+                    self.b = Some(Shown {
+                        name: path.display().to_string(),
+                        mask,
+                        ranks: None,
+                        id: self.fresh_id(),
+                    });
+                }
+                Err(e) => self.error = Some(format!("cannot open {}: {e}", path.display())),
+            }
+        }
         if let Some(r) = self.saving.as_ref().and_then(|rx| rx.try_recv().ok()) {
             self.saving = None;
             match r {
@@ -213,6 +275,7 @@ impl Inspector {
             }
         }
         self.jobs.poll();
+        self.b_jobs.poll();
         self.live.jobs.poll();
         if std::mem::take(&mut self.start_pending) {
             self.start_generation(ctx);
@@ -234,6 +297,19 @@ impl Inspector {
         egui::CentralPanel::default().show(ui, |ui| crate::dashboard::show(self, ui));
         panels::open_dialog::show(self, &ctx);
     }
+}
+
+/// Loads `path` on a worker thread.
+fn load(path: &Path) -> Receiver<Result<ScalarMask, String>> {
+    let (tx, rx) = bounded(1);
+    let p = path.to_path_buf();
+    std::thread::spawn(move || {
+        let r = stbn_io::load(&p, &stbn_io::LoadOptions::default())
+            .map(|m| m.to_scalar())
+            .map_err(|e| e.to_string());
+        let _ = tx.send(r);
+    });
+    rx
 }
 
 impl eframe::App for Inspector {

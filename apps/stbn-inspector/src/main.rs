@@ -1,21 +1,44 @@
-//! `stbn-inspector [PATH]` opens a mask; `stbn-inspector --generate SIZE` starts generating
-//! an STBN mask of that size right away.
+//! `stbn-inspector [PATH] [--compare PATH] [--plane zw] [--generate SIZE]`.
 
 use std::path::PathBuf;
 
-fn main() -> eframe::Result {
-    let mut args = std::env::args_os().skip(1);
-    let (mut path, mut generate) = (None, None);
-    while let Some(a) = args.next() {
-        if a == "--generate" {
-            generate = args.next().and_then(|s| s.into_string().ok());
-        } else if a == "--help" || a == "-h" {
-            println!("usage: stbn-inspector [PATH] [--generate SIZE]");
-            return Ok(());
-        } else {
-            path = Some(PathBuf::from(a));
-        }
+use clap::Parser;
+
+/// The stbn inspector: generate masks live and look at them from every side.
+#[derive(Debug, Parser)]
+#[command(version)]
+struct Args {
+    /// A mask to open (any layout stbn-io reads: a folder with a manifest, PNG slices or
+    /// strip, .npy, OpenEXR, DDS, KTX2, .bin).
+    path: Option<PathBuf>,
+    /// A second mask, shown beside the first (A/B).
+    #[arg(long, value_name = "PATH")]
+    compare: Option<PathBuf>,
+    /// The plane of the slice view: two axis letters, e.g. xy, zw, xz.
+    #[arg(long, value_parser = plane)]
+    plane: Option<[usize; 2]>,
+    /// Start generating an STBN mask of this size at once, e.g. 256x256x64.
+    #[arg(long, value_name = "SIZE")]
+    generate: Option<stbn_core::Shape>,
+}
+
+/// "zw" → [2, 3].
+fn plane(text: &str) -> Result<[usize; 2], String> {
+    let axes: Vec<usize> = text
+        .chars()
+        .map(|c| stbn_core::axis_index(c).ok_or(c))
+        .collect::<Result<_, char>>()
+        .map_err(|c| format!("'{c}' is not an axis; expected letters like x, y, z, w"))?;
+    match axes[..] {
+        [a, b] if a != b => Ok([a, b]),
+        _ => Err(format!(
+            "'{text}': expected two different axis letters, e.g. zw"
+        )),
     }
+}
+
+fn main() -> eframe::Result {
+    let args = Args::parse();
     let options = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
@@ -34,11 +57,17 @@ fn main() -> eframe::Result {
                 .and_then(|s| eframe::get_value(s, eframe::APP_KEY))
                 .unwrap_or_default();
             let mut app = stbn_inspector::Inspector::new(settings);
-            if let Some(p) = path {
-                app.open(&p);
+            if let Some(p) = &args.path {
+                app.open(p);
             }
-            if let Some(size) = generate {
-                app.settings.generator.size = size;
+            if let Some(p) = &args.compare {
+                app.open_b(p);
+            }
+            if let Some(axes) = args.plane {
+                app.set_plane_axes(axes);
+            }
+            if let Some(size) = &args.generate {
+                app.settings.generator.size = size.size_string();
                 app.start_generation_soon();
             }
             Ok(Box::new(app))

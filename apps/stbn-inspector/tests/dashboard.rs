@@ -100,3 +100,51 @@ fn any_plane_of_a_4d_mask_can_be_shown_and_its_zw_dft_is_drawn() {
     assert!(h.query_by_label_contains("computing").is_none());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_second_mask_opens_beside_the_first_with_the_same_plane_and_views() {
+    let dir = temp("ab");
+    let a = mask_of(&dir.join("a"), &[16, 16, 4], "2Dx1D");
+    let b = mask_of(&dir.join("b"), &[16, 16, 4], "3D");
+    let mut app = Inspector::new(Settings::default());
+    app.open(&a);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    // File → Open B (compare)…, type the path, Open.
+    h.get_by_label("File").click();
+    h.run_steps(2);
+    h.get_by_label("Open B (compare)…").click();
+    h.run_steps(2);
+    h.get_by_label("Open mask B (compare)");
+    const FIELD: &str = "A folder of slices, a strip PNG, a .npy file or a manifest.json:";
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, FIELD)
+        .focus();
+    h.step();
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, FIELD)
+        .type_text(&b.display().to_string());
+    h.run_steps(2);
+    h.get_by_label("Open").click();
+    step_until(&mut h, Duration::from_secs(10), |a| a.b_dims().is_some());
+    step_until(&mut h, Duration::from_secs(30), |a| a.jobs_running() == 0);
+    h.run_steps(2);
+    h.get_by_label("A: mask");
+    h.get_by_label("B: mask");
+    for plane in ["XY", "XZ", "YZ"] {
+        h.get_by_label(&format!("A DFT {plane}"));
+        h.get_by_label(&format!("B DFT {plane}"));
+    }
+    h.get_by_label_contains("· B: ");
+    assert!(h.query_by_label_contains("computing").is_none());
+    // One slider moves both: the plane is shared.
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "z");
+    slider.focus();
+    h.step();
+    h.key_press(egui::Key::ArrowRight);
+    h.run_steps(3);
+    h.get_by_label("showing x×y at z 1");
+    assert_eq!(h.state().slice_indices()[2], 1);
+    h.state_mut().close_b();
+    h.run_steps(2);
+    assert!(h.query_by_label("B DFT XY").is_none());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -12,6 +12,23 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
         return;
     }
     let repaint = Inspector::repaint(ui.ctx());
+    // B's counts as a line over A's bars.
+    let b_line: Option<Vec<[f64; 2]>> = match app.b.is_some() {
+        true => match app.b_jobs.request(JobKind::Histogram, repaint.clone()) {
+            Some(JobResult::Histogram(h)) => {
+                let n = h.volume.len() as f64;
+                Some(
+                    h.volume
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &c)| [(i as f64 + 0.5) / n, c as f64])
+                        .collect(),
+                )
+            }
+            _ => None,
+        },
+        false => None,
+    };
     match app.jobs.request(JobKind::Histogram, repaint) {
         None => super::computing(ui, "the histogram"),
         Some(JobResult::Histogram(h)) => {
@@ -31,7 +48,14 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
             Plot::new("histogram")
                 .height((ui.available_height() - 4.0).max(60.0))
                 .custom_x_axes(super::x_axis("value"))
-                .show(ui, |p| p.bar_chart(BarChart::new("count", bars)));
+                .legend(egui_plot::Legend::default())
+                .show(ui, |p| {
+                    let a = if b_line.is_some() { "A count" } else { "count" };
+                    p.bar_chart(BarChart::new(a, bars));
+                    if let Some(b) = b_line {
+                        p.line(egui_plot::Line::new("B count", b));
+                    }
+                });
         }
         Some(JobResult::Failed(e)) => {
             ui.label(format!("failed: {e}"));

@@ -10,6 +10,16 @@ pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
             ui.menu_button("File", |ui| {
                 if ui.button("Open…").clicked() {
                     app.open_dialog = Some(String::new());
+                    app.open_as_b = false;
+                    ui.close();
+                }
+                if ui.button("Open B (compare)…").clicked() {
+                    app.open_dialog = Some(String::new());
+                    app.open_as_b = true;
+                    ui.close();
+                }
+                if app.b.is_some() && ui.button("Close B").clicked() {
+                    app.close_b();
                     ui.close();
                 }
                 let recent = app.settings.recent.clone();
@@ -43,8 +53,17 @@ pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
                 ui.spinner();
                 ui.label(format!("loading {}", p.display()));
             } else if let Some(s) = &app.shown {
-                let dims: Vec<String> = s.mask.dims().iter().map(|d| d.to_string()).collect();
-                ui.label(format!("{} — {}", s.name, dims.join("×")));
+                let size = |d: &[usize]| {
+                    d.iter()
+                        .map(|d| d.to_string())
+                        .collect::<Vec<_>>()
+                        .join("×")
+                };
+                let mut text = format!("{} — {}", s.name, size(s.mask.dims()));
+                if let Some(b) = &app.b {
+                    text = format!("A: {text} · B: {} — {}", b.name, size(b.mask.dims()));
+                }
+                ui.label(text);
             } else {
                 ui.label("no mask: File → Open, drop a file here, or generate one");
             }
