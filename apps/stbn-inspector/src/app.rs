@@ -7,13 +7,14 @@ use std::time::Duration;
 
 use crossbeam_channel::{Receiver, bounded};
 use eframe::egui;
-use stbn_core::{Ranks, ScalarMask};
+use stbn_core::{Ranks, ScalarMask, VectorMask};
 
 use crate::generation::{Generation, LiveStatus};
 use crate::jobs::Jobs;
 use crate::live::Live;
 use crate::panels;
 use crate::settings::Settings;
+use crate::vectors::Vectors;
 use crate::view::Plane;
 
 /// A mask being shown.
@@ -36,7 +37,7 @@ pub struct Inspector {
     /// A second mask compared with the first (A/B), and its analyses.
     pub(crate) b: Option<Shown>,
     pub(crate) b_jobs: Jobs,
-    pub(crate) loading_b: Option<(PathBuf, Receiver<Result<ScalarMask, String>>)>,
+    pub(crate) loading_b: Option<(PathBuf, Receiver<Result<Loaded, String>>)>,
     /// The open dialog opens B, not A.
     pub(crate) open_as_b: bool,
     /// Axes asked for before a mask was open (applied to the next mask that has them).
@@ -48,7 +49,10 @@ pub struct Inspector {
     pub(crate) error: Option<String>,
     pub(crate) notice: Option<String>,
     pub(crate) open_dialog: Option<String>,
-    pub(crate) loading: Option<(PathBuf, Receiver<Result<ScalarMask, String>>)>,
+    pub(crate) loading: Option<(PathBuf, Receiver<Result<Loaded, String>>)>,
+    /// The vector mask shown as A, when it has several components.
+    pub(crate) vectors: Option<Vectors>,
+    pub(crate) vector_texture: Option<((u64, Plane), egui::TextureHandle)>,
     pub(crate) saving: Option<Receiver<Result<String, String>>>,
     pub(crate) start_pending: bool,
     pub(crate) slice_texture: Option<(SliceKey, egui::TextureHandle)>,
@@ -89,6 +93,8 @@ impl Inspector {
             notice: None,
             open_dialog: None,
             loading: None,
+            vectors: None,
+            vector_texture: None,
             saving: None,
             start_pending: false,
             slice_texture: None,
@@ -189,6 +195,31 @@ impl Inspector {
         (self.live.refreshes, self.live.ranked.0)
     }
 
+    /// Shows channel `c` of the vector mask open (the views analyse it from now on).
+    pub(crate) fn show_channel(&mut self, c: usize) {
+        let Some(v) = self.vectors.as_mut() else {
+            return;
+        };
+        v.channel = c;
+        let mask = v.mask.channel(c);
+        let name = self
+            .shown
+            .as_ref()
+            .map(|s| s.name.clone())
+            .unwrap_or_default();
+        self.show_mask(name, mask, None);
+    }
+
+    /// The channel of the vector mask the views show (none for a scalar mask).
+    pub fn vector_channel(&self) -> Option<usize> {
+        self.vectors.as_ref().map(|v| v.channel)
+    }
+
+    /// Components of the vector mask open as A (none for a scalar mask).
+    pub fn vector_channels(&self) -> Option<usize> {
+        self.vectors.as_ref().map(|v| v.mask.channels())
+    }
+
     pub(crate) fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
         if let Some(axes) = self.plane_requested
             && axes.iter().all(|&a| a < mask.dims().len())
@@ -225,9 +256,10 @@ impl Inspector {
                 let path = path.clone();
                 self.loading = None;
                 match r {
-                    Ok(mask) => {
+                    Ok((mask, vectors)) => {
                         self.settings.remember(path.clone());
                         self.show_mask(path.display().to_string(), mask, None);
+                        self.vectors = vectors.map(|v| Vectors::new(v, Self::repaint(ctx)));
                     }
                     Err(e) => self.error = Some(format!("cannot open {}: {e}", path.display())),
                 }
@@ -241,7 +273,7 @@ impl Inspector {
             let path = path.clone();
             self.loading_b = None;
             match r {
-                Ok(mask) => {
+                Ok((mask, _)) => {
                     let mask = Arc::new(mask);
                     self.b_jobs.set_mask(Some(mask.clone()));
                     self.b = Some(Shown {
@@ -271,6 +303,7 @@ impl Inspector {
             }
             if let Some((mask, ranks)) = g.result.take() {
                 let name = format!("generated {}", self.settings.generator.kind.label());
+                self.vectors = None;
                 self.show_mask(name, mask, ranks);
             }
         }
@@ -299,14 +332,25 @@ impl Inspector {
     }
 }
 
-/// Loads `path` on a worker thread.
-fn load(path: &Path) -> Receiver<Result<ScalarMask, String>> {
+/// A loaded mask: the scalar the views analyse (channel 0 of a vector mask) and the
+/// vectors, if it has several components.
+pub(crate) type Loaded = (ScalarMask, Option<VectorMask>);
+
+/// Loads `path` on a worker thread (every format stbn-io reads, vectors included).
+fn load(path: &Path) -> Receiver<Result<Loaded, String>> {
     let (tx, rx) = bounded(1);
     let p = path.to_path_buf();
     std::thread::spawn(move || {
-        let r = stbn_io::load(&p, &stbn_io::LoadOptions::default())
-            .map(|m| m.to_scalar())
-            .map_err(|e| e.to_string());
+        let r = stbn_io::load_all(&p, &stbn_io::LoadOptions::default())
+            .map_err(|e| e.to_string())
+            .and_then(|m| {
+                if m.channels > 1 {
+                    let v = m.to_vectors().map_err(|e| e.to_string())?;
+                    Ok((v.channel(0), Some(v)))
+                } else {
+                    Ok((m.to_scalar(), None))
+                }
+            });
         let _ = tx.send(r);
     });
     rx

@@ -21,16 +21,19 @@ pub enum Pane {
     Histogram,
     /// RMSE against frames.
     Convergence,
+    /// A vector mask as vectors: channel, directions, half-space scores.
+    Vectors,
 }
 
 impl Pane {
     /// Every pane.
-    pub const ALL: [Pane; 5] = [
+    pub const ALL: [Pane; 6] = [
         Pane::Slice,
         Pane::Dft,
         Pane::Spectrum,
         Pane::Histogram,
         Pane::Convergence,
+        Pane::Vectors,
     ];
 
     /// Tab title.
@@ -41,18 +44,22 @@ impl Pane {
             Pane::Spectrum => "Spectrum and autocorrelation",
             Pane::Histogram => "Histogram of values",
             Pane::Convergence => "Convergence (RMSE)",
+            Pane::Vectors => "Vectors",
         }
     }
 }
 
-/// The default layout, for 1280×800 and up: the slice on the left half; on the right the
-/// DFT planes above the spectrum, the histogram and convergence side by side below.
+/// The default layout, for 1280×800 and up: the slice on the left half (the vectors view a
+/// tab beside it); on the right the DFT planes above the spectrum, the histogram and
+/// convergence side by side below.
 pub fn default_layout() -> Tree<Pane> {
     let mut tiles = Tiles::default();
-    let [slice, dft, spectrum, histogram, convergence] = Pane::ALL.map(|p| tiles.insert_pane(p));
+    let [slice, dft, spectrum, histogram, convergence, vectors] =
+        Pane::ALL.map(|p| tiles.insert_pane(p));
+    let left = tiles.insert_tab_tile(vec![slice, vectors]);
     let below = tiles.insert_horizontal_tile(vec![histogram, convergence]);
     let right = tiles.insert_vertical_tile(vec![dft, spectrum, below]);
-    let root = tiles.insert_horizontal_tile(vec![slice, right]);
+    let root = tiles.insert_horizontal_tile(vec![left, right]);
     Tree::new(egui::Id::unique("stbn-dashboard"), root, tiles)
 }
 
@@ -109,6 +116,7 @@ impl egui_tiles::Behavior<Pane> for Dash<'_> {
                 Pane::Spectrum => panels::spectrum::ui(self.app, ui),
                 Pane::Histogram => panels::histogram::ui(self.app, ui),
                 Pane::Convergence => panels::convergence::ui(self.app, ui),
+                Pane::Vectors => panels::vectors::ui(self.app, ui),
             });
         UiResponse::None
     }

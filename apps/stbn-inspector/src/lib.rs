@@ -12,6 +12,7 @@ mod jobs;
 mod live;
 mod panels;
 mod settings;
+mod vectors;
 pub mod view;
 
 pub use app::Inspector;

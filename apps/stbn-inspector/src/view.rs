@@ -40,6 +40,29 @@ impl Plane {
     }
 }
 
+/// The flat cell indices of the shown plane, row by row, with its width and height (the
+/// same cells, in the same order, as [`extract`]).
+pub fn plane_cells(dims: &[usize], plane: &Plane) -> (usize, usize, Vec<usize>) {
+    let [a, b] = plane.axes;
+    let mut strides = vec![1usize; dims.len()];
+    for k in 1..dims.len() {
+        strides[k] = strides[k - 1] * dims[k - 1];
+    }
+    let base: usize = (0..dims.len())
+        .filter(|k| !plane.axes.contains(k))
+        .map(|k| plane.fixed[k] * strides[k])
+        .sum();
+    let (w, h) = (dims[a], if a == b { 1 } else { dims[b] });
+    let mut cells = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            let yb = if a == b { 0 } else { y * strides[b] };
+            cells.push(base + x * strides[a] + yb);
+        }
+    }
+    (w, h, cells)
+}
+
 /// The shown plane as (width, height, values row by row), cut by stbn-analysis's
 /// [`MaskView::plane`](stbn_analysis::MaskView::plane).
 pub fn extract(dims: &[usize], values: &[f32], plane: &Plane) -> (usize, usize, Vec<f32>) {
@@ -102,6 +125,23 @@ pub fn ranks_to_values(ranks: &[u32]) -> Vec<f32> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn plane_cells_are_the_cells_extract_cuts() {
+        let dims = [4usize, 3, 5, 2];
+        let values: Vec<f32> = (0..120).map(|i| i as f32).collect();
+        for axes in [[0, 1], [2, 3], [3, 0], [1, 2]] {
+            let plane = Plane {
+                axes,
+                fixed: vec![1, 2, 3, 1],
+            };
+            let (w, h, v) = extract(&dims, &values, &plane);
+            let (w2, h2, cells) = plane_cells(&dims, &plane);
+            assert_eq!((w, h), (w2, h2), "{axes:?}");
+            let from_cells: Vec<f32> = cells.iter().map(|&c| values[c]).collect();
+            assert_eq!(v, from_cells, "{axes:?}");
+        }
+    }
 
     #[test]
     fn extracts_any_plane_of_a_4d_mask() {

@@ -148,3 +148,52 @@ fn a_second_mask_opens_beside_the_first_with_the_same_plane_and_views() {
     assert!(h.query_by_label("B DFT XY").is_none());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_vector_mask_is_shown_as_vectors_with_its_half_space_scores() {
+    let dir = temp("vectors");
+    let out = stbn_core::swap::SwapOptimizerBuilder::new(
+        &[16, 16, 4],
+        stbn_core::swap::SampleSpace::Uniform(2),
+    )
+    .max_swaps(2000)
+    .build()
+    .unwrap()
+    .optimize(&mut stbn_core::Silent)
+    .unwrap();
+    let path = dir.join("vec2");
+    let format: stbn_io::Format = "npy-f32".parse().unwrap();
+    let files = stbn_io::write_vectors(&path, "v", &out.mask, format).unwrap();
+    stbn_io::Manifest::new(
+        "vec2",
+        &[16, 16, 4],
+        stbn_io::Content::Vectors(2),
+        format,
+        files,
+    )
+    .write(&path.join(stbn_io::MANIFEST_NAME))
+    .unwrap();
+    let mut app = Inspector::new(Settings::default());
+    app.open(&path);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    assert_eq!(h.state().vector_channels(), Some(2));
+    h.get_by_label("Vectors").click();
+    h.run_steps(2);
+    h.get_by_label("direction: hue = angle of components 0 and 1, brightness = length");
+    let start = Instant::now();
+    while h
+        .query_by_label_contains("half-space FAST temporal metric")
+        .is_none()
+    {
+        assert!(start.elapsed() < Duration::from_secs(30), "no scores");
+        h.step();
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    // The other views follow the channel chosen here.
+    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, "1")
+        .click();
+    h.run_steps(3);
+    assert_eq!(h.state().vector_channel(), Some(1));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

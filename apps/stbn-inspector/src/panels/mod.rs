@@ -8,6 +8,7 @@ pub mod menu;
 pub mod open_dialog;
 pub mod slice;
 pub mod spectrum;
+pub mod vectors;
 
 use eframe::egui;
 
