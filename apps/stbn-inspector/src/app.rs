@@ -50,6 +50,10 @@ pub struct Inspector {
     pub(crate) notice: Option<String>,
     pub(crate) open_dialog: Option<String>,
     pub(crate) loading: Option<(PathBuf, Receiver<Result<Loaded, String>>)>,
+    /// The scenes player, once a scene is loaded, and whether it plays.
+    pub(crate) player: Option<crate::scene_player::ScenePlayer>,
+    pub(crate) playing: bool,
+    pub(crate) play_pending: bool,
     /// The vector mask shown as A, when it has several components.
     pub(crate) vectors: Option<Vectors>,
     pub(crate) vector_texture: Option<((u64, Plane), egui::TextureHandle)>,
@@ -93,6 +97,9 @@ impl Inspector {
             notice: None,
             open_dialog: None,
             loading: None,
+            player: None,
+            playing: false,
+            play_pending: false,
             vectors: None,
             vector_texture: None,
             saving: None,
@@ -126,6 +133,11 @@ impl Inspector {
     /// Axis sizes of B, if one is open.
     pub fn b_dims(&self) -> Option<&[usize]> {
         self.b.as_ref().map(|s| s.mask.dims())
+    }
+
+    /// Loads and plays the player's scene at the next frame.
+    pub fn play_scene_soon(&mut self) {
+        self.play_pending = true;
     }
 
     /// Starts the generator set up in the settings at the next frame.
@@ -208,6 +220,48 @@ impl Inspector {
             .map(|s| s.name.clone())
             .unwrap_or_default();
         self.show_mask(name, mask, None);
+    }
+
+    /// Brings the tile of `pane` to the front of its tab group.
+    pub fn show_pane(&mut self, pane: crate::Pane) {
+        self.settings
+            .layout
+            .make_active(|_, t| matches!(t, egui_tiles::Tile::Pane(p) if *p == pane));
+    }
+
+    /// Loads the player's scene (its settings) and plays it.
+    pub fn play_scene(&mut self, ctx: &egui::Context) {
+        let s = &self.settings.player;
+        let Some(scene) = stbn_scenes::SceneName::ALL
+            .into_iter()
+            .find(|x| x.name() == s.scene)
+        else {
+            self.error = Some(format!("unknown scene '{}'", s.scene));
+            return;
+        };
+        let noises = s
+            .noises
+            .iter()
+            .filter_map(|n| n.parse().ok().map(stbn_scenes::Noise::Kind))
+            .collect();
+        self.player = Some(crate::scene_player::ScenePlayer::start(
+            scene,
+            noises,
+            s.size,
+            Self::repaint(ctx),
+        ));
+        self.playing = true;
+        self.show_pane(crate::Pane::Scenes);
+    }
+
+    /// Whether the scenes player's worker has a request out.
+    pub fn player_busy(&self) -> bool {
+        self.player.as_ref().is_some_and(|p| p.pending > 0)
+    }
+
+    /// Frames the scenes player has rendered (none before a scene is loaded).
+    pub fn player_frames(&self) -> Option<u64> {
+        self.player.as_ref().map(|p| p.frames())
     }
 
     /// The channel of the vector mask the views show (none for a scalar mask).
@@ -312,6 +366,9 @@ impl Inspector {
         self.live.jobs.poll();
         if std::mem::take(&mut self.start_pending) {
             self.start_generation(ctx);
+        }
+        if std::mem::take(&mut self.play_pending) {
+            self.play_scene(ctx);
         }
         let dropped = ctx.input(|i| i.raw.dropped_files.first().map(|f| f.path().to_path_buf()));
         if let Some(p) = dropped {

@@ -23,17 +23,20 @@ pub enum Pane {
     Convergence,
     /// A vector mask as vectors: channel, directions, half-space scores.
     Vectors,
+    /// The scenes player.
+    Scenes,
 }
 
 impl Pane {
     /// Every pane.
-    pub const ALL: [Pane; 6] = [
+    pub const ALL: [Pane; 7] = [
         Pane::Slice,
         Pane::Dft,
         Pane::Spectrum,
         Pane::Histogram,
         Pane::Convergence,
         Pane::Vectors,
+        Pane::Scenes,
     ];
 
     /// Tab title.
@@ -45,18 +48,26 @@ impl Pane {
             Pane::Histogram => "Histogram of values",
             Pane::Convergence => "Convergence (RMSE)",
             Pane::Vectors => "Vectors",
+            Pane::Scenes => "Scenes player",
         }
     }
 }
 
-/// The default layout, for 1280×800 and up: the slice on the left half (the vectors view a
-/// tab beside it); on the right the DFT planes above the spectrum, the histogram and
+/// The default layout, for 1280×800 and up: the slice on the left half (the vectors view and
+/// the scenes player tabs beside it); on the right the DFT planes above the spectrum, the histogram and
 /// convergence side by side below.
 pub fn default_layout() -> Tree<Pane> {
     let mut tiles = Tiles::default();
-    let [slice, dft, spectrum, histogram, convergence, vectors] =
-        Pane::ALL.map(|p| tiles.insert_pane(p));
-    let left = tiles.insert_tab_tile(vec![slice, vectors]);
+    let [
+        slice,
+        dft,
+        spectrum,
+        histogram,
+        convergence,
+        vectors,
+        scenes,
+    ] = Pane::ALL.map(|p| tiles.insert_pane(p));
+    let left = tiles.insert_tab_tile(vec![slice, vectors, scenes]);
     let below = tiles.insert_horizontal_tile(vec![histogram, convergence]);
     let right = tiles.insert_vertical_tile(vec![dft, spectrum, below]);
     let root = tiles.insert_horizontal_tile(vec![left, right]);
@@ -117,6 +128,7 @@ impl egui_tiles::Behavior<Pane> for Dash<'_> {
                 Pane::Histogram => panels::histogram::ui(self.app, ui),
                 Pane::Convergence => panels::convergence::ui(self.app, ui),
                 Pane::Vectors => panels::vectors::ui(self.app, ui),
+                Pane::Scenes => panels::scenes::ui(self.app, ui),
             });
         UiResponse::None
     }

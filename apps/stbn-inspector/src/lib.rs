@@ -11,6 +11,7 @@ mod generation;
 mod jobs;
 mod live;
 mod panels;
+mod scene_player;
 mod settings;
 mod vectors;
 pub mod view;
@@ -40,4 +41,4 @@ pub fn install_fonts(ctx: &egui::Context) {
 pub use dashboard::{Pane, default_layout, is_visible};
 pub use generation::{GenKind, LiveStatus};
 pub use live::{LIVE_EVERY, LiveView};
-pub use settings::{GeneratorSettings, Panels, Settings};
+pub use settings::{GeneratorSettings, Panels, PlayerSettings, Settings};

@@ -1,4 +1,4 @@
-//! `stbn-inspector [PATH] [--compare PATH] [--plane zw] [--generate SIZE]`.
+//! `stbn-inspector [PATH] [--compare PATH] [--plane zw] [--generate SIZE] [--scene ao]`.
 
 use std::path::PathBuf;
 
@@ -20,6 +20,21 @@ struct Args {
     /// Start generating an STBN mask of this size at once, e.g. 256x256x64.
     #[arg(long, value_name = "SIZE")]
     generate: Option<stbn_core::Shape>,
+    /// Play a scene in the scenes player at once, e.g. transparency, ao, volume.
+    #[arg(long, value_parser = scene)]
+    scene: Option<stbn_scenes::SceneName>,
+    /// The two noises the player compares, e.g. white,stbn.
+    #[arg(long, value_delimiter = ',', num_args = 2, requires = "scene")]
+    noises: Option<Vec<String>>,
+}
+
+/// A scene the player renders frame by frame.
+fn scene(text: &str) -> Result<stbn_scenes::SceneName, String> {
+    stbn_scenes::SceneName::ALL
+        .into_iter()
+        .filter(|s| *s != stbn_scenes::SceneName::HeitzBelcour)
+        .find(|s| s.name() == text)
+        .ok_or_else(|| format!("'{text}' is not a scene the player renders frame by frame"))
 }
 
 /// "zw" → [2, 3].
@@ -65,6 +80,13 @@ fn main() -> eframe::Result {
             }
             if let Some(axes) = args.plane {
                 app.set_plane_axes(axes);
+            }
+            if let Some(scene) = args.scene {
+                app.settings.player.scene = scene.name().to_string();
+                if let Some([a, b]) = args.noises.as_deref() {
+                    app.settings.player.noises = [a.clone(), b.clone()];
+                }
+                app.play_scene_soon();
             }
             if let Some(size) = &args.generate {
                 app.settings.generator.size = size.size_string();

@@ -27,6 +27,8 @@ pub struct Settings {
     pub zoom: f32,
     /// What the live views analyse during a generation.
     pub live_view: LiveView,
+    /// The scenes player's scene, noises and size.
+    pub player: PlayerSettings,
     /// Show the slice 2×2 tiled (seams).
     pub tile: bool,
     /// Show the point set below the threshold instead of the values.
@@ -49,6 +51,7 @@ impl Default for Settings {
             fit: true,
             zoom: 3.0,
             live_view: LiveView::Pattern,
+            player: PlayerSettings::default(),
             tile: false,
             show_points: false,
             threshold: 0.1,
@@ -134,6 +137,28 @@ impl Default for GeneratorSettings {
             filter_xy: "gauss:1.3435".into(),
             filter_z: "ema:0.1".into(),
             combine: "product".into(),
+        }
+    }
+}
+
+/// The scenes player's choices.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PlayerSettings {
+    /// Scene name, as the command line names it.
+    pub scene: String,
+    /// The two noises compared.
+    pub noises: [String; 2],
+    /// Image width and height.
+    pub size: usize,
+}
+
+impl Default for PlayerSettings {
+    fn default() -> Self {
+        Self {
+            scene: "transparency".into(),
+            noises: ["white".into(), "stbn".into()],
+            size: 64,
         }
     }
 }

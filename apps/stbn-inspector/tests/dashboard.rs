@@ -197,3 +197,44 @@ fn a_vector_mask_is_shown_as_vectors_with_its_half_space_scores() {
     assert_eq!(h.state().vector_channel(), Some(1));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
+    let mut settings = Settings::default();
+    settings.player.size = 32;
+    let mut h = harness(Inspector::new(settings));
+    h.run_steps(2);
+    h.get_by_label("Scenes player").click();
+    h.run_steps(2);
+    h.get_by_label("Load scene").click();
+    h.run_steps(2);
+    step_until(&mut h, Duration::from_secs(60), |a| {
+        a.player_frames() == Some(0) && !h_busy(a)
+    });
+    for _ in 0..3 {
+        h.get_by_label("Step").click();
+        h.run_steps(1);
+        let want = h.state().player_frames().unwrap() + 1;
+        step_until(&mut h, Duration::from_secs(10), |a| {
+            a.player_frames() == Some(want)
+        });
+    }
+    h.get_by_label("Step 10").click();
+    step_until(&mut h, Duration::from_secs(20), |a| a.player_frames() == Some(13));
+    h.run_steps(2);
+    h.get_by_label("frame 13");
+    h.get_by_label("Monte Carlo mean");
+    h.get_by_label("RMSE against the truth (log10) against frames (log2)");
+    // Play advances on its own until paused.
+    h.get_by_label("Play").click();
+    step_until(&mut h, Duration::from_secs(20), |a| {
+        a.player_frames().is_some_and(|f| f >= 20)
+    });
+    h.get_by_label("Pause").click();
+    h.run_steps(3);
+}
+
+/// Whether the player still has a request out.
+fn h_busy(a: &Inspector) -> bool {
+    a.player_busy()
+}

@@ -6,6 +6,7 @@ pub mod generate;
 pub mod histogram;
 pub mod menu;
 pub mod open_dialog;
+pub mod scenes;
 pub mod slice;
 pub mod spectrum;
 pub mod vectors;
