@@ -24,8 +24,20 @@ struct Args {
     #[arg(long, value_parser = scene)]
     scene: Option<stbn_scenes::SceneName>,
     /// The two noises the player compares, e.g. white,stbn.
-    #[arg(long, value_delimiter = ',', num_args = 2, requires = "scene")]
-    noises: Option<Vec<String>>,
+    #[arg(long, value_parser = noises, requires = "scene")]
+    noises: Option<[String; 2]>,
+}
+
+/// "white,stbn": two noise names the scenes know.
+fn noises(text: &str) -> Result<[String; 2], String> {
+    let names: Vec<&str> = text.split(',').map(str::trim).collect();
+    let [a, b] = names[..] else {
+        return Err(format!("'{text}': expected two noises, e.g. white,stbn"));
+    };
+    for n in [a, b] {
+        n.parse::<stbn_scenes::NoiseKind>().map_err(|e| e.to_string())?;
+    }
+    Ok([a.to_string(), b.to_string()])
 }
 
 /// A scene the player renders frame by frame.
@@ -83,8 +95,8 @@ fn main() -> eframe::Result {
             }
             if let Some(scene) = args.scene {
                 app.settings.player.scene = scene.name().to_string();
-                if let Some([a, b]) = args.noises.as_deref() {
-                    app.settings.player.noises = [a.clone(), b.clone()];
+                if let Some(n) = &args.noises {
+                    app.settings.player.noises = n.clone();
                 }
                 app.play_scene_soon();
             }

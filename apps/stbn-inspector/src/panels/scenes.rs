@@ -17,6 +17,8 @@ fn scenes() -> impl Iterator<Item = SceneName> {
 }
 
 pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
+    // The tile, before any wide row can stretch the ui.
+    let tile = ui.max_rect();
     let s = &mut app.settings.player;
     let scene = scenes()
         .find(|x| x.name() == s.scene)
@@ -33,6 +35,9 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
             })
             .response
             .labelled_by(l.id);
+        ui.add(egui::Slider::new(&mut s.size, 16..=128).text("size"));
+    });
+    ui.horizontal_wrapped(|ui| {
         for (i, label) in ["noise A", "noise B"].into_iter().enumerate() {
             if !noises.contains(&s.noises[i].as_str()) {
                 s.noises[i] = noises[if i == 0 { 0 } else { noises.len() - 1 }].to_string();
@@ -48,9 +53,8 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
                 .response
                 .labelled_by(l.id);
         }
-        ui.add(egui::Slider::new(&mut s.size, 16..=128).text("size"));
     });
-    ui.label(scene.description());
+    ui.add(egui::Label::new(scene.description()).wrap());
     ui.horizontal(|ui| {
         if ui.button("Load scene").clicked() {
             let noises: Vec<Noise> = s
@@ -116,9 +120,8 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
         p.textures = t;
         p.textures_fresh = true;
     }
-    let tile = ui.max_rect();
     let plot_h = (tile.height() * 0.3).max(80.0);
-    let side = ((tile.width() - 80.0) / 4.0)
+    let side = ((tile.width() - 90.0) / 4.0)
         .min((tile.bottom() - ui.cursor().top() - plot_h - 60.0) / 2.0)
         .max(24.0);
     egui::Grid::new("scene-grid").show(ui, |ui| {
@@ -146,6 +149,7 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
     ui.label("RMSE against the truth (log10) against frames (log2)");
     Plot::new("scene-rmse")
         .height(plot_h)
+        .width(tile.width() - 8.0)
         .custom_x_axes(super::x_axis("log2 frames"))
         .legend(Legend::default())
         .show(ui, |plot| {
