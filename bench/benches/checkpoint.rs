@@ -1,6 +1,8 @@
 //! What writing checkpoints costs a run (issue 15: at most 5 %): each run without
 //! checkpoints and with a state saved to a file every `--every` (default 1 s; the CLI's
-//! default is 30 s), alternating, median of three, in one process.
+//! default is 30 s), alternating, median of three, in one process. As in `stbn generate
+//! --checkpoint`, the state is encoded and written on a writer thread, and no state is asked
+//! for while one is being written.
 //! `cargo bench --manifest-path bench/Cargo.toml --bench checkpoint [-- --every 1s]`
 
 use std::time::{Duration, Instant};
@@ -9,35 +11,50 @@ use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
 use stbn_core::{AxisGroups, Event, Flow, Observer, VoidAndClusterBuilder};
 use stbn_io::{RunCheckpoint, write_checkpoint};
 
-/// Saves a state to `path` whenever `every` has passed since the last one.
+/// Saves a state to `path` whenever `every` has passed since the last one, on a thread.
 struct Saving {
     every: Option<Duration>,
     last: Instant,
     path: std::path::PathBuf,
     saves: usize,
     bytes: u64,
+    /// Time the writer threads took.
     spent: Duration,
+    writer: Option<std::thread::JoinHandle<Duration>>,
+}
+
+impl Saving {
+    fn join(&mut self) {
+        if let Some(w) = self.writer.take() {
+            self.spent += w.join().unwrap();
+            self.bytes = std::fs::metadata(&self.path).unwrap().len();
+        }
+    }
 }
 
 impl Observer for Saving {
     fn event(&mut self, e: Event<'_>) -> Flow {
         if let Event::State(s) = e {
-            let t = Instant::now();
+            self.join();
             let ck = RunCheckpoint {
                 cwd: ".".into(),
                 args: vec!["generate".into()],
                 state: Some(s),
             };
-            write_checkpoint(&self.path, &ck).unwrap();
+            let path = self.path.clone();
+            self.writer = Some(std::thread::spawn(move || {
+                let t = Instant::now();
+                write_checkpoint(&path, &ck).unwrap();
+                t.elapsed()
+            }));
             self.saves += 1;
-            self.bytes = std::fs::metadata(&self.path).unwrap().len();
-            self.spent += t.elapsed();
             self.last = Instant::now();
         }
         Flow::Continue
     }
     fn wants_state(&self) -> bool {
-        self.every.is_some_and(|e| self.last.elapsed() >= e)
+        let writing = self.writer.as_ref().is_some_and(|w| !w.is_finished());
+        !writing && self.every.is_some_and(|e| self.last.elapsed() >= e)
     }
 }
 
@@ -58,7 +75,7 @@ fn main() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("run.ckpt");
     println!(
-        "| run | without s | with a checkpoint every {every:?}, s | slowdown | checkpoints | file MB | s per checkpoint |"
+        "| run | without s | with a checkpoint every {every:?}, s | slowdown | checkpoints | file MB | s per checkpoint (writer thread) |"
     );
     println!("|---|---|---|---|---|---|---|");
     type Job = Box<dyn Fn(&mut Saving)>;
@@ -104,9 +121,11 @@ fn main() {
                     saves: 0,
                     bytes: 0,
                     spent: Duration::ZERO,
+                    writer: None,
                 };
                 let t = Instant::now();
                 job(&mut o);
+                o.join();
                 let s = t.elapsed().as_secs_f64();
                 if save {
                     with.push(s);

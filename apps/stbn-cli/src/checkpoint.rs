@@ -82,12 +82,15 @@ pub fn resume(a: &ResumeArgs) -> Result<(), CliError> {
     crate::generate::run(&g, Start::Resumed(ck))
 }
 
-/// The run's observer: the progress bar, plus saving states to `--checkpoint` when due.
+/// The run's observer: the progress bar, plus saving states to `--checkpoint` when due, on
+/// a writer thread (the generator goes on while a checkpoint is encoded and written; a state
+/// is not asked for while the last one is still being written).
 pub struct Saver {
     pub bar: Bar,
     to: Option<Target>,
     state: Option<ResumeState>,
     error: Option<CliError>,
+    writer: Option<std::thread::JoinHandle<Result<(), stbn_io::IoError>>>,
 }
 
 struct Target {
@@ -109,6 +112,7 @@ impl Saver {
                 to: None,
                 state: None,
                 error: None,
+                writer: None,
             });
         };
         let (cwd, argv, state) = match start {
@@ -137,7 +141,21 @@ impl Saver {
             }),
             state,
             error: None,
+            writer: None,
         })
+    }
+
+    /// Waits for the checkpoint being written, keeping its error.
+    fn join_writer(&mut self) {
+        if let Some(w) = self.writer.take() {
+            match w.join() {
+                Ok(Ok(())) => {}
+                Ok(Err(e)) => self.error = Some(output(e)),
+                Err(_) => {
+                    self.error = Some(CliError::Failed("the checkpoint writer failed".into()))
+                }
+            }
+        }
     }
 
     /// The saved state to continue from, if any (once).
@@ -148,6 +166,7 @@ impl Saver {
     /// The generator's result, with a failed checkpoint write named instead of "cancelled".
     pub fn result<T>(&mut self, r: Result<T, stbn_core::CoreError>) -> Result<T, CliError> {
         self.bar.finish();
+        self.join_writer();
         match (r, self.error.take()) {
             (Err(_), Some(e)) => Err(e),
             (r, _) => Ok(r?),
@@ -155,8 +174,9 @@ impl Saver {
     }
 
     /// After the outputs are written: the checkpoint has served and is removed.
-    pub fn done(self) {
-        if let Some(t) = self.to {
+    pub fn done(mut self) {
+        self.join_writer();
+        if let Some(t) = self.to.take() {
             let _ = std::fs::remove_file(&t.path);
         }
     }
@@ -187,6 +207,13 @@ impl Observer for Saver {
         let Event::State(state) = event else {
             return self.bar.event(event);
         };
+        if self.to.is_none() {
+            return Flow::Continue;
+        }
+        self.join_writer();
+        if self.error.is_some() {
+            return Flow::Cancel;
+        }
         let Some(t) = &mut self.to else {
             return Flow::Continue;
         };
@@ -196,13 +223,11 @@ impl Observer for Saver {
             state: Some(state),
         };
         t.last = Instant::now();
-        match stbn_io::write_checkpoint(&t.path, &ck) {
-            Ok(()) => Flow::Continue,
-            Err(e) => {
-                self.error = Some(output(e));
-                Flow::Cancel
-            }
-        }
+        let path = t.path.clone();
+        self.writer = Some(std::thread::spawn(move || {
+            stbn_io::write_checkpoint(&path, &ck)
+        }));
+        Flow::Continue
     }
 
     fn wants_snapshot(&self) -> bool {
@@ -210,8 +235,11 @@ impl Observer for Saver {
     }
 
     fn wants_state(&self) -> bool {
-        self.to
-            .as_ref()
-            .is_some_and(|t| t.last.elapsed() >= t.every)
+        let writing = self.writer.as_ref().is_some_and(|w| !w.is_finished());
+        !writing
+            && self
+                .to
+                .as_ref()
+                .is_some_and(|t| t.last.elapsed() >= t.every)
     }
 }

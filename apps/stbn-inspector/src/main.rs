@@ -35,7 +35,8 @@ fn noises(text: &str) -> Result<[String; 2], String> {
         return Err(format!("'{text}': expected two noises, e.g. white,stbn"));
     };
     for n in [a, b] {
-        n.parse::<stbn_scenes::NoiseKind>().map_err(|e| e.to_string())?;
+        n.parse::<stbn_scenes::NoiseKind>()
+            .map_err(|e| e.to_string())?;
     }
     Ok([a.to_string(), b.to_string()])
 }

@@ -220,7 +220,9 @@ fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
         });
     }
     h.get_by_label("Step 10").click();
-    step_until(&mut h, Duration::from_secs(20), |a| a.player_frames() == Some(13));
+    step_until(&mut h, Duration::from_secs(20), |a| {
+        a.player_frames() == Some(13)
+    });
     h.run_steps(2);
     h.get_by_label("frame 13");
     h.get_by_label("Monte Carlo mean");

@@ -89,7 +89,8 @@ pub trait Observer {
     }
 
     /// Whether the generator should send its [state](crate::ResumeState) at its next safe
-    /// point (void and cluster: after phase 1, every 1024 ranks; swaps: every 256 proposals).
+    /// point (void and cluster: every 1024 ranks once phase 1 is complete; swaps: every 256
+    /// proposals).
     fn wants_state(&self) -> bool {
         false
     }

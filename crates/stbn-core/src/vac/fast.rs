@@ -338,7 +338,7 @@ impl VoidAndCluster {
     }
 
     /// Phases 2 and 3 on the calling thread, from rank `from` on; sends its state when the
-    /// observer wants it, once phase 1 (`order`) is complete.
+    /// observer wants it and phase 1 (`order`) is complete.
     #[inline(always)]
     fn fill_voids<I: Isa>(
         &self,
@@ -375,16 +375,15 @@ impl VoidAndCluster {
                 if phase1.cancel.load(Ordering::Relaxed) {
                     return Err(CoreError::Cancelled);
                 }
-                let done = (rank - ones) as u64 + phase1.removed.load(Ordering::Relaxed);
+                let removed = phase1.removed.load(Ordering::Acquire);
+                let done = (rank - ones) as u64 + removed;
                 proceed(observer.event(Event::Progress { done, total }))?;
                 if observer.wants_snapshot() {
                     proceed(observer.event(Event::Snapshot { ranks }))?;
                 }
-                if observer.wants_state() {
-                    // Phase 1 (a tenth of the ranks, on its own thread) finishes first.
-                    while phase1.removed.load(Ordering::Acquire) < ones as u64 {
-                        std::thread::yield_now();
-                    }
+                // Phase 1 (a tenth of the ranks, on its own thread) finishes early; until it
+                // has, a state is not sent (waiting for it would lose the overlap).
+                if removed == ones as u64 && observer.wants_state() {
                     let state = VacState {
                         order: phase1
                             .order
