@@ -12,17 +12,21 @@ use std::time::Duration;
 use crate::CoreError;
 use crate::swap::Checkpoint;
 
-/// Bytes per cell a void-and-cluster state adds while it is saved (its copies of the words
-/// and ranks, and one array's encoding at a time), beyond [`crate::BYTES_PER_CELL`].
-pub const STATE_BYTES_PER_CELL: u64 = 12;
+/// Bytes per cell a void-and-cluster state adds while it is saved (its copies of both
+/// phases' words and the ranks, and one array's encoding at a time), beyond
+/// [`crate::BYTES_PER_CELL`].
+pub const STATE_BYTES_PER_CELL: u64 = 16;
 
-/// A void-and-cluster run after phase 1, during phases 2 and 3.
+/// A void-and-cluster run during phases 1 to 3 (after the initial pattern's relaxation).
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct VacState {
-    /// Phase 1's removal order of the initial pattern (complete).
+    /// Phase 1's removal order of the initial pattern so far.
     #[cfg_attr(feature = "serde", serde(with = "le_bytes"))]
     pub(crate) order: Vec<u32>,
+    /// Phase 1's cell words while it runs; empty once it has finished.
+    #[cfg_attr(feature = "serde", serde(with = "le_bytes"))]
+    pub(crate) phase1: Vec<u32>,
     /// Phase 2/3's cell words (`on << 31 | energy`).
     #[cfg_attr(feature = "serde", serde(with = "le_bytes"))]
     pub(crate) words: Vec<u32>,
@@ -41,6 +45,11 @@ impl VacState {
         self.next_rank
     }
 
+    /// Whether phase 1 (removing the initial pattern's cells, on its own thread) had finished.
+    pub fn phase1_complete(&self) -> bool {
+        self.phase1.is_empty()
+    }
+
     /// Cells of the mask.
     pub fn cells(&self) -> u64 {
         self.words.len() as u64
@@ -57,29 +66,19 @@ impl VacState {
                 self.words.len()
             ));
         }
-        if self.order.len() != ones {
-            return bad(format!(
-                "its initial pattern has {} cells, this run's has {ones}",
-                self.order.len()
-            ));
-        }
         let next = self.next_rank;
         if next < ones as u64 || next > n as u64 {
             return bad(format!("next rank {next}; expected {ones} to {n}"));
         }
-        let mut seen = vec![false; n];
-        for &c in &self.order {
-            if c as usize >= n || std::mem::replace(&mut seen[c as usize], true) {
-                return bad(format!(
-                    "initial-pattern cell {c} is out of range or repeated"
-                ));
-            }
-        }
-        let mut given = vec![false; n];
         let bound = 2 * max_energy;
+        let on = |w: u32| w >> 31 == 1;
+        let energy_ok = |w: u32| u64::from(w & !(1 << 31)) <= bound;
+        // The initial pattern: cells on in phase 2's words that phases 2/3 have not ranked.
+        let mut given = vec![false; n];
+        let mut pattern = vec![false; n];
         for (c, (&w, &r)) in self.words.iter().zip(&self.ranks).enumerate() {
             if r != u32::MAX {
-                if (r as u64) < ones as u64 || r as u64 >= next || seen[c] {
+                if (r as u64) < ones as u64 || r as u64 >= next || !on(w) {
                     return bad(format!(
                         "cell {c} has rank {r}; expected {ones} to {}",
                         next - 1
@@ -88,16 +87,46 @@ impl VacState {
                 if std::mem::replace(&mut given[(r as u64 - ones as u64) as usize], true) {
                     return bad(format!("rank {r} is given twice"));
                 }
+            } else {
+                pattern[c] = on(w);
             }
-            let on = seen[c] || r != u32::MAX;
-            if (w >> 31 == 1) != on || u64::from(w & !(1 << 31)) > bound {
-                return bad(format!("cell {c}'s energy word {w:#x} is inconsistent"));
+            if !energy_ok(w) {
+                return bad(format!("cell {c}'s energy word {w:#x} is out of range"));
             }
+        }
+        if pattern.iter().filter(|&&p| p).count() != ones {
+            return bad(format!("its initial pattern is not of {ones} cells"));
         }
         if given[..(next as usize - ones)].iter().any(|g| !g) {
             return bad("a rank below the next rank is missing".into());
         }
-        Ok(())
+        let mut removed = vec![false; n];
+        for &c in &self.order {
+            if c as usize >= n
+                || !pattern[c as usize]
+                || std::mem::replace(&mut removed[c as usize], true)
+            {
+                return bad(format!(
+                    "removed cell {c} is not in the initial pattern, or repeated"
+                ));
+            }
+        }
+        match (self.phase1.len(), self.order.len()) {
+            (0, k) if k == ones => Ok(()),
+            (0, k) => bad(format!(
+                "phase 1 removed {k} of {ones} cells but left no words"
+            )),
+            (len, _) if len != n => bad(format!("phase 1 holds {len} cells, this run has {n}")),
+            (_, k) if k >= ones => bad("phase 1 is complete but left its words".into()),
+            _ => {
+                for (c, &w) in self.phase1.iter().enumerate() {
+                    if on(w) != (pattern[c] && !removed[c]) || !energy_ok(w) {
+                        return bad(format!("phase 1's word {w:#x} of cell {c} is inconsistent"));
+                    }
+                }
+                Ok(())
+            }
+        }
     }
 }
 

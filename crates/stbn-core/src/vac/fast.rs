@@ -6,9 +6,10 @@
 //! through [`dispatch`], compiled for AVX-512 or AVX2 where the CPU has them
 //! ([`super::simd`]); the ranks are the same on every path.
 
-use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 
+use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
 use super::tree::{Cells, FLAG, MinTree};
 use super::window::{Scratch, Window};
@@ -204,33 +205,24 @@ impl VoidAndCluster {
         }
         let win = Window::new(&self.shape, &self.kernel);
         let tie = tie_keys(n, self.seed);
-        let cancel = AtomicBool::new(false);
-        let (order, mut ranks) = match resume {
+        let (phase1, mut ranks) = match resume {
             Some(st) => {
+                let shared = Phase1::new(ones, &st.order);
                 let mut words = Words::zeroed(n);
                 words.all_mut()[..n].copy_from_slice(&st.words);
-                let order: Vec<AtomicU32> = st.order.iter().map(|&c| AtomicU32::new(c)).collect();
-                let removed = AtomicU64::new(ones as u64);
+                let p1 = (!st.phase1.is_empty()).then(|| {
+                    let mut w = Words::zeroed(n);
+                    w.all_mut()[..n].copy_from_slice(&st.phase1);
+                    (w, None, st.order.len())
+                });
                 let mut ranks = st.ranks;
-                dispatch(FillVoids {
-                    config: self,
-                    win: &win,
-                    tie: &tie,
-                    words,
-                    tree: None,
-                    ranks: &mut ranks,
-                    from: st.next_rank as usize,
-                    second_half: st.second_half,
-                    order: &order,
-                    observer,
-                    cancel: &cancel,
-                    removed: &removed,
-                })?;
-                (order, ranks)
+                let p2 = (words, None, st.next_rank as usize, st.second_half);
+                self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
+                (shared, ranks)
             }
-            None => self.run_all(&win, &tie, ones, &cancel, observer)?,
+            None => self.run_all(&win, &tie, ones, observer)?,
         };
-        for (k, c) in order.iter().enumerate() {
+        for (k, c) in phase1.order.iter().enumerate() {
             ranks[c.load(Ordering::Relaxed) as usize] = (ones - 1 - k) as u32;
         }
         proceed(observer.event(Event::Progress { done: total, total }))?;
@@ -240,16 +232,14 @@ impl VoidAndCluster {
         Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
     }
 
-    /// Relaxation, then phase 1 on a second thread beside phases 2 and 3: the removal order
-    /// and the ranks of phases 2 and 3.
+    /// Relaxation, then phases 1 to 3: the removal order and the ranks of phases 2 and 3.
     fn run_all(
         &self,
         win: &Window,
         tie: &[u32],
         ones: usize,
-        cancel: &AtomicBool,
         observer: &mut dyn Observer,
-    ) -> Result<(Vec<AtomicU32>, Vec<u32>), CoreError> {
+    ) -> Result<(Phase1, Vec<u32>), CoreError> {
         let n = tie.len();
         let (words, voids, clusters) = dispatch(Relaxation {
             config: self,
@@ -259,19 +249,39 @@ impl VoidAndCluster {
             observer: &mut *observer,
         })?;
         let mut ranks = vec![u32::MAX; n];
-        let removed = AtomicU64::new(0);
-        let order: Vec<AtomicU32> = (0..ones).map(|_| AtomicU32::new(0)).collect();
-        let cluster_words = words.copy();
+        let shared = Phase1::new(ones, &[]);
+        let p1 = Some((words.copy(), Some(clusters), 0));
+        let p2 = (words, Some(voids), ones, false);
+        self.run_phases(win, tie, p1, p2, &mut ranks, &shared, observer)?;
+        Ok((shared, ranks))
+    }
+
+    /// Phase 1 (if it has cells left: its words, tree and removals done) on a second thread
+    /// beside phases 2 and 3 (words, tree, next rank, whether phase 3's shift is applied) on
+    /// this one; a missing tree is built from the words.
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn run_phases(
+        &self,
+        win: &Window,
+        tie: &[u32],
+        p1: Option<(Words, Option<MinTree>, usize)>,
+        p2: (Words, Option<MinTree>, usize, bool),
+        ranks: &mut [u32],
+        shared: &Phase1,
+        observer: &mut dyn Observer,
+    ) -> Result<(), CoreError> {
+        let (words, tree, from, second_half) = p2;
         let complete = std::thread::scope(|s| {
-            let phase1 = s.spawn(|| {
-                dispatch(RemoveClusters {
-                    win,
-                    tie,
-                    words: cluster_words,
-                    tree: clusters,
-                    order: &order,
-                    cancel,
-                    removed: &removed,
+            let phase1 = p1.map(|(w, t, done)| {
+                s.spawn(move || {
+                    dispatch(RemoveClusters {
+                        win,
+                        tie,
+                        words: w,
+                        tree: t,
+                        from: done,
+                        shared,
+                    })
                 })
             });
             let r = dispatch(FillVoids {
@@ -279,25 +289,23 @@ impl VoidAndCluster {
                 win,
                 tie,
                 words,
-                tree: Some(voids),
-                ranks: &mut ranks,
-                from: ones,
-                second_half: false,
-                order: &order,
+                tree,
+                ranks,
+                from,
+                second_half,
+                shared,
                 observer,
-                cancel,
-                removed: &removed,
             });
             if r.is_err() {
-                cancel.store(true, Ordering::Relaxed);
+                shared.cancel.store(true, Ordering::Relaxed);
             }
-            let complete = phase1.join().expect("phase 1 thread panicked");
+            let complete = phase1.is_none_or(|p| p.join().expect("phase 1 thread panicked"));
             r.map(|()| complete)
         })?;
         if !complete {
             return Err(CoreError::Cancelled);
         }
-        Ok((order, ranks))
+        Ok(())
     }
 
     /// The initial pattern, relaxed by moving the tightest cluster to the largest void until
@@ -346,13 +354,13 @@ impl VoidAndCluster {
         ranks: &mut [u32],
         from: usize,
         mut second_half: bool,
-        phase1: Phase1<'_>,
+        phase1: &Phase1,
         observer: &mut dyn Observer,
     ) -> Result<(), CoreError> {
         let n = ranks.len();
         let total = n as u64;
         let half = n / 2;
-        let ones = phase1.order.len();
+        let ones = phase1.ones();
         let non_toroidal = self.shape.toroidal().iter().any(|t| !t);
         proceed(observer.event(Event::Phase(Phase::FillVoids)))?;
         if second_half {
@@ -375,21 +383,17 @@ impl VoidAndCluster {
                 if phase1.cancel.load(Ordering::Relaxed) {
                     return Err(CoreError::Cancelled);
                 }
-                let removed = phase1.removed.load(Ordering::Acquire);
-                let done = (rank - ones) as u64 + removed;
+                let done = (rank - ones) as u64 + phase1.removed.load(Ordering::Relaxed);
                 proceed(observer.event(Event::Progress { done, total }))?;
                 if observer.wants_snapshot() {
                     proceed(observer.event(Event::Snapshot { ranks }))?;
                 }
-                // Phase 1 (a tenth of the ranks, on its own thread) finishes early; until it
-                // has, a state is not sent (waiting for it would lose the overlap).
-                if removed == ones as u64 && observer.wants_state() {
+                if observer.wants_state() {
+                    // Phase 1 hands over a copy of its words within a few of its steps.
+                    let (order, words1) = phase1.snapshot();
                     let state = VacState {
-                        order: phase1
-                            .order
-                            .iter()
-                            .map(|c| c.load(Ordering::Relaxed))
-                            .collect(),
+                        order,
+                        phase1: words1.unwrap_or_default(),
                         words: search.words.all()[..n].to_vec(),
                         ranks: ranks.to_vec(),
                         next_rank: rank as u64,
@@ -406,31 +410,27 @@ impl VoidAndCluster {
     }
 }
 
-/// Phase 1's shared progress: the removal order (written by phase 1), how much of it is
-/// written (published with release ordering), and the cancel flag.
-#[derive(Clone, Copy)]
-struct Phase1<'a> {
-    order: &'a [AtomicU32],
-    removed: &'a AtomicU64,
-    cancel: &'a AtomicBool,
-}
-
-/// Phase 1: writes the removal order of the initial pattern's cells; false if cancelled.
+/// Phase 1 from `from` removals on: writes the removal order of the initial pattern's
+/// cells, answering phase 2's requests for its words; false if cancelled.
 #[inline(always)]
-fn remove_clusters<I: Isa>(mut search: Search<'_, I, true>, phase1: Phase1<'_>) -> bool {
-    let ones = phase1.order.len();
-    for k in 0..ones {
-        if k % REPORT_EVERY == 0 {
-            if phase1.cancel.load(Ordering::Relaxed) {
-                return false;
+fn remove_clusters<I: Isa>(mut search: Search<'_, I, true>, from: usize, p: &Phase1) -> bool {
+    let ones = p.ones();
+    let n = search.words.cells;
+    for k in from..ones {
+        if k % ANSWER_EVERY == 0 {
+            if k % REPORT_EVERY == 0 {
+                if p.cancel.load(Ordering::Relaxed) {
+                    return false;
+                }
+                p.removed.store(k as u64, Ordering::Release);
             }
-            phase1.removed.store(k as u64, Ordering::Release);
+            p.answer(k, || search.words.all()[..n].to_vec());
         }
         let c = search.best().expect("a candidate remains while ranks do");
-        phase1.order[k].store(c as u32, Ordering::Relaxed);
+        p.order[k].store(c as u32, Ordering::Relaxed);
         search.take(c);
     }
-    phase1.removed.store(ones as u64, Ordering::Release);
+    p.removed.store(ones as u64, Ordering::Release);
     true
 }
 
@@ -462,10 +462,8 @@ struct FillVoids<'s> {
     ranks: &'s mut [u32],
     from: usize,
     second_half: bool,
-    order: &'s [AtomicU32],
+    shared: &'s Phase1,
     observer: &'s mut dyn Observer,
-    cancel: &'s AtomicBool,
-    removed: &'s AtomicU64,
 }
 
 impl Job for FillVoids<'_> {
@@ -479,44 +477,40 @@ impl Job for FillVoids<'_> {
             };
             MinTree::build(isa, self.words.cells, 0, at)
         });
-        let phase1 = Phase1 {
-            order: self.order,
-            removed: self.removed,
-            cancel: self.cancel,
-        };
         self.config.fill_voids(
             Search::new(isa, self.win, self.tie, self.words, tree),
             self.ranks,
             self.from,
             self.second_half,
-            phase1,
+            self.shared,
             self.observer,
         )
     }
 }
 
-/// [`remove_clusters`] as a [`Job`].
+/// [`remove_clusters`] as a [`Job`]; without a tree, one is built (resuming).
 struct RemoveClusters<'s> {
     win: &'s Window,
     tie: &'s [u32],
     words: Words,
-    tree: MinTree,
-    order: &'s [AtomicU32],
-    cancel: &'s AtomicBool,
-    removed: &'s AtomicU64,
+    tree: Option<MinTree>,
+    from: usize,
+    shared: &'s Phase1,
 }
 
 impl Job for RemoveClusters<'_> {
     type Out = bool;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
-        let search = Search::new(isa, self.win, self.tie, self.words, self.tree);
-        let phase1 = Phase1 {
-            order: self.order,
-            removed: self.removed,
-            cancel: self.cancel,
-        };
-        remove_clusters(search, phase1)
+        let tree = self.tree.unwrap_or_else(|| {
+            let at = Cells {
+                words: self.words.all(),
+                tie: self.tie,
+            };
+            MinTree::build(isa, self.words.cells, u32::MAX, at)
+        });
+        let search = Search::new(isa, self.win, self.tie, self.words, tree);
+        remove_clusters(search, self.from, self.shared)
     }
 }
 

@@ -17,6 +17,7 @@ mod fast;
 mod neighbours;
 mod polish;
 pub mod reference;
+mod shared;
 mod simd;
 mod tree;
 mod vector_polish;
