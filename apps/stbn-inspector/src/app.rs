@@ -256,7 +256,7 @@ impl Inspector {
 
     /// Whether the scenes player's worker has a request out.
     pub fn player_busy(&self) -> bool {
-        self.player.as_ref().is_some_and(|p| p.pending > 0)
+        self.player.as_ref().is_some_and(|p| !p.idle())
     }
 
     /// Frames the scenes player has rendered (none before a scene is loaded).

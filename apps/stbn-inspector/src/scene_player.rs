@@ -44,6 +44,8 @@ pub struct ScenePlayer {
     rx: Receiver<Result<Update, String>>,
     /// Requests sent and not answered.
     pub pending: usize,
+    /// Frames asked for while a request was out, sent when it is answered.
+    queued: u32,
     /// The latest answer.
     pub latest: Option<Result<Update, String>>,
     /// Textures of the latest answer (truth, then three per noise), made once per answer.
@@ -100,28 +102,37 @@ impl ScenePlayer {
             tx,
             rx,
             pending: 1,
+            queued: 0,
             latest: None,
             textures: Vec::new(),
             textures_fresh: false,
         }
     }
 
-    /// Asks for `n` more frames, unless a request is still being served.
-    pub fn advance(&mut self, n: u32) -> bool {
+    /// Asks for `n` more frames (queued while a request is being served).
+    pub fn advance(&mut self, n: u32) {
         if self.pending > 0 {
-            return false;
+            self.queued = self.queued.saturating_add(n);
+        } else if self.tx.try_send(n).is_ok() {
+            self.pending += 1;
         }
-        let sent = self.tx.try_send(n).is_ok();
-        self.pending += usize::from(sent);
-        sent
     }
 
-    /// Takes the worker's answers; never blocks.
+    /// Whether nothing is asked for or queued (playing asks for one frame at a time).
+    pub fn idle(&self) -> bool {
+        self.pending == 0 && self.queued == 0
+    }
+
+    /// Takes the worker's answers and sends what was queued; never blocks.
     pub fn poll(&mut self) {
         while let Ok(u) = self.rx.try_recv() {
             self.pending = self.pending.saturating_sub(1);
             self.latest = Some(u);
             self.textures_fresh = false;
+        }
+        if self.pending == 0 && self.queued > 0 && self.tx.try_send(self.queued).is_ok() {
+            self.pending += 1;
+            self.queued = 0;
         }
     }
 

@@ -212,11 +212,10 @@ fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
         a.player_frames() == Some(0) && !h_busy(a)
     });
     for _ in 0..3 {
-        h.get_by_label("Step").click();
-        h.run_steps(1);
         let want = h.state().player_frames().unwrap() + 1;
+        h.get_by_label("Step").click();
         step_until(&mut h, Duration::from_secs(10), |a| {
-            a.player_frames() == Some(want)
+            a.player_frames() == Some(want) && !a.player_busy()
         });
     }
     h.get_by_label("Step 10").click();

@@ -80,14 +80,21 @@ fn void_and_cluster_resumed_from_any_state_gives_the_same_ranks() {
 fn a_run_stopped_while_phase_1_runs_resumes_both_phases() {
     // The first state of a run whose phase 1 has 26 000 cells to remove comes after ~1 400
     // ranks of phase 2: phase 1 is still running and hands over its words.
-    let cfg = VoidAndClusterBuilder::new(&[128, 128, 16]).seed(2).build().unwrap();
+    let cfg = VoidAndClusterBuilder::new(&[128, 128, 16])
+        .seed(2)
+        .build()
+        .unwrap();
     let whole = cfg.generate(&mut Silent).unwrap();
     let mut first = StopAt(0, None);
     assert_eq!(cfg.generate(&mut first), Err(CoreError::Cancelled));
     let Some(ResumeState::VoidAndCluster(s)) = first.1 else {
         panic!("no state")
     };
-    assert!(!s.phase1_complete(), "phase 1 had finished at rank {}", s.done());
+    assert!(
+        !s.phase1_complete(),
+        "phase 1 had finished at rank {}",
+        s.done()
+    );
     assert_eq!(cfg.resume(s, &mut Silent).unwrap(), whole);
 }
 

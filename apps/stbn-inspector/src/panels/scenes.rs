@@ -91,7 +91,9 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
     };
     p.poll();
     if app.playing {
-        p.advance(1);
+        if p.idle() {
+            p.advance(1);
+        }
         ui.ctx().request_repaint();
     }
     let update = match &p.latest {
