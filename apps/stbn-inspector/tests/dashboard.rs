@@ -209,7 +209,7 @@ fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
     h.get_by_label("Load scene").click();
     h.run_steps(2);
     step_until(&mut h, Duration::from_secs(60), |a| {
-        a.player_frames() == Some(0) && !h_busy(a)
+        a.player_frames() == Some(0) && !a.player_busy()
     });
     for _ in 0..3 {
         let want = h.state().player_frames().unwrap() + 1;
@@ -233,9 +233,4 @@ fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
     });
     h.get_by_label("Pause").click();
     h.run_steps(3);
-}
-
-/// Whether the player still has a request out.
-fn h_busy(a: &Inspector) -> bool {
-    a.player_busy()
 }
