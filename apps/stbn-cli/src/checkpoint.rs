@@ -207,9 +207,6 @@ impl Observer for Saver {
         let Event::State(state) = event else {
             return self.bar.event(event);
         };
-        if self.to.is_none() {
-            return Flow::Continue;
-        }
         self.join_writer();
         if self.error.is_some() {
             return Flow::Cancel;

@@ -42,6 +42,13 @@ pub(crate) fn x_axis(label: &str) -> Vec<egui_plot::AxisHints<'static>> {
     ]
 }
 
+/// The scale that fits an image of `size` into `room`: whole steps from 2× up (sharp
+/// cells), any factor below.
+pub(crate) fn fit_scale(size: egui::Vec2, room: egui::Vec2) -> f32 {
+    let s = (room.x / size.x).min(room.y / size.y);
+    if s >= 2.0 { s.floor() } else { s.max(0.05) }
+}
+
 /// A spinner with a caption, shown while a worker computes.
 pub(crate) fn computing(ui: &mut egui::Ui, what: &str) {
     ui.horizontal(|ui| {

@@ -95,9 +95,7 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
             for (i, (tex, name)) in shown.into_iter().enumerate() {
                 let size = tex.size_vec2();
                 let scale = if fit {
-                    let s = (room.x / size.x).min(room.y / size.y);
-                    // Whole steps when the tile has room for 2× or more (sharp cells).
-                    if s >= 2.0 { s.floor() } else { s.max(0.05) }
+                    super::fit_scale(size, room)
                 } else {
                     zoom
                 };

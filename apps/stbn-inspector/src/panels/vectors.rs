@@ -56,9 +56,10 @@ pub fn ui(app: &mut Inspector, ui: &mut egui::Ui) {
     if let Some((_, tex)) = &app.vector_texture {
         let size = tex.size_vec2();
         let room = egui::vec2(tile.width(), tile.bottom() - ui.cursor().top() - 8.0);
-        let s = (room.x / size.x).min(room.y / size.y);
-        let s = if s >= 2.0 { s.floor() } else { s.max(0.05) };
-        ui.add(egui::Image::new((tex.id(), size * s)));
+        ui.add(egui::Image::new((
+            tex.id(),
+            size * super::fit_scale(size, room),
+        )));
     }
     if channel != app.vectors.as_ref().map_or(0, |v| v.channel) {
         app.show_channel(channel);

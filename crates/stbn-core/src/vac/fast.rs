@@ -208,13 +208,9 @@ impl VoidAndCluster {
         let (phase1, mut ranks) = match resume {
             Some(st) => {
                 let shared = Phase1::new(ones, &st.order);
-                let mut words = Words::zeroed(n);
-                words.all_mut()[..n].copy_from_slice(&st.words);
-                let p1 = (!st.phase1.is_empty()).then(|| {
-                    let mut w = Words::zeroed(n);
-                    w.all_mut()[..n].copy_from_slice(&st.phase1);
-                    (w, None, st.order.len())
-                });
+                let words = Words::from_cells(&st.words);
+                let p1 = (!st.phase1.is_empty())
+                    .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
                 let mut ranks = st.ranks;
                 let p2 = (words, None, st.next_rank as usize, st.second_half);
                 self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
@@ -452,6 +448,24 @@ impl Job for Relaxation<'_> {
     }
 }
 
+/// `tree`, or (resuming) one built over `words` read through `flip`.
+#[inline(always)]
+fn tree_or_built(
+    isa: impl Isa,
+    tree: Option<MinTree>,
+    words: &Words,
+    tie: &[u32],
+    flip: u32,
+) -> MinTree {
+    tree.unwrap_or_else(|| {
+        let at = Cells {
+            words: words.all(),
+            tie,
+        };
+        MinTree::build(isa, words.cells, flip, at)
+    })
+}
+
 /// [`VoidAndCluster::fill_voids`] as a [`Job`]; without a tree, one is built (resuming).
 struct FillVoids<'s> {
     config: &'s VoidAndCluster,
@@ -470,13 +484,7 @@ impl Job for FillVoids<'_> {
     type Out = Result<(), CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
-        let tree = self.tree.unwrap_or_else(|| {
-            let at = Cells {
-                words: self.words.all(),
-                tie: self.tie,
-            };
-            MinTree::build(isa, self.words.cells, 0, at)
-        });
+        let tree = tree_or_built(isa, self.tree, &self.words, self.tie, 0);
         self.config.fill_voids(
             Search::new(isa, self.win, self.tie, self.words, tree),
             self.ranks,
@@ -502,13 +510,7 @@ impl Job for RemoveClusters<'_> {
     type Out = bool;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
-        let tree = self.tree.unwrap_or_else(|| {
-            let at = Cells {
-                words: self.words.all(),
-                tie: self.tie,
-            };
-            MinTree::build(isa, self.words.cells, u32::MAX, at)
-        });
+        let tree = tree_or_built(isa, self.tree, &self.words, self.tie, u32::MAX);
         let search = Search::new(isa, self.win, self.tie, self.words, tree);
         remove_clusters(search, self.from, self.shared)
     }

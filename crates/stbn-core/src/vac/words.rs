@@ -19,6 +19,13 @@ impl Words {
         Self { buf, off, cells }
     }
 
+    /// Words holding `cells` (a saved state's).
+    pub(super) fn from_cells(cells: &[u32]) -> Self {
+        let mut w = Self::zeroed(cells.len());
+        w.all_mut()[..cells.len()].copy_from_slice(cells);
+        w
+    }
+
     pub(super) fn copy(&self) -> Self {
         let mut w = Self::zeroed(self.cells);
         w.all_mut().copy_from_slice(self.all());
