@@ -53,7 +53,17 @@ pub fn read_dds(path: &Path) -> Result<LoadedMask, IoError> {
         dds.get_height() as usize,
         dds.get_depth().max(1) as usize,
     );
-    let layers = dds.get_num_array_layers().max(1) as usize;
+    // Layers (cube faces included) counted here: ddsfile 0.6 multiplies the array size by 6
+    // in u32 for cube maps, which overflows (a panic in checked builds) on a lying header.
+    let layers = match &dds.header10 {
+        Some(h) if h.misc_flag.contains(ddsfile::MiscFlag::TEXTURECUBE) => {
+            h.array_size as usize * 6
+        }
+        Some(h) => h.array_size as usize,
+        None if dds.header.caps2.contains(Caps2::CUBEMAP) => 6,
+        None => 1,
+    }
+    .max(1);
     let format = dds.get_dxgi_format();
     let (sample, channels) = TEXEL_FORMATS
         .iter()

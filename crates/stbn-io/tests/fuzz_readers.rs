@@ -145,6 +145,23 @@ fn a_ktx2_texel_block_dimension_of_256_is_an_error_not_a_panic() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn a_dds_cube_array_too_large_to_count_is_an_error_not_a_panic() {
+    // Found by the property above in CI: ddsfile counts a DX10 cube array's layers as
+    // array_size * 6 in u32.
+    let (_, bytes) = seeds_cached().iter().find(|(e, _)| *e == "dds").unwrap();
+    let mut b = bytes.clone();
+    assert_eq!(&b[84..88], b"DX10", "the seed has a DX10 header");
+    b[136..140].copy_from_slice(&4u32.to_le_bytes()); // misc flag: TEXTURECUBE
+    b[140..144].copy_from_slice(&0x3000_0000u32.to_le_bytes()); // array size
+    let dir = std::env::temp_dir().join(format!("stbn-dds-cube-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("cube.dds");
+    std::fs::write(&p, b).unwrap();
+    assert!(load_all(&p, &LoadOptions::default()).is_err());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// The long harness: `STBN_FUZZ_SECONDS=600 STBN_FUZZ_TARGET=npy cargo test --release -p
 /// stbn-io --test fuzz_readers long_fuzz -- --nocapture` mutates the seed of one reader (or
 /// `all`) for that long and prints the executions and crashes (docs/reliability.md). Without
