@@ -362,6 +362,9 @@ impl VoidAndCluster {
         if second_half {
             proceed(observer.event(Event::Phase(Phase::SecondHalf)))?;
         }
+        // Cells ranked since the last flush, in rank order: appending them is cheaper than a
+        // scattered write into `ranks` on every step's critical path.
+        let mut taken = Taken::new(from);
         for rank in from..n {
             if !second_half && rank >= half {
                 second_half = true;
@@ -376,6 +379,7 @@ impl VoidAndCluster {
                 }
             }
             if rank % REPORT_EVERY == 0 {
+                taken.flush(ranks);
                 if phase1.cancel.load(Ordering::Relaxed) {
                     return Err(CoreError::Cancelled);
                 }
@@ -399,10 +403,35 @@ impl VoidAndCluster {
                 }
             }
             let v = search.best().expect("a candidate remains while ranks do");
-            ranks[v] = rank as u32;
+            taken.cells.push(v as u32);
             search.take(v);
         }
+        taken.flush(ranks);
         Ok(())
+    }
+}
+
+/// Cells ranked `first..` in order, not yet written into the ranks.
+struct Taken {
+    first: usize,
+    cells: Vec<u32>,
+}
+
+impl Taken {
+    fn new(first: usize) -> Self {
+        Self {
+            first,
+            cells: Vec::with_capacity(REPORT_EVERY),
+        }
+    }
+
+    /// Writes the ranks of the cells taken since the last flush.
+    fn flush(&mut self, ranks: &mut [u32]) {
+        for (k, &c) in self.cells.iter().enumerate() {
+            ranks[c as usize] = (self.first + k) as u32;
+        }
+        self.first += self.cells.len();
+        self.cells.clear();
     }
 }
 
