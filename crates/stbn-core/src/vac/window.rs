@@ -40,6 +40,9 @@ struct GroupRows {
     /// `x_len` rounded up to a multiple of [`LANES`]: the length of a row in the pool.
     x_pad: usize,
     rows: Vec<Row>,
+    /// Per row: memory offset of its first cell from the centre when nothing wraps, and
+    /// its first weight (the direct path of [`Window::apply`]).
+    direct: Vec<(isize, usize)>,
 }
 
 /// The update window of a kernel on a shape.
@@ -155,12 +158,14 @@ impl Window {
                         });
                     }
                 }
+                let x_off = if xpos.is_some() { x_lo } else { 0 };
                 GroupRows {
                     axes: others.iter().map(|&k| g.axes[k]).collect(),
                     has_x: xpos.is_some(),
                     x_lo,
                     x_len,
                     x_pad,
+                    direct: rows.iter().map(|r| (r.off + x_off, r.start)).collect(),
                     rows,
                 }
             })
@@ -203,6 +208,10 @@ impl Window {
     /// Adds (`ADD`) or subtracts the kernel centred on `center` to the low 31 bits of `f`,
     /// calling `touched(start, end)` for every run of cells changed. `f` holds the shape's
     /// cells followed by at least [`SLACK`] spare ones.
+    ///
+    /// Groups whose window stays inside the shape (most centres) take the direct path: their
+    /// rows sit at fixed offsets, so they are prefetched and added straight from the group's
+    /// table; only the others are listed as runs first.
     #[inline(always)]
     pub(crate) fn apply<const ADD: bool>(
         &self,
@@ -210,11 +219,58 @@ impl Window {
         f: &mut [u32],
         center: usize,
         scratch: &mut Scratch,
-        touched: impl FnMut(usize, usize),
+        mut touched: impl FnMut(usize, usize),
     ) {
+        let c = self.coords(center);
+        let mut direct = 0u32;
+        for (i, g) in self.groups.iter().enumerate() {
+            if self.inside(g, &c) {
+                direct |= 1 << i;
+                let len = if g.has_x { g.x_len } else { 1 };
+                for &(off, _) in &g.direct {
+                    let start = (center as isize + off) as usize;
+                    isa.prefetch(&f[start]);
+                    if len > 1 {
+                        isa.prefetch(&f[start + len - 1]);
+                    }
+                }
+            }
+        }
         scratch.runs.clear();
-        self.plan(isa, f, center, &self.coords(center), scratch);
+        self.plan(isa, f, center, &c, direct, scratch);
+        for (i, g) in self.groups.iter().enumerate() {
+            if direct & (1 << i) == 0 {
+                continue;
+            }
+            if g.has_x {
+                for &(off, w) in &g.direct {
+                    let start = (center as isize + off) as usize;
+                    isa.add_lanes::<ADD>(
+                        &mut f[start..start + g.x_pad],
+                        &self.pool[w..][..g.x_pad],
+                    );
+                    touched(start, start + g.x_len);
+                }
+            } else {
+                for &(off, w) in &g.direct {
+                    let start = (center as isize + off) as usize;
+                    f[start] = op::<ADD>(f[start], self.pool[w]);
+                    touched(start, start + 1);
+                }
+            }
+        }
         self.execute::<ADD>(isa, f, scratch, touched);
+    }
+
+    /// Whether the window of group `g` centred at `c` stays inside the shape on every
+    /// group axis, x included.
+    #[inline(always)]
+    fn inside(&self, g: &GroupRows, c: &[isize; MAX_AXES]) -> bool {
+        self.rows_fixed(g, c)
+            && (!g.has_x || {
+                let x0 = c[0] + g.x_lo;
+                x0 >= 0 && x0 + g.x_len as isize <= self.dims[0] as isize
+            })
     }
 
     /// Applies the runs [`Window::plan`] listed, calling `touched(start, end)` for each.
@@ -240,8 +296,9 @@ impl Window {
     }
 
     /// Lists the runs of the update centred on `center` (at coordinates `c`) in
-    /// `scratch.runs`, asking the CPU to fetch each run's cache lines meanwhile, so that the
-    /// update's cache misses overlap instead of following one another.
+    /// `scratch.runs`, but for the groups in `direct`, asking the CPU to fetch each run's
+    /// cache lines meanwhile, so that the update's cache misses overlap instead of following
+    /// one another.
     #[inline(always)]
     fn plan(
         &self,
@@ -249,6 +306,7 @@ impl Window {
         f: &[u32],
         center: usize,
         c: &[isize; MAX_AXES],
+        direct: u32,
         scratch: &mut Scratch,
     ) {
         let runs = &mut scratch.runs;
@@ -266,7 +324,10 @@ impl Window {
             lanes: 0,
         });
         let mut wraps = false;
-        for g in &self.groups {
+        for (i, g) in self.groups.iter().enumerate() {
+            if direct & (1 << i) != 0 {
+                continue;
+            }
             if !self.rows_fixed(g, c) {
                 wraps = true;
                 continue;

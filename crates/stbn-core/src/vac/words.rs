@@ -63,7 +63,19 @@ impl Marks {
     /// the block lies in the run.
     #[inline(always)]
     pub(super) fn run<const TOUCHED: bool>(&mut self, grow: &MinTree, s: usize, e: usize) {
-        for b in s / LEAF..=(e - 1) / LEAF {
+        let (first, last) = (s / LEAF, (e - 1) / LEAF);
+        if first == last {
+            // The common case: a run inside one block.
+            if TOUCHED {
+                self.touched.push(first as u32);
+            }
+            let a = grow.block_arg(first);
+            if a >= s && a < e {
+                self.dirty.push(first as u32);
+            }
+            return;
+        }
+        for b in first..last + 1 {
             if TOUCHED {
                 self.touched.push(b as u32);
             }
