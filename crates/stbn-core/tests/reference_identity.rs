@@ -115,25 +115,49 @@ fn several_sigmas_cutoffs_and_weights() {
     );
 }
 
+/// Every path of the window update (rows added straight from the table inside the shape,
+/// rows crossing the x edge, rows wrapping or falling off other axes) against energies
+/// recomputed from scratch, on shapes large enough to have an inside.
 #[test]
 fn incremental_energy_does_not_drift() {
-    let c = config(&[9, 7, 6], "2Dx1D").non_toroidal(1).build().unwrap();
-    let n = c.shape().cells();
-    let cells: Vec<usize> = (0..n).filter(|i| (i * 7919) % 5 < 2).collect();
-    let fast = incremental_energy(&c, &cells);
-    let mut on = vec![false; n];
-    for &i in &cells {
-        on[i] = true;
+    let cases = [
+        config(&[9, 7, 6], "2Dx1D").non_toroidal(1),
+        config(&[40, 33, 30], "2Dx1D").non_toroidal(1),
+        config(&[70, 9], "2D").non_toroidal(0),
+        config(&[48, 20], "2D"),
+        config(&[20, 18, 17, 16], "2Dx2D").non_toroidal(2),
+        config(&[18, 16, 15, 14], "2Dx1Dx1D"),
+    ];
+    for (k, c) in cases.into_iter().enumerate() {
+        let c = c.build().unwrap();
+        let n = c.shape().cells();
+        // Dense on the smallest shape (the N×N reference), sparse on the others.
+        let (cells, slow): (Vec<usize>, Vec<u64>) = if k == 0 {
+            let cells: Vec<usize> = (0..n).filter(|i| (i * 7919) % 5 < 2).collect();
+            let mut on = vec![false; n];
+            for &i in &cells {
+                on[i] = true;
+            }
+            let slow = reference::energy_field(&c, &on, true);
+            (cells, slow)
+        } else {
+            let cells: Vec<usize> = (0..n).filter(|i| (i * 7919) % 211 == 0).collect();
+            let slow = reference::energy_of_cells(&c, &cells);
+            (cells, slow)
+        };
+        let fast = incremental_energy(&c, &cells);
+        let drift = fast
+            .iter()
+            .zip(&slow)
+            .map(|(&a, &b)| (a as i64 - b as i64).abs())
+            .max()
+            .unwrap();
+        println!(
+            "{:?}: max drift between incremental and recomputed energy: {drift}",
+            c.shape().dims()
+        );
+        assert_eq!(drift, 0, "{:?}", c.shape().dims());
     }
-    let slow = reference::energy_field(&c, &on, true);
-    let drift = fast
-        .iter()
-        .zip(&slow)
-        .map(|(&a, &b)| (a as i64 - b as i64).abs())
-        .max()
-        .unwrap();
-    println!("max drift between incremental and recomputed energy: {drift}");
-    assert_eq!(drift, 0);
 }
 
 #[test]

@@ -65,6 +65,26 @@ pub fn energy_field(config: &VoidAndCluster, on: &[bool], state: bool) -> Vec<u6
     field(&pair_matrix(config), on, state)
 }
 
+/// `F(p) = Σ_{q in cells} E(p, q)` for every p, from scratch without the N×N matrix (for
+/// checks on shapes too large for it).
+pub fn energy_of_cells(config: &VoidAndCluster, cells: &[usize]) -> Vec<u64> {
+    let shape = &config.shape;
+    let coords = |i: usize| {
+        let mut c = vec![0; shape.ndim()];
+        shape.coords(i, &mut c);
+        c
+    };
+    let on: Vec<Vec<usize>> = cells.iter().map(|&q| coords(q)).collect();
+    (0..shape.cells())
+        .map(|p| {
+            let cp = coords(p);
+            on.iter()
+                .map(|cq| pair_energy(config, &cp, cq) as u64)
+                .sum()
+        })
+        .collect()
+}
+
 fn field(m: &[u32], on: &[bool], state: bool) -> Vec<u64> {
     let n = on.len();
     (0..n)

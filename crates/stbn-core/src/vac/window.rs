@@ -50,12 +50,16 @@ struct GroupRows {
 pub(crate) struct Window {
     ndim: usize,
     dims: [usize; MAX_AXES],
-    strides: [usize; MAX_AXES],
     toroidal: [bool; MAX_AXES],
     /// Smallest offset and number of offsets kept along each axis.
     span: [(isize, usize); MAX_AXES],
-    /// Where each axis's part of [`Scratch::delta`] starts.
-    delta_at: [usize; MAX_AXES],
+    /// Memory offset, relative to the centre, of every kept offset along each axis but x:
+    /// wrapped on toroidal axes, [`OFF_AXIS`] off the others. Axis `a`'s table starts at
+    /// `wrap_at[a]` and has one row of `span[a].1` offsets per centre coordinate within
+    /// `span[a].1` of either end, and one row shared by every coordinate between
+    /// ([`Window::wrap_row`]).
+    wrap: Vec<isize>,
+    wrap_at: [usize; MAX_AXES],
     groups: Vec<GroupRows>,
     /// The self term (at [`SELF_TERM`]), then every row's weights.
     pool: Vec<u32>,
@@ -77,11 +81,9 @@ struct Run {
     lanes: usize,
 }
 
-/// Per-centre memory offsets along each axis and the update's runs, reused from one
-/// update to the next.
+/// The update's runs, reused from one update to the next.
 #[derive(Debug, Clone)]
 pub(crate) struct Scratch {
-    delta: Vec<isize>,
     runs: Vec<Run>,
 }
 
@@ -103,11 +105,26 @@ impl Window {
                 span[a] = (r.lo as isize, r.len());
             }
         }
-        let mut delta_at = [0; MAX_AXES];
-        let mut at = 0;
-        for a in 0..ndim {
-            delta_at[a] = at;
-            at += span[a].1;
+        let mut wrap = Vec::new();
+        let mut wrap_at = [0; MAX_AXES];
+        for a in 1..ndim {
+            wrap_at[a] = wrap.len();
+            let n = dims[a] as isize;
+            let (lo, len) = span[a];
+            let stride = strides[a] as isize;
+            for row in 0..wrap_rows(n as usize, len) {
+                let c = wrap_coord(row, n as usize, len) as isize;
+                wrap.extend((0..len as isize).map(|k| {
+                    let p = c + lo + k;
+                    if (0..n).contains(&p) {
+                        (lo + k) * stride
+                    } else if !toroidal[a] {
+                        OFF_AXIS
+                    } else {
+                        (p.rem_euclid(n) - c) * stride
+                    }
+                }));
+            }
         }
         let mut pool = vec![kernel.self_term];
         let groups = kernel
@@ -173,10 +190,10 @@ impl Window {
         Self {
             ndim,
             dims,
-            strides,
             toroidal,
             span,
-            delta_at,
+            wrap,
+            wrap_at,
             groups,
             pool,
         }
@@ -196,10 +213,8 @@ impl Window {
 
     /// Scratch space for [`Window::apply`].
     pub(crate) fn scratch(&self) -> Scratch {
-        let len = (0..self.ndim).map(|a| self.span[a].1).sum();
         let rows = self.groups.iter().map(|g| g.rows.len()).sum::<usize>();
         Scratch {
-            delta: vec![0; len],
             // A row is at most three runs.
             runs: Vec::with_capacity(3 * rows),
         }
@@ -414,37 +429,11 @@ impl Window {
         c: &[isize; MAX_AXES],
         scratch: &mut Scratch,
     ) {
-        // Memory offset of every kept coordinate along each axis of the groups planned
-        // here, relative to the centre.
-        let mut needed = 0u32;
-        for g in self.groups.iter().filter(|g| !self.rows_fixed(g, c)) {
-            needed |= g.axes.iter().fold(0, |m, &a| m | 1 << a);
-        }
-        #[allow(clippy::needless_range_loop)] // five parallel per-axis arrays
+        // Where each axis's offsets for this centre start in the wrap table.
+        let mut at = [0usize; MAX_AXES];
         for a in 1..self.ndim {
-            if needed & (1 << a) == 0 {
-                continue;
-            }
-            let n = self.dims[a] as isize;
-            let (lo, len) = self.span[a];
-            let stride = self.strides[a] as isize;
-            let out = &mut scratch.delta[self.delta_at[a]..][..len];
-            for (k, slot) in out.iter_mut().enumerate() {
-                let d = lo + k as isize;
-                let mut p = c[a] + d;
-                *slot = if p >= 0 && p < n {
-                    d * stride
-                } else if !self.toroidal[a] {
-                    OFF_AXIS
-                } else {
-                    if p < 0 {
-                        p += n;
-                    } else {
-                        p -= n;
-                    }
-                    (p - c[a]) * stride
-                };
-            }
+            let len = self.span[a].1;
+            at[a] = self.wrap_at[a] + wrap_row(c[a] as usize, self.dims[a], len) * len;
         }
         let runs = &mut scratch.runs;
         let mut push = |run: Run| {
@@ -452,7 +441,6 @@ impl Window {
             runs.push(run);
         };
         let nx = self.dims[0] as isize;
-        let delta = &scratch.delta;
         for g in &self.groups {
             if self.rows_fixed(g, c) {
                 continue; // planned by the caller
@@ -460,7 +448,7 @@ impl Window {
             'rows: for row in &g.rows {
                 let mut base = center as isize;
                 for (j, &a) in g.axes.iter().enumerate() {
-                    let d = delta[self.delta_at[a] + row.at[j] as usize];
+                    let d = self.wrap[at[a] + row.at[j] as usize];
                     if d == OFF_AXIS {
                         continue 'rows;
                     }
@@ -519,6 +507,35 @@ impl Window {
                 }
             }
         }
+    }
+}
+
+/// Rows of an axis's wrap table: one per coordinate within `len` of either end, one for
+/// all between.
+fn wrap_rows(n: usize, len: usize) -> usize {
+    if n <= 2 * len { n } else { 2 * len + 1 }
+}
+
+/// The wrap-table row of centre coordinate `c` on an axis of `n` with `len` kept offsets.
+#[inline(always)]
+fn wrap_row(c: usize, n: usize, len: usize) -> usize {
+    if n <= 2 * len || c < len {
+        c
+    } else if c >= n - len {
+        len + 1 + (c - (n - len))
+    } else {
+        len
+    }
+}
+
+/// A centre coordinate whose offsets fill wrap-table row `row` (the inverse of [`wrap_row`]).
+fn wrap_coord(row: usize, n: usize, len: usize) -> usize {
+    if n <= 2 * len || row < len {
+        row
+    } else if row == len {
+        len
+    } else {
+        n - len + (row - len - 1)
     }
 }
 
