@@ -10,10 +10,11 @@ pub const DEFAULT_SIGMA: f64 = 1.9;
 pub const DEFAULT_DENSITY: f64 = 0.1;
 /// Default memory limit for one run: 8 GiB.
 pub const DEFAULT_MEMORY_LIMIT: u64 = 8 << 30;
-/// Bytes the fast generator needs per cell at its peak: the cell words of the two
-/// concurrent searches, tie keys, tree levels and the returned ranks (16.7 measured by the
-/// benchmark's counting allocator for a million cells, 19.3 for 4096).
-pub const BYTES_PER_CELL: u64 = 20;
+/// Bytes the fast generator needs per cell at its peak: the cell words of the two searches
+/// (each part's copy of both when the search is split between two threads), tie keys, tree
+/// levels and the returned ranks (measured by the benchmark's counting allocator for a
+/// million cells: 16.7 on one thread, 25.1 split; 19.3 for 4096 cells).
+pub const BYTES_PER_CELL: u64 = 26;
 
 /// Collects settings; [`VoidAndClusterBuilder::build`] checks them all once.
 #[derive(Debug, Clone)]
@@ -28,6 +29,7 @@ pub struct VoidAndClusterBuilder {
     truncation: Truncation,
     memory_limit: u64,
     filter: Option<FilterSpec>,
+    threads: Option<usize>,
 }
 
 impl VoidAndClusterBuilder {
@@ -46,7 +48,17 @@ impl VoidAndClusterBuilder {
             truncation: Truncation::default(),
             memory_limit: DEFAULT_MEMORY_LIMIT,
             filter: None,
+            threads: None,
         }
+    }
+
+    /// Threads one run may use: 1 never splits the search (phase 1 still runs beside phases
+    /// 2 and 3), 2 or more split it between two threads wherever the shape allows (x a multiple
+    /// of 64, the other axes even). Unset: split when that pays (large shapes with wide
+    /// updates, two cores, not called from a rayon worker). The ranks are the same either way.
+    pub fn threads(mut self, threads: usize) -> Self {
+        self.threads = Some(threads.max(1));
+        self
     }
 
     /// Uses the self-correlation of a renderer's filter as the energy kernel instead of
@@ -188,6 +200,7 @@ impl VoidAndClusterBuilder {
             truncation: self.truncation,
             kernel,
             filter: self.filter,
+            threads: self.threads,
         })
     }
 }
@@ -232,6 +245,7 @@ pub struct VoidAndCluster {
     pub(crate) truncation: Truncation,
     pub(crate) kernel: Kernel,
     pub(crate) filter: Option<FilterSpec>,
+    pub(crate) threads: Option<usize>,
 }
 
 impl VoidAndCluster {

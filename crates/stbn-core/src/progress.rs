@@ -7,9 +7,9 @@ use std::time::Duration;
 pub enum Phase {
     /// Choosing and relaxing the initial binary pattern.
     InitialPattern,
-    /// Phase 2, filling the largest voids up to half the cells; phase 1 (removing tightest
-    /// clusters from the initial pattern) runs alongside on a second thread, and progress
-    /// counts both.
+    /// Phases 1 and 2: removing tightest clusters from the initial pattern and filling the
+    /// largest voids up to half the cells. Phase 1 runs alongside on a second thread, or
+    /// first when the search itself is split between two threads; progress counts both.
     FillVoids,
     /// Phase 3: the second half, with the roles of on and off cells swapped.
     SecondHalf,

@@ -1,4 +1,6 @@
 //! The fast generator: incremental fixed-point energies, a tournament tree per search.
+//! Phase 1 runs on a second thread beside phases 2 and 3; a search whose updates are wide
+//! enough is instead split between two threads ([`super::split`]).
 //!
 //! Every cell has one 32-bit word, `on << 31 | energy`. The void search reads the words as
 //! they are, the cluster search reads their complement ([`super::tree`]), so relaxation keeps
@@ -9,12 +11,14 @@
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
+use super::parts::{Part, Split};
+use super::search::{Relax, Search};
 use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
-use super::tree::{Cells, FLAG, MinTree};
-use super::window::{Scratch, Window};
-use super::words::{Marks, Words};
-use super::{initial_cells, relax_limit, tie_keys};
+use super::tree::{FLAG, MinTree};
+use super::window::Window;
+use super::words::Words;
+use super::{initial_cells, relax_limit, split, tie_keys};
 use crate::progress::proceed;
 use crate::{
     CoreError, Event, Observer, Phase, RankDomain, Ranks, ResumeState, VacState, VoidAndCluster,
@@ -22,153 +26,6 @@ use crate::{
 
 /// Ranks between progress reports.
 const REPORT_EVERY: usize = 1024;
-
-/// Relaxation: one array of words, both trees, cells moving both ways.
-struct Relax<'a, I> {
-    isa: I,
-    win: &'a Window,
-    tie: &'a [u32],
-    words: Words,
-    voids: MinTree,
-    clusters: MinTree,
-    scratch: Scratch,
-    marks: Marks,
-}
-
-impl<'a, I: Isa> Relax<'a, I> {
-    #[inline(always)]
-    fn new(isa: I, win: &'a Window, tie: &'a [u32], words: Words) -> Self {
-        let at = Cells {
-            words: words.all(),
-            tie,
-        };
-        let n = words.cells;
-        Self {
-            isa,
-            win,
-            tie,
-            voids: MinTree::build(isa, n, 0, at),
-            clusters: MinTree::build(isa, n, u32::MAX, at),
-            words,
-            scratch: win.scratch(),
-            marks: Marks::new(),
-        }
-    }
-
-    /// Turns `cell` on (`ON`) or off and repairs both trees: turning on only raises void
-    /// keys and lowers cluster keys, turning off the reverse.
-    #[inline(always)]
-    fn toggle<const ON: bool>(&mut self, cell: usize) {
-        let words = self.words.all_mut();
-        if ON {
-            words[cell] |= FLAG;
-        } else {
-            words[cell] &= !FLAG;
-        }
-        let (grow, shrink) = if ON {
-            (&mut self.voids, &mut self.clusters)
-        } else {
-            (&mut self.clusters, &mut self.voids)
-        };
-        let marks = &mut self.marks;
-        marks.clear();
-        let grow_ref = &*grow;
-        self.win
-            .apply::<ON>(self.isa, words, cell, &mut self.scratch, |s, e| {
-                marks.run::<true>(grow_ref, s, e)
-            });
-        let at = Cells {
-            words,
-            tie: self.tie,
-        };
-        for &b in &marks.dirty {
-            grow.refresh_grown(self.isa, b as usize, at);
-        }
-        for &b in &marks.touched {
-            shrink.refresh_shrunk(self.isa, b as usize, at);
-        }
-    }
-}
-
-/// One monotone search of phases 1–3 on its own copy of the words: the void search
-/// (`CLUSTER = false`) turns the largest void on, the cluster search turns the tightest
-/// cluster off. Either way the search's keys only grow, so the tree repairs only blocks
-/// whose winner was touched.
-struct Search<'a, I, const CLUSTER: bool> {
-    isa: I,
-    win: &'a Window,
-    tie: &'a [u32],
-    words: Words,
-    tree: MinTree,
-    scratch: Scratch,
-    marks: Marks,
-}
-
-impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
-    #[inline(always)]
-    fn new(isa: I, win: &'a Window, tie: &'a [u32], words: Words, tree: MinTree) -> Self {
-        Self {
-            isa,
-            win,
-            tie,
-            words,
-            tree,
-            scratch: win.scratch(),
-            marks: Marks::new(),
-        }
-    }
-
-    /// The best candidate, if any.
-    #[inline(always)]
-    fn best(&self) -> Option<usize> {
-        let (key, v) = self.tree.root();
-        (key != u32::MAX).then_some(v)
-    }
-
-    /// Turns `cell` on (void search) or off (cluster search) and repairs the tree.
-    #[inline(always)]
-    fn take(&mut self, cell: usize) {
-        let words = self.words.all_mut();
-        let marks = &mut self.marks;
-        marks.clear();
-        let tree = &self.tree;
-        let mark = |s: usize, e: usize| marks.run::<false>(tree, s, e);
-        if CLUSTER {
-            words[cell] &= !FLAG;
-            self.win
-                .apply::<false>(self.isa, words, cell, &mut self.scratch, mark);
-        } else {
-            words[cell] |= FLAG;
-            self.win
-                .apply::<true>(self.isa, words, cell, &mut self.scratch, mark);
-        }
-        let at = Cells {
-            words,
-            tie: self.tie,
-        };
-        for &b in &self.marks.dirty {
-            self.tree.refresh_grown(self.isa, b as usize, at);
-        }
-    }
-
-    /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.
-    fn shift(&mut self, offset: &[u32]) {
-        let n = self.words.cells;
-        for (w, &o) in self.words.all_mut()[..n].iter_mut().zip(offset) {
-            *w += o;
-        }
-        let flip = if CLUSTER { u32::MAX } else { 0 };
-        self.tree = MinTree::build(
-            self.isa,
-            n,
-            flip,
-            Cells {
-                words: self.words.all(),
-                tie: self.tie,
-            },
-        );
-    }
-}
 
 impl VoidAndCluster {
     /// Ranks every cell. Deterministic: the same configuration and seed give the same ranks
@@ -205,21 +62,45 @@ impl VoidAndCluster {
         }
         let win = Window::new(&self.shape, &self.kernel);
         let tie = tie_keys(n, self.seed);
-        let (phase1, mut ranks) = match resume {
-            Some(st) => {
-                let shared = Phase1::new(ones, &st.order);
-                let words = Words::from_cells(&st.words);
-                let p1 = (!st.phase1.is_empty())
-                    .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
-                let mut ranks = st.ranks;
-                let p2 = (words, None, st.next_rank as usize, st.second_half);
-                self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
-                (shared, ranks)
-            }
-            None => self.run_all(&win, &tie, ones, observer)?,
+        let split = Split::new(&self.shape, self.threads, win.rows());
+        let (order, mut ranks) = if split.parts() == 2 {
+            let mut resume = resume;
+            let ranks = match &mut resume {
+                Some(st) => std::mem::take(&mut st.ranks),
+                None => vec![u32::MAX; n],
+            };
+            let shared = split::Shared {
+                config: self,
+                win: &win,
+                tie: &tie,
+                split: &split,
+                ones,
+                resume: resume.as_ref(),
+            };
+            split::run(&shared, observer, ranks)?
+        } else {
+            let (phase1, ranks) = match resume {
+                Some(st) => {
+                    let shared = Phase1::new(ones, &st.order);
+                    let words = Words::from_cells(&st.words);
+                    let p1 = (!st.phase1.is_empty())
+                        .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
+                    let mut ranks = st.ranks;
+                    let p2 = (words, None, st.next_rank as usize, st.second_half);
+                    self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
+                    (shared, ranks)
+                }
+                None => self.run_all(&win, &tie, ones, observer)?,
+            };
+            let order = phase1
+                .order
+                .iter()
+                .map(|c| c.load(Ordering::Relaxed))
+                .collect();
+            (order, ranks)
         };
-        for (k, c) in phase1.order.iter().enumerate() {
-            ranks[c.load(Ordering::Relaxed) as usize] = (ones - 1 - k) as u32;
+        for (k, &c) in order.iter().enumerate() {
+            ranks[c as usize] = (ones - 1 - k) as u32;
         }
         proceed(observer.event(Event::Progress { done: total, total }))?;
         proceed(observer.event(Event::Finished {
@@ -322,9 +203,9 @@ impl VoidAndCluster {
         for c in initial_cells(n, ones, self.seed) {
             let all = words.all_mut();
             all[c as usize] |= FLAG;
-            win.apply::<true>(isa, all, c as usize, &mut scratch, |_, _| {});
+            win.apply::<true>(isa, Part::WHOLE, all, c as usize, &mut scratch, |_, _| {});
         }
-        let mut st = Relax::new(isa, win, tie, words);
+        let mut st = Relax::new(isa, Part::WHOLE, win, tie, words);
         for step in 0..relax_limit(n) {
             if step % REPORT_EVERY == REPORT_EVERY - 1 {
                 proceed(observer.event(Event::Progress { done: 0, total }))?;
@@ -372,7 +253,7 @@ impl VoidAndCluster {
                 if non_toroidal {
                     // The tightest cluster of off cells maximizes Total − F: shift every energy
                     // by (max Total − Total) so the same min-search finds it.
-                    let totals = incremental_energy_all(search.win, n);
+                    let totals = split::energy_all(Portable, search.win, Part::WHOLE, n);
                     let tmax = totals.iter().copied().max().unwrap_or(0);
                     let offset: Vec<u32> = totals.iter().map(|&t| tmax - t).collect();
                     search.shift(&offset);
@@ -402,7 +283,7 @@ impl VoidAndCluster {
                     proceed(observer.event(Event::State(ResumeState::VoidAndCluster(state))))?;
                 }
             }
-            let v = search.best().expect("a candidate remains while ranks do");
+            let v = search.next().expect("a candidate remains while ranks do");
             taken.cells.push(v as u32);
             search.take(v);
         }
@@ -451,7 +332,7 @@ fn remove_clusters<I: Isa>(mut search: Search<'_, I, true>, from: usize, p: &Pha
             }
             p.answer(k, || search.words.all()[..n].to_vec());
         }
-        let c = search.best().expect("a candidate remains while ranks do");
+        let c = search.next().expect("a candidate remains while ranks do");
         p.order[k].store(c as u32, Ordering::Relaxed);
         search.take(c);
     }
@@ -477,24 +358,6 @@ impl Job for Relaxation<'_> {
     }
 }
 
-/// `tree`, or (resuming) one built over `words` read through `flip`.
-#[inline(always)]
-fn tree_or_built(
-    isa: impl Isa,
-    tree: Option<MinTree>,
-    words: &Words,
-    tie: &[u32],
-    flip: u32,
-) -> MinTree {
-    tree.unwrap_or_else(|| {
-        let at = Cells {
-            words: words.all(),
-            tie,
-        };
-        MinTree::build(isa, words.cells, flip, at)
-    })
-}
-
 /// [`VoidAndCluster::fill_voids`] as a [`Job`]; without a tree, one is built (resuming).
 struct FillVoids<'s> {
     config: &'s VoidAndCluster,
@@ -513,9 +376,8 @@ impl Job for FillVoids<'_> {
     type Out = Result<(), CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
-        let tree = tree_or_built(isa, self.tree, &self.words, self.tie, 0);
         self.config.fill_voids(
-            Search::new(isa, self.win, self.tie, self.words, tree),
+            Search::new(isa, Part::WHOLE, self.win, self.tie, self.words, self.tree),
             self.ranks,
             self.from,
             self.second_half,
@@ -539,20 +401,9 @@ impl Job for RemoveClusters<'_> {
     type Out = bool;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
-        let tree = tree_or_built(isa, self.tree, &self.words, self.tie, u32::MAX);
-        let search = Search::new(isa, self.win, self.tie, self.words, tree);
+        let search = Search::new(isa, Part::WHOLE, self.win, self.tie, self.words, self.tree);
         remove_clusters(search, self.from, self.shared)
     }
-}
-
-/// Energy of every cell with every cell on (the total phase 3 needs on non-toroidal axes).
-fn incremental_energy_all(win: &Window, n: usize) -> Vec<u32> {
-    let mut f = Words::zeroed(n);
-    let mut scratch = win.scratch();
-    for q in 0..n {
-        win.apply::<true>(Portable, f.all_mut(), q, &mut scratch, |_, _| {});
-    }
-    f.all()[..n].to_vec()
 }
 
 /// Energies after turning on `cells` one at a time through the incremental window update
@@ -563,7 +414,14 @@ pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> 
     let mut f = Words::zeroed(n);
     let mut scratch = win.scratch();
     for &c in cells {
-        win.apply::<true>(Portable, f.all_mut(), c, &mut scratch, |_, _| {});
+        win.apply::<true>(
+            Portable,
+            Part::WHOLE,
+            f.all_mut(),
+            c,
+            &mut scratch,
+            |_, _| {},
+        );
     }
     f.all()[..n].to_vec()
 }

@@ -15,10 +15,13 @@
 
 mod fast;
 mod neighbours;
+mod parts;
 mod polish;
 pub mod reference;
+mod search;
 mod shared;
 mod simd;
+mod split;
 mod tree;
 mod vector_polish;
 mod window;

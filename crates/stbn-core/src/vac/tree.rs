@@ -14,6 +14,7 @@
 //! when keys only grew, as soon as the changed child was not the node's winner; when keys
 //! only shrank, as soon as the new key does not beat the node's.
 
+use super::parts::Part;
 use super::simd::Isa;
 
 /// Fan-out of the levels above the leaves (two vectors per scan; four levels for a
@@ -53,14 +54,21 @@ pub(crate) struct Cells<'a> {
 }
 
 impl MinTree {
-    /// Builds the tree over the first `cells` words.
-    pub(crate) fn build(isa: impl Isa, cells: usize, flip: u32, at: Cells<'_>) -> Self {
+    /// Builds the tree over the first `cells` words; the blocks `part` does not own hold
+    /// no candidate.
+    pub(crate) fn build(
+        isa: impl Isa,
+        part: Part<'_>,
+        cells: usize,
+        flip: u32,
+        at: Cells<'_>,
+    ) -> Self {
         let blocks = cells.div_ceil(LEAF);
         let mut l0 = Level {
             key: vec![u32::MAX; blocks.next_multiple_of(FANOUT)],
             arg: vec![0; blocks.next_multiple_of(FANOUT)],
         };
-        for b in 0..blocks {
+        for b in (0..blocks).filter(|&b| part.owns_block(b)) {
             let (k, a) = scan_block(isa, at, flip, cells, b);
             l0.key[b] = k;
             l0.arg[b] = a;
@@ -261,6 +269,7 @@ mod tests {
             let tie = crate::rng::permutation(n, 5, 0);
             let mut tree = MinTree::build(
                 Portable,
+                crate::vac::parts::Part::WHOLE,
                 n,
                 flip,
                 Cells {

@@ -9,6 +9,7 @@
 //! adds 0 to the cells after the row, which changes nothing, so energy arrays carry
 //! [`SLACK`] spare cells at their end.
 
+use super::parts::Part;
 use super::simd::{Isa, LANES};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
@@ -39,7 +40,10 @@ struct GroupRows {
     x_len: usize,
     /// `x_len` rounded up to a multiple of [`LANES`]: the length of a row in the pool.
     x_pad: usize,
+    /// Rows whose offsets on the non-x axes sum to an even number, then the odd ones
+    /// (from `odd`): a split search's part updates one kind or the other ([`Part`]).
     rows: Vec<Row>,
+    odd: usize,
     /// Per row: memory offset of its first cell from the centre when nothing wraps, and
     /// its first weight (the direct path of [`Window::apply`]).
     direct: Vec<(isize, usize)>,
@@ -81,13 +85,37 @@ struct Run {
     lanes: usize,
 }
 
+/// What [`Window::plan`] lists: the groups not in `direct`, their rows of `parity`.
+#[derive(Clone, Copy)]
+struct Select {
+    direct: u32,
+    parity: Option<usize>,
+}
+
 /// The update's runs, reused from one update to the next.
 #[derive(Debug, Clone)]
 pub(crate) struct Scratch {
     runs: Vec<Run>,
 }
 
+impl GroupRows {
+    /// The rows of offset parity `parity`, or all of them.
+    #[inline(always)]
+    fn range(&self, parity: Option<usize>) -> std::ops::Range<usize> {
+        match parity {
+            None => 0..self.rows.len(),
+            Some(0) => 0..self.odd,
+            Some(_) => self.odd..self.rows.len(),
+        }
+    }
+}
+
 impl Window {
+    /// Rows an update visits (all groups), a measure of its work.
+    pub(crate) fn rows(&self) -> usize {
+        self.groups.iter().map(|g| g.rows.len()).sum()
+    }
+
     pub(crate) fn new(shape: &Shape, kernel: &Kernel) -> Self {
         let ndim = shape.ndim();
         let mut dims = [1; MAX_AXES];
@@ -168,13 +196,20 @@ impl Window {
                         pool.truncate(start);
                     } else {
                         pool.resize(start + x_pad, 0);
-                        rows.push(Row {
-                            at: row_at,
-                            off,
-                            start,
-                        });
+                        let odd = others.iter().map(|&k| d[k]).sum::<i32>() & 1 == 1;
+                        rows.push((
+                            odd,
+                            Row {
+                                at: row_at,
+                                off,
+                                start,
+                            },
+                        ));
                     }
                 }
+                rows.sort_by_key(|r| r.0);
+                let odd = rows.iter().take_while(|r| !r.0).count();
+                let rows: Vec<Row> = rows.into_iter().map(|r| r.1).collect();
                 let x_off = if xpos.is_some() { x_lo } else { 0 };
                 GroupRows {
                     axes: others.iter().map(|&k| g.axes[k]).collect(),
@@ -184,6 +219,7 @@ impl Window {
                     x_pad,
                     direct: rows.iter().map(|r| (r.off + x_off, r.start)).collect(),
                     rows,
+                    odd,
                 }
             })
             .collect();
@@ -227,22 +263,28 @@ impl Window {
     /// Groups whose window stays inside the shape (most centres) take the direct path: their
     /// rows sit at fixed offsets, so they are prefetched and added straight from the group's
     /// table; only the others are listed as runs first.
+    ///
+    /// Only the cells `part` owns change: with all axes but x even, a row's owner is the
+    /// parity of the centre's coordinates and of the row's offsets, so a part visits only
+    /// the rows of one parity.
     #[inline(always)]
     pub(crate) fn apply<const ADD: bool>(
         &self,
         isa: impl Isa,
+        part: Part<'_>,
         f: &mut [u32],
         center: usize,
         scratch: &mut Scratch,
         mut touched: impl FnMut(usize, usize),
     ) {
         let c = self.coords(center);
+        let parity = part.row_parity(c[1..self.ndim].iter().sum::<isize>() as usize);
         let mut direct = 0u32;
         for (i, g) in self.groups.iter().enumerate() {
             if self.inside(g, &c) {
                 direct |= 1 << i;
                 let len = if g.has_x { g.x_len } else { 1 };
-                for &(off, _) in &g.direct {
+                for &(off, _) in &g.direct[g.range(parity)] {
                     let start = (center as isize + off) as usize;
                     isa.prefetch(&f[start]);
                     if len > 1 {
@@ -252,13 +294,13 @@ impl Window {
             }
         }
         scratch.runs.clear();
-        self.plan(isa, f, center, &c, direct, scratch);
+        self.plan(isa, f, center, &c, Select { direct, parity }, scratch);
         for (i, g) in self.groups.iter().enumerate() {
             if direct & (1 << i) == 0 {
                 continue;
             }
             if g.has_x {
-                for &(off, w) in &g.direct {
+                for &(off, w) in &g.direct[g.range(parity)] {
                     let start = (center as isize + off) as usize;
                     isa.add_lanes::<ADD>(
                         &mut f[start..start + g.x_pad],
@@ -267,7 +309,7 @@ impl Window {
                     touched(start, start + g.x_len);
                 }
             } else {
-                for &(off, w) in &g.direct {
+                for &(off, w) in &g.direct[g.range(parity)] {
                     let start = (center as isize + off) as usize;
                     f[start] = op::<ADD>(f[start], self.pool[w]);
                     touched(start, start + 1);
@@ -321,9 +363,10 @@ impl Window {
         f: &[u32],
         center: usize,
         c: &[isize; MAX_AXES],
-        direct: u32,
+        select: Select,
         scratch: &mut Scratch,
     ) {
+        let Select { direct, parity } = select;
         let runs = &mut scratch.runs;
         let mut push = |run: Run| {
             isa.prefetch(&f[run.start]);
@@ -332,12 +375,14 @@ impl Window {
             }
             runs.push(run);
         };
-        push(Run {
-            start: center,
-            len: 1,
-            w: SELF_TERM,
-            lanes: 0,
-        });
+        if parity != Some(1) {
+            push(Run {
+                start: center,
+                len: 1,
+                w: SELF_TERM,
+                lanes: 0,
+            });
+        }
         let mut wraps = false;
         for (i, g) in self.groups.iter().enumerate() {
             if direct & (1 << i) != 0 {
@@ -349,8 +394,9 @@ impl Window {
             }
             // No axis of the group but x leaves the shape: rows are fixed offsets.
             let center = center as isize;
+            let rows = &g.rows[g.range(parity)];
             if !g.has_x {
-                for row in &g.rows {
+                for row in rows {
                     push(Run {
                         start: (center + row.off) as usize,
                         len: 1,
@@ -364,7 +410,7 @@ impl Window {
             let x0 = c[0] + g.x_lo;
             let x1 = x0 + g.x_len as isize; // exclusive
             if x0 >= 0 && x1 <= nx {
-                for row in &g.rows {
+                for row in rows {
                     push(Run {
                         start: (center + g.x_lo + row.off) as usize,
                         len: g.x_len,
@@ -391,7 +437,7 @@ impl Window {
                 pieces[count] = (0, (x1 - nx) as usize, (nx - x0) as usize);
                 count += 1;
             }
-            for row in &g.rows {
+            for row in rows {
                 let row0 = center - c[0] + row.off;
                 for &(x, len, w) in &pieces[..count] {
                     push(Run {
@@ -404,7 +450,7 @@ impl Window {
             }
         }
         if wraps {
-            self.plan_wrapping(isa, f, center, c, scratch);
+            self.plan_wrapping(isa, f, center, c, parity, scratch);
         }
     }
 
@@ -427,6 +473,7 @@ impl Window {
         f: &[u32],
         center: usize,
         c: &[isize; MAX_AXES],
+        parity: Option<usize>,
         scratch: &mut Scratch,
     ) {
         // Where each axis's offsets for this centre start in the wrap table.
@@ -445,7 +492,7 @@ impl Window {
             if self.rows_fixed(g, c) {
                 continue; // planned by the caller
             }
-            'rows: for row in &g.rows {
+            'rows: for row in &g.rows[g.range(parity)] {
                 let mut base = center as isize;
                 for (j, &a) in g.axes.iter().enumerate() {
                     let d = self.wrap[at[a] + row.at[j] as usize];

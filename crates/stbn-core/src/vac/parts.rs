@@ -1,0 +1,334 @@
+//! One search on two threads: each thread owns the leaf blocks of alternate rows, keeps its
+//! own copy of the words and its own trees over the blocks it owns, and applies only the
+//! runs of an update that fall in them. Every step the two trade their best candidates
+//! and both take the better one, so the ranks are exactly those of one thread.
+//!
+//! A row (the cells that share every coordinate but x) belongs to the part given by the
+//! parity of its coordinates' sum, so an XY window's rows, a Z line's cells and a ZW
+//! window's cells alternate between the parts and each does about half of every update,
+//! on half of the memory. Rows must be whole leaf blocks (x a multiple of [`LEAF`]).
+
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+use super::tree::LEAF;
+use crate::{CoreError, Shape};
+
+/// Below this many cells a search stays on one thread (the trades would cost more than
+/// the halved updates save).
+pub(super) const MIN_SPLIT_CELLS: usize = 1 << 17;
+
+/// Below this many rows per update a search stays on one thread: each thread would save
+/// less than the ~150 ns a trade between two cores costs (measured on the 2-core machine).
+pub(super) const MIN_SPLIT_ROWS: usize = 64;
+
+/// Spins on a trade before yielding the core to another thread.
+const SPINS: u32 = 1 << 12;
+
+/// Which part owns each leaf block; one part owns everything when the search is not split.
+#[derive(Debug)]
+pub(super) struct Split {
+    /// Owner of every leaf block, or `None` for one part.
+    owner: Option<Vec<u8>>,
+    cells: usize,
+}
+
+/// The blocks one thread owns.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Part<'a> {
+    owner: Option<&'a [u8]>,
+    id: u8,
+}
+
+impl Part<'_> {
+    /// The part that owns every cell.
+    pub(super) const WHOLE: Part<'static> = Part { owner: None, id: 0 };
+
+    /// Whether this part owns `cell` (and every cell of its row).
+    #[inline(always)]
+    pub(super) fn owns(self, cell: usize) -> bool {
+        self.owner.is_none_or(|o| o[cell / LEAF] == self.id)
+    }
+
+    /// The parity of the row offsets this part updates around a centre whose coordinates
+    /// (but x) sum to `center`; `None`: every row.
+    #[inline(always)]
+    pub(super) fn row_parity(self, center: usize) -> Option<usize> {
+        self.owner.map(|_| (center & 1) ^ self.id as usize)
+    }
+
+    /// Whether this part owns leaf block `b`.
+    #[inline(always)]
+    pub(super) fn owns_block(self, b: usize) -> bool {
+        self.owner.is_none_or(|o| o[b] == self.id)
+    }
+}
+
+impl Split {
+    /// Two parts when the shape's rows are whole blocks and its other axes even (so that
+    /// wrapping keeps a row's parity) and either `threads` is `Some(2 or more)` or, unset,
+    /// the machine has two cores to spare, the shape is large and an update visits at least
+    /// [`MIN_SPLIT_ROWS`] rows (`rows`); else one.
+    pub(super) fn new(shape: &Shape, threads: Option<usize>, rows: usize) -> Self {
+        let dims = shape.dims();
+        let cells = shape.cells();
+        let nx = dims[0];
+        let wanted = match threads {
+            Some(t) => t >= 2,
+            None => {
+                rayon::current_thread_index().is_none()
+                    && rayon::current_num_threads() >= 2
+                    && cells >= MIN_SPLIT_CELLS
+                    && rows >= MIN_SPLIT_ROWS
+            }
+        };
+        let two = wanted
+            && dims.len() >= 2
+            && nx.is_multiple_of(LEAF)
+            && dims[1..].iter().all(|d| d.is_multiple_of(2))
+            && cells / nx >= 2;
+        let owner = two.then(|| {
+            (0..cells / LEAF)
+                .map(|b| {
+                    let mut row = b * LEAF / nx;
+                    let mut sum = 0;
+                    for &d in &dims[1..] {
+                        sum += row % d;
+                        row /= d;
+                    }
+                    (sum % 2) as u8
+                })
+                .collect()
+        });
+        Self { owner, cells }
+    }
+
+    /// 1 or 2.
+    pub(super) fn parts(&self) -> usize {
+        if self.owner.is_some() { 2 } else { 1 }
+    }
+
+    /// Part `id` (0 leads).
+    pub(super) fn part(&self, id: u8) -> Part<'_> {
+        Part {
+            owner: self.owner.as_deref(),
+            id,
+        }
+    }
+
+    /// The cells' words, each block taken from the part that owns it (`parts[id]`).
+    pub(super) fn merge(&self, parts: &[&[u32]]) -> Vec<u32> {
+        let mut out = parts[0][..self.cells].to_vec();
+        if let Some(owner) = &self.owner {
+            for (b, &o) in owner.iter().enumerate() {
+                if o != 0 {
+                    let r = b * LEAF..(b + 1) * LEAF;
+                    out[r.clone()].copy_from_slice(&parts[o as usize][r]);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// What one part publishes for one round, padded to its own cache lines.
+#[repr(align(128))]
+#[derive(Default)]
+struct Slot {
+    /// The last round published.
+    round: AtomicU64,
+    /// Two words per round, double-buffered by the round's parity: a part can be at most
+    /// one round ahead of the other, so the buffer being read is never overwritten.
+    value: [[AtomicU64; 2]; 2],
+}
+
+/// The meeting point of the two parts.
+#[derive(Default)]
+pub(super) struct Exchange {
+    slots: [Slot; 2],
+    stop: AtomicBool,
+}
+
+impl Exchange {
+    /// Makes every waiting or later trade fail (a part stopped early).
+    pub(super) fn stop(&self) {
+        self.stop.store(true, Ordering::Relaxed);
+    }
+}
+
+/// Stops the exchange if its thread unwinds, so that the other part does not wait forever.
+pub(super) struct StopOnPanic<'a>(pub(super) &'a Exchange);
+
+impl Drop for StopOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.0.stop();
+        }
+    }
+}
+
+/// One part's end of the exchange.
+pub(super) struct Link<'a> {
+    ex: &'a Exchange,
+    me: usize,
+    round: u64,
+}
+
+/// A candidate: its key (`u32::MAX`: none) and cell.
+pub(super) type Candidate = (u32, usize);
+
+impl<'a> Link<'a> {
+    /// Part `me` of a split search.
+    pub(super) fn new(ex: &'a Exchange, me: usize) -> Self {
+        Self { ex, me, round: 0 }
+    }
+
+    /// Publishes `mine` for the next round and waits for the other part's words.
+    #[inline(always)]
+    fn trade(&mut self, mine: [u64; 2]) -> Result<[u64; 2], CoreError> {
+        let ex = self.ex;
+        self.round += 1;
+        let r = self.round;
+        let p = (r & 1) as usize;
+        let slot = &ex.slots[self.me];
+        slot.value[p][0].store(mine[0], Ordering::Relaxed);
+        slot.value[p][1].store(mine[1], Ordering::Relaxed);
+        slot.round.store(r, Ordering::Release);
+        let other = &ex.slots[1 - self.me];
+        let mut spins = 0u32;
+        while other.round.load(Ordering::Acquire) < r {
+            if ex.stop.load(Ordering::Relaxed) {
+                return Err(CoreError::Cancelled);
+            }
+            if spins < SPINS {
+                spins += 1;
+                std::hint::spin_loop();
+            } else {
+                std::thread::yield_now();
+            }
+        }
+        Ok([
+            other.value[p][0].load(Ordering::Relaxed),
+            other.value[p][1].load(Ordering::Relaxed),
+        ])
+    }
+
+    /// The better of this part's best candidate and the other's, ordered as the trees
+    /// order them (key, then `tie ^ flip`), and the leader's command for this round.
+    #[inline(always)]
+    pub(super) fn best(
+        &mut self,
+        mine: Candidate,
+        command: u64,
+        flip: u32,
+        tie: &[u32],
+    ) -> Result<(Candidate, u64), CoreError> {
+        let packed = (u64::from(mine.0) << 32) | mine.1 as u64;
+        let [theirs, their_command] = self.trade([packed, command])?;
+        let other = (
+            (theirs >> 32) as u32,
+            (theirs & u64::from(u32::MAX)) as usize,
+        );
+        let command = if self.me == 0 { command } else { their_command };
+        Ok((better(mine, other, flip, tie), command))
+    }
+
+    /// The larger of this part's `value` and the other's.
+    pub(super) fn max(&mut self, value: u32) -> Result<u32, CoreError> {
+        let [theirs, _] = self.trade([u64::from(value), 0])?;
+        Ok(value.max(theirs as u32))
+    }
+
+    /// Stops the other part (this one is stopping early).
+    pub(super) fn stop(&self) {
+        self.ex.stop();
+    }
+}
+
+/// The better of two candidates: the smaller key, equal keys by the smaller `tie ^ flip`.
+#[inline(always)]
+fn better(a: Candidate, b: Candidate, flip: u32, tie: &[u32]) -> Candidate {
+    if a.0 != b.0 {
+        return if a.0 < b.0 { a } else { b };
+    }
+    if a.0 == u32::MAX || (tie[a.1] ^ flip) <= (tie[b.1] ^ flip) {
+        a
+    } else {
+        b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_alternate_and_merge_takes_each_block_from_its_owner() {
+        let shape = Shape::new(&[64, 32, 64]).unwrap();
+        let split = Split::new(&shape, Some(2), 0);
+        assert_eq!(split.parts(), 2);
+        let (a, b) = (split.part(0), split.part(1));
+        // Row (y, z) = (0, 0) and (1, 1) to part 0; (1, 0) and (0, 1) to part 1.
+        assert!(a.owns(0) && a.owns(64 * 33) && b.owns(64) && b.owns(64 * 32));
+        let n = shape.cells();
+        let zeros = vec![0u32; n];
+        let ones = vec![1u32; n];
+        let merged = split.merge(&[&zeros, &ones]);
+        for c in (0..n).step_by(7) {
+            assert_eq!(merged[c] == 1, b.owns(c), "cell {c}");
+        }
+        assert_eq!(Split::new(&shape, Some(1), 1000).parts(), 1);
+        let small = Shape::new(&[64, 32, 16]).unwrap();
+        assert_eq!(Split::new(&small, None, 1000).parts(), 1, "too few cells");
+        let big = Shape::new(&[64, 64, 64]).unwrap();
+        assert_eq!(
+            Split::new(&big, None, 30).parts(),
+            1,
+            "too little work per update"
+        );
+        let odd = Shape::new(&[100, 40, 40]).unwrap();
+        assert_eq!(
+            Split::new(&odd, Some(2), 0).parts(),
+            1,
+            "rows not whole blocks"
+        );
+        let odd = Shape::new(&[64, 40, 41]).unwrap();
+        assert_eq!(Split::new(&odd, Some(2), 0).parts(), 1, "an odd axis");
+    }
+
+    #[test]
+    fn trades_pick_the_better_candidate_on_both_sides() {
+        let tie: Vec<u32> = (0..8).rev().collect();
+        let ex = Exchange::default();
+        let (l, r) = std::thread::scope(|s| {
+            let h = s.spawn(|| {
+                let mut link = Link::new(&ex, 1);
+                let first = link.best((5, 1), 0, 0, &tie).unwrap();
+                let tied = link.best((3, 2), 0, 0, &tie).unwrap();
+                (first, tied, link.max(4).unwrap())
+            });
+            let mut link = Link::new(&ex, 0);
+            let first = link.best((7, 0), 9, 0, &tie).unwrap();
+            let tied = link.best((3, 6), 0, 0, &tie).unwrap();
+            ((first, tied, link.max(11).unwrap()), h.join().unwrap())
+        });
+        assert_eq!(l, r);
+        assert_eq!(l.0, ((5, 1), 9), "smaller key; the leader's command");
+        assert_eq!(
+            l.1.0,
+            (3, 6),
+            "equal keys: smaller tie key (tie[6] = 1 < tie[2] = 5)"
+        );
+        assert_eq!(l.2, 11);
+    }
+
+    #[test]
+    fn a_stopped_exchange_fails_the_waiting_part() {
+        let ex = Exchange::default();
+        std::thread::scope(|s| {
+            let h = s.spawn(|| Link::new(&ex, 1).best((1, 1), 0, 0, &[0, 0]));
+            std::thread::sleep(std::time::Duration::from_millis(20));
+            ex.stop();
+            assert!(matches!(h.join().unwrap(), Err(CoreError::Cancelled)));
+        });
+    }
+}

@@ -1,0 +1,189 @@
+//! One part's search state: its words, trees and scratch, and the moves of each phase
+//! (turning a cell on or off, then repairing the trees over the blocks the part owns).
+
+use super::parts::Part;
+use super::simd::Isa;
+use super::tree::{Cells, FLAG, MinTree};
+use super::window::{Scratch, Window};
+use super::words::{Marks, Words};
+
+/// Relaxation: one array of words, both trees, cells moving both ways.
+pub(super) struct Relax<'a, I> {
+    isa: I,
+    part: Part<'a>,
+    win: &'a Window,
+    tie: &'a [u32],
+    pub(super) words: Words,
+    pub(super) voids: MinTree,
+    pub(super) clusters: MinTree,
+    scratch: Scratch,
+    marks: Marks,
+}
+
+impl<'a, I: Isa> Relax<'a, I> {
+    #[inline(always)]
+    pub(super) fn new(
+        isa: I,
+        part: Part<'a>,
+        win: &'a Window,
+        tie: &'a [u32],
+        words: Words,
+    ) -> Self {
+        let at = Cells {
+            words: words.all(),
+            tie,
+        };
+        let n = words.cells;
+        Self {
+            isa,
+            part,
+            win,
+            tie,
+            voids: MinTree::build(isa, part, n, 0, at),
+            clusters: MinTree::build(isa, part, n, u32::MAX, at),
+            words,
+            scratch: win.scratch(),
+            marks: Marks::new(),
+        }
+    }
+
+    /// Turns `cell` on (`ON`) or off and repairs both trees: turning on only raises void
+    /// keys and lowers cluster keys, turning off the reverse.
+    #[inline(always)]
+    pub(super) fn toggle<const ON: bool>(&mut self, cell: usize) {
+        let words = self.words.all_mut();
+        if ON {
+            words[cell] |= FLAG;
+        } else {
+            words[cell] &= !FLAG;
+        }
+        let (grow, shrink) = if ON {
+            (&mut self.voids, &mut self.clusters)
+        } else {
+            (&mut self.clusters, &mut self.voids)
+        };
+        let marks = &mut self.marks;
+        marks.clear();
+        let grow_ref = &*grow;
+        self.win.apply::<ON>(
+            self.isa,
+            self.part,
+            words,
+            cell,
+            &mut self.scratch,
+            |s, e| marks.run::<true>(grow_ref, s, e),
+        );
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        for &b in &marks.dirty {
+            grow.refresh_grown(self.isa, b as usize, at);
+        }
+        for &b in &marks.touched {
+            shrink.refresh_shrunk(self.isa, b as usize, at);
+        }
+    }
+}
+
+/// One monotone search of phases 1–3 on its own copy of the words: the void search
+/// (`CLUSTER = false`) turns the largest void on, the cluster search turns the tightest
+/// cluster off. Either way the search's keys only grow, so the tree repairs only blocks
+/// whose winner was touched.
+pub(super) struct Search<'a, I, const CLUSTER: bool> {
+    isa: I,
+    part: Part<'a>,
+    pub(super) win: &'a Window,
+    tie: &'a [u32],
+    pub(super) words: Words,
+    tree: MinTree,
+    scratch: Scratch,
+    marks: Marks,
+}
+
+impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
+    /// What the tree reads the words through.
+    pub(super) const FLIP: u32 = if CLUSTER { u32::MAX } else { 0 };
+
+    /// A search over `words` with `tree`, or (resuming) a tree built from the words.
+    #[inline(always)]
+    pub(super) fn new(
+        isa: I,
+        part: Part<'a>,
+        win: &'a Window,
+        tie: &'a [u32],
+        words: Words,
+        tree: Option<MinTree>,
+    ) -> Self {
+        let tree = tree.unwrap_or_else(|| {
+            let at = Cells {
+                words: words.all(),
+                tie,
+            };
+            MinTree::build(isa, part, words.cells, Self::FLIP, at)
+        });
+        Self {
+            isa,
+            part,
+            win,
+            tie,
+            words,
+            tree,
+            scratch: win.scratch(),
+            marks: Marks::new(),
+        }
+    }
+
+    /// This part's best candidate (key `u32::MAX`: none).
+    #[inline(always)]
+    pub(super) fn best(&self) -> (u32, usize) {
+        self.tree.root()
+    }
+
+    /// The best candidate, if any.
+    #[inline(always)]
+    pub(super) fn next(&self) -> Option<usize> {
+        let (key, v) = self.tree.root();
+        (key != u32::MAX).then_some(v)
+    }
+
+    /// Turns `cell` on (void search) or off (cluster search) and repairs the tree.
+    #[inline(always)]
+    pub(super) fn take(&mut self, cell: usize) {
+        let words = self.words.all_mut();
+        let marks = &mut self.marks;
+        marks.clear();
+        let tree = &self.tree;
+        let mark = |s: usize, e: usize| marks.run::<false>(tree, s, e);
+        let (isa, part) = (self.isa, self.part);
+        if CLUSTER {
+            words[cell] &= !FLAG;
+            self.win
+                .apply::<false>(isa, part, words, cell, &mut self.scratch, mark);
+        } else {
+            words[cell] |= FLAG;
+            self.win
+                .apply::<true>(isa, part, words, cell, &mut self.scratch, mark);
+        }
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        for &b in &self.marks.dirty {
+            self.tree.refresh_grown(isa, b as usize, at);
+        }
+    }
+
+    /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.
+    pub(super) fn shift(&mut self, offset: &[u32]) {
+        let n = self.words.cells;
+        for (w, &o) in self.words.all_mut()[..n].iter_mut().zip(offset) {
+            *w = w.wrapping_add(o);
+        }
+        let at = Cells {
+            words: self.words.all(),
+            tie: self.tie,
+        };
+        self.tree = MinTree::build(self.isa, self.part, n, Self::FLIP, at);
+    }
+}

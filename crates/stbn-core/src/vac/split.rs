@@ -1,0 +1,393 @@
+//! A search split between two threads ([`super::parts`]): relaxation and phases 1 to 3 as
+//! each part runs them, in step with the other. The leading part talks to the observer,
+//! keeps the removal order and the ranks, and gathers the other part's words for a state.
+//! Phase 1 runs before phase 2 here (both cores are busy with each phase).
+
+use std::sync::mpsc::{self, Receiver, Sender};
+
+use super::parts::{Exchange, Link, Part, Split, StopOnPanic};
+use super::search::{Relax, Search};
+use super::simd::{Isa, Job, dispatch};
+use super::tree::FLAG;
+use super::window::Window;
+use super::words::Words;
+use super::{initial_cells, relax_limit};
+use crate::progress::proceed;
+use crate::{CoreError, Event, Observer, Phase, ResumeState, VacState, VoidAndCluster};
+
+/// Ranks between progress reports (and chances to cancel or save a state).
+const REPORT_EVERY: usize = 1024;
+
+/// A leader's command, sent with its candidate: both parts hand over their words.
+const SEND_STATE: u64 = 1;
+
+/// Runs a split search from the start or from `resume`: the removal order of phase 1 and
+/// the ranks of phases 2 and 3.
+pub(super) fn run(
+    shared: &Shared<'_>,
+    observer: &mut dyn Observer,
+    ranks: Vec<u32>,
+) -> Result<(Vec<u32>, Vec<u32>), CoreError> {
+    let resume = shared.resume;
+    let mut lead = Lead {
+        observer,
+        order: resume.map_or_else(Vec::new, |st| st.order.clone()),
+        ranks,
+        taken: Vec::with_capacity(REPORT_EVERY),
+        first: resume.map_or(shared.ones, |st| st.next_rank as usize),
+        from_other: None,
+    };
+    let ex = Exchange::default();
+    let (tx, rx) = mpsc::channel();
+    lead.from_other = Some(rx);
+    std::thread::scope(|s| {
+        let follower = s.spawn(|| {
+            let _guard = StopOnPanic(&ex);
+            dispatch(PartRun {
+                shared,
+                part: shared.split.part(1),
+                link: Link::new(&ex, 1),
+                role: Role::Follow(tx),
+            })
+        });
+        let _guard = StopOnPanic(&ex);
+        let r = dispatch(PartRun {
+            shared,
+            part: shared.split.part(0),
+            link: Link::new(&ex, 0),
+            role: Role::Lead(&mut lead),
+        });
+        let other = follower.join().expect("the second part's thread panicked");
+        r.and(other)
+    })?;
+    Ok((lead.order, lead.ranks))
+}
+
+/// What every part reads.
+pub(super) struct Shared<'a> {
+    pub(super) config: &'a VoidAndCluster,
+    pub(super) win: &'a Window,
+    pub(super) tie: &'a [u32],
+    pub(super) split: &'a Split,
+    pub(super) ones: usize,
+    /// The state to continue from, if resuming.
+    pub(super) resume: Option<&'a VacState>,
+}
+
+/// The leading part's own: the observer, the removal order and the ranks, and the other
+/// part's words when a state is saved.
+struct Lead<'a> {
+    observer: &'a mut dyn Observer,
+    order: Vec<u32>,
+    ranks: Vec<u32>,
+    /// Cells given ranks `first..` and not yet written into `ranks` (appending is cheaper
+    /// than a scattered write on the critical path).
+    taken: Vec<u32>,
+    first: usize,
+    from_other: Option<Receiver<Vec<Vec<u32>>>>,
+}
+
+impl Lead<'_> {
+    /// Writes the ranks of the cells taken since the last flush.
+    fn flush(&mut self) {
+        for (k, &c) in self.taken.iter().enumerate() {
+            self.ranks[c as usize] = (self.first + k) as u32;
+        }
+        self.first += self.taken.len();
+        self.taken.clear();
+    }
+}
+
+/// Leading, or following (sending its words to the leader when asked).
+enum Role<'l, 'o> {
+    Lead(&'l mut Lead<'o>),
+    Follow(Sender<Vec<Vec<u32>>>),
+}
+
+/// One part's whole run as a [`Job`].
+struct PartRun<'a, 'l, 'o> {
+    shared: &'a Shared<'a>,
+    part: Part<'a>,
+    link: Link<'a>,
+    role: Role<'l, 'o>,
+}
+
+impl Job for PartRun<'_, '_, '_> {
+    type Out = Result<(), CoreError>;
+    #[inline(always)]
+    fn run<I: Isa>(self, isa: I) -> Self::Out {
+        let mut link = self.link;
+        let r = Runner {
+            isa,
+            s: self.shared,
+            part: self.part,
+            role: self.role,
+            n: self.shared.tie.len(),
+        }
+        .run(&mut link);
+        if r.is_err() {
+            link.stop();
+        }
+        r
+    }
+}
+
+struct Runner<'a, 'l, 'o, I> {
+    isa: I,
+    s: &'a Shared<'a>,
+    part: Part<'a>,
+    role: Role<'l, 'o>,
+    n: usize,
+}
+
+impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
+    fn lead(&mut self) -> Option<&mut Lead<'o>> {
+        match &mut self.role {
+            Role::Lead(l) => Some(l),
+            Role::Follow(_) => None,
+        }
+    }
+
+    /// Sends `event` if this part leads.
+    fn tell(&mut self, event: Event<'_>) -> Result<(), CoreError> {
+        match self.lead() {
+            Some(l) => proceed(l.observer.event(event)),
+            None => Ok(()),
+        }
+    }
+
+    /// Reports `done` cells ranked (leader).
+    fn report(&mut self, done: usize) -> Result<(), CoreError> {
+        let total = self.n as u64;
+        self.tell(Event::Progress {
+            done: done as u64,
+            total,
+        })
+    }
+
+    /// At a report point: reports progress and returns the leader's command for this round.
+    fn command(&mut self, done: usize) -> Result<u64, CoreError> {
+        self.report(done)?;
+        Ok(match self.lead() {
+            Some(l) if l.observer.wants_state() => SEND_STATE,
+            _ => 0,
+        })
+    }
+
+    /// Both phases' words merged over the parts: the follower sends its own, the leader
+    /// adds its own to the follower's and returns them merged.
+    fn gather(&mut self, mine: Vec<&[u32]>) -> Result<Option<Vec<Vec<u32>>>, CoreError> {
+        let split = self.s.split;
+        match &mut self.role {
+            Role::Follow(tx) => {
+                let own = mine.iter().map(|w| w[..self.n].to_vec()).collect();
+                tx.send(own).map_err(|_| CoreError::Cancelled)?;
+                Ok(None)
+            }
+            Role::Lead(l) => {
+                let theirs = match &l.from_other {
+                    Some(rx) => Some(rx.recv().map_err(|_| CoreError::Cancelled)?),
+                    None => None,
+                };
+                Ok(Some(
+                    mine.iter()
+                        .enumerate()
+                        .map(|(k, w)| match &theirs {
+                            Some(t) => split.merge(&[w, &t[k]]),
+                            None => w[..self.n].to_vec(),
+                        })
+                        .collect(),
+                ))
+            }
+        }
+    }
+
+    fn run(mut self, link: &mut Link<'_>) -> Result<(), CoreError> {
+        let s = self.s;
+        let (p1, p2) = match s.resume {
+            Some(st) => {
+                let p1 = (!st.phase1.is_empty())
+                    .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
+                let p2 = (Words::from_cells(&st.words), None, st.next_rank as usize);
+                (p1, (p2, st.second_half))
+            }
+            None => {
+                let st = self.relax(link)?;
+                let p1 = Some((st.words.copy(), Some(st.clusters), 0));
+                (p1, ((st.words, Some(st.voids), s.ones), false))
+            }
+        };
+        self.tell(Event::Phase(Phase::FillVoids))?;
+        let ((words, tree, from), second_half) = p2;
+        let words = match p1 {
+            Some((w1, t1, done)) => {
+                let search = Search::new(self.isa, self.part, s.win, s.tie, w1, t1);
+                self.remove_clusters(link, search, done, &words)?;
+                words
+            }
+            None => words,
+        };
+        let search = Search::new(self.isa, self.part, s.win, s.tie, words, tree);
+        self.fill_voids(link, search, from, second_half)
+    }
+
+    /// The initial pattern, relaxed by moving the tightest cluster to the largest void until
+    /// the move would undo itself.
+    #[inline(always)]
+    fn relax(&mut self, link: &mut Link<'_>) -> Result<Relax<'a, I>, CoreError> {
+        let (s, isa, part, n) = (self.s, self.isa, self.part, self.n);
+        let mut words = Words::zeroed(n);
+        let mut scratch = s.win.scratch();
+        for c in initial_cells(n, s.ones, s.config.seed) {
+            let all = words.all_mut();
+            all[c as usize] |= FLAG;
+            s.win
+                .apply::<true>(isa, part, all, c as usize, &mut scratch, |_, _| {});
+        }
+        let mut st = Relax::new(isa, part, s.win, s.tie, words);
+        for step in 0..relax_limit(n) {
+            if step % REPORT_EVERY == REPORT_EVERY - 1 {
+                self.report(0)?;
+            }
+            let ((_, c), _) = link.best(st.clusters.root(), 0, u32::MAX, s.tie)?;
+            st.toggle::<false>(c);
+            let ((_, v), _) = link.best(st.voids.root(), 0, 0, s.tie)?;
+            if v == c {
+                st.toggle::<true>(c);
+                break;
+            }
+            st.toggle::<true>(v);
+        }
+        Ok(st)
+    }
+
+    /// Phase 1 from `from` removals on: the removal order of the initial pattern's cells.
+    /// `words` (phase 2's, untouched meanwhile) go into any state saved.
+    #[inline(always)]
+    fn remove_clusters(
+        &mut self,
+        link: &mut Link<'_>,
+        mut search: Search<'a, I, true>,
+        from: usize,
+        phase2: &Words,
+    ) -> Result<(), CoreError> {
+        let tie = self.s.tie;
+        for k in from..self.s.ones {
+            let command = if k % REPORT_EVERY == 0 {
+                self.command(k)?
+            } else {
+                0
+            };
+            let ((key, c), command) = link.best(search.best(), command, u32::MAX, tie)?;
+            if command == SEND_STATE {
+                let words = self.gather(vec![search.words.all(), phase2.all()])?;
+                if let Some(mut w) = words {
+                    let l = self.lead().expect("the leader gathers");
+                    let state = VacState {
+                        order: l.order.clone(),
+                        words: w.pop().expect("two arrays"),
+                        phase1: w.pop().expect("two arrays"),
+                        ranks: l.ranks.clone(),
+                        next_rank: self.s.ones as u64,
+                        second_half: false,
+                    };
+                    self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+                }
+            }
+            assert!(key != u32::MAX, "a candidate remains while ranks do");
+            if let Some(l) = self.lead() {
+                l.order.push(c as u32);
+            }
+            search.take(c);
+        }
+        Ok(())
+    }
+
+    /// Phases 2 and 3 from rank `from` on.
+    #[inline(always)]
+    fn fill_voids(
+        &mut self,
+        link: &mut Link<'_>,
+        mut search: Search<'a, I, false>,
+        from: usize,
+        mut second_half: bool,
+    ) -> Result<(), CoreError> {
+        let (n, tie) = (self.n, self.s.tie);
+        let half = n / 2;
+        let non_toroidal = self.s.config.shape.toroidal().iter().any(|t| !t);
+        if second_half {
+            self.tell(Event::Phase(Phase::SecondHalf))?;
+        }
+        for rank in from..n {
+            if !second_half && rank >= half {
+                second_half = true;
+                self.tell(Event::Phase(Phase::SecondHalf))?;
+                if non_toroidal {
+                    // The tightest cluster of off cells maximizes Total − F: shift every energy
+                    // by (max Total − Total) so the same min-search finds it.
+                    let totals = energy_all(self.isa, self.s.win, self.part, n);
+                    let mine = (0..n).filter(|&c| self.part.owns(c)).map(|c| totals[c]);
+                    let tmax = link.max(mine.max().unwrap_or(0))?;
+                    let offset: Vec<u32> = (0..n)
+                        .map(|c| {
+                            if self.part.owns(c) {
+                                tmax - totals[c]
+                            } else {
+                                0
+                            }
+                        })
+                        .collect();
+                    search.shift(&offset);
+                }
+            }
+            let command = if rank % REPORT_EVERY == 0 {
+                let c = self.command(rank)?;
+                if let Some(l) = self.lead() {
+                    l.flush();
+                    if l.observer.wants_snapshot() {
+                        proceed(l.observer.event(Event::Snapshot { ranks: &l.ranks }))?;
+                    }
+                }
+                c
+            } else {
+                0
+            };
+            let ((key, v), command) = link.best(search.best(), command, 0, tie)?;
+            if command == SEND_STATE
+                && let Some(mut w) = self.gather(vec![search.words.all()])?
+            {
+                let l = self.lead().expect("the leader gathers");
+                let state = VacState {
+                    order: l.order.clone(),
+                    phase1: Vec::new(),
+                    words: w.pop().expect("one array"),
+                    ranks: l.ranks.clone(),
+                    next_rank: rank as u64,
+                    second_half,
+                };
+                self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+            }
+            assert!(key != u32::MAX, "a candidate remains while ranks do");
+            if let Some(l) = self.lead() {
+                l.taken.push(v as u32);
+            }
+            search.take(v);
+        }
+        if let Some(l) = self.lead() {
+            l.flush();
+        }
+        Ok(())
+    }
+}
+
+/// Energy of every cell `part` owns with every cell on (the total phase 3 needs on
+/// non-toroidal axes).
+#[inline(always)]
+pub(super) fn energy_all(isa: impl Isa, win: &Window, part: Part<'_>, n: usize) -> Vec<u32> {
+    let mut f = Words::zeroed(n);
+    let mut scratch = win.scratch();
+    for q in 0..n {
+        win.apply::<true>(isa, part, f.all_mut(), q, &mut scratch, |_, _| {});
+    }
+    f.all()[..n].to_vec()
+}

@@ -1,0 +1,122 @@
+//! A void-and-cluster search split between two threads (issue 17) ranks every cell as the
+//! single-threaded one does, on every grouping, on non-toroidal axes (phase 3's shift), from
+//! any saved state (in either mode), and stops cleanly when cancelled.
+
+use stbn_core::{
+    AxisGroups, CoreError, Event, Flow, Observer, ResumeState, Silent, VoidAndClusterBuilder,
+};
+
+/// Shapes the split accepts: x a multiple of 64, the other axes even.
+fn cases() -> Vec<VoidAndClusterBuilder> {
+    let b = |dims: &[usize], groups: &str| {
+        VoidAndClusterBuilder::new(dims)
+            .groups(AxisGroups::parse(groups).unwrap())
+            .seed(5)
+    };
+    vec![
+        b(&[64, 6, 6, 4], "2Dx2D"),
+        b(&[64, 8, 10], "2Dx1D"),
+        b(&[128, 4, 4, 6], "2Dx1Dx1D"),
+        b(&[64, 6, 4], "3D"),
+        b(&[64, 4, 6, 6], "2Dx2D").non_toroidal(2),
+        b(&[64, 10, 6], "2Dx1D").non_toroidal(1).sigma(&[1.2]),
+    ]
+}
+
+#[test]
+fn split_and_single_thread_searches_give_the_same_ranks() {
+    for b in cases() {
+        let one = b.clone().threads(1).build().unwrap();
+        let two = b.threads(2).build().unwrap();
+        let dims = one.shape().dims().to_vec();
+        let a = one.generate(&mut Silent).unwrap();
+        assert!(a.is_permutation(), "{dims:?}");
+        assert_eq!(two.generate(&mut Silent).unwrap(), a, "{dims:?}");
+    }
+}
+
+/// Keeps every state a run sends (asking for one at every safe point).
+#[derive(Default)]
+struct Keep(Vec<ResumeState>);
+
+impl Observer for Keep {
+    fn event(&mut self, event: Event<'_>) -> Flow {
+        if let Event::State(s) = event {
+            self.0.push(s);
+        }
+        Flow::Continue
+    }
+    fn wants_state(&self) -> bool {
+        true
+    }
+}
+
+#[test]
+fn states_of_a_split_search_resume_in_either_mode() {
+    for b in [cases().remove(0), cases().remove(4)] {
+        let two = b.clone().threads(2).build().unwrap();
+        let one = b.threads(1).build().unwrap();
+        let whole = one.generate(&mut Silent).unwrap();
+        let mut keep = Keep::default();
+        assert_eq!(two.generate(&mut keep).unwrap(), whole);
+        // Phase 1 runs first in a split search: its states hold phase 1's words.
+        let during_phase_1 = keep.0.iter().filter(|s| match s {
+            ResumeState::VoidAndCluster(s) => !s.phase1_complete(),
+            _ => false,
+        });
+        assert!(during_phase_1.count() >= 1);
+        assert!(keep.0.len() >= 3, "{} states", keep.0.len());
+        for s in keep.0 {
+            let ResumeState::VoidAndCluster(s) = s else {
+                panic!("a void-and-cluster run sent another state")
+            };
+            let done = s.done();
+            assert_eq!(
+                two.resume(s.clone(), &mut Silent).unwrap(),
+                whole,
+                "split, {done}"
+            );
+            assert_eq!(
+                one.resume(s, &mut Silent).unwrap(),
+                whole,
+                "one thread, {done}"
+            );
+        }
+        // And a single-threaded run's states resume split.
+        let mut keep = Keep::default();
+        one.generate(&mut keep).unwrap();
+        for s in keep.0 {
+            let ResumeState::VoidAndCluster(s) = s else {
+                panic!("a void-and-cluster run sent another state")
+            };
+            assert_eq!(two.resume(s, &mut Silent).unwrap(), whole);
+        }
+    }
+}
+
+/// Cancels at the `k`-th progress report.
+struct CancelAt(usize);
+
+impl Observer for CancelAt {
+    fn event(&mut self, event: Event<'_>) -> Flow {
+        if let Event::Progress { .. } = event {
+            if self.0 == 0 {
+                return Flow::Cancel;
+            }
+            self.0 -= 1;
+        }
+        Flow::Continue
+    }
+}
+
+#[test]
+fn a_cancelled_split_search_stops_both_threads() {
+    let cfg = cases().remove(0).threads(2).build().unwrap();
+    for k in [0, 1, 3, 6] {
+        let r = cfg.generate(&mut CancelAt(k));
+        assert!(
+            matches!(r, Err(CoreError::Cancelled)),
+            "cancelled at report {k}"
+        );
+    }
+}
