@@ -145,13 +145,19 @@ struct Slot {
 #[derive(Default)]
 pub(super) struct Exchange {
     slots: [Slot; 2],
-    stop: AtomicBool,
+    stop: Stop,
 }
+
+/// Set when a part stops early; on cache lines of its own, since a waiting part reads it
+/// on every spin.
+#[repr(align(128))]
+#[derive(Default)]
+struct Stop(AtomicBool);
 
 impl Exchange {
     /// Makes every waiting or later trade fail (a part stopped early).
     pub(super) fn stop(&self) {
-        self.stop.store(true, Ordering::Relaxed);
+        self.stop.0.store(true, Ordering::Relaxed);
     }
 }
 
@@ -196,7 +202,7 @@ impl<'a> Link<'a> {
         let other = &ex.slots[1 - self.me];
         let mut spins = 0u32;
         while other.round.load(Ordering::Acquire) < r {
-            if ex.stop.load(Ordering::Relaxed) {
+            if ex.stop.0.load(Ordering::Relaxed) {
                 return Err(CoreError::Cancelled);
             }
             if spins < SPINS {
