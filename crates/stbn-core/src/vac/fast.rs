@@ -16,7 +16,7 @@ use super::search::{Relax, Search};
 use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
 use super::tree::{FLAG, MinTree};
-use super::window::Window;
+use super::window::{NoTouch, Window};
 use super::words::Words;
 use super::{initial_cells, relax_limit, split, tie_keys};
 use crate::progress::proceed;
@@ -203,7 +203,14 @@ impl VoidAndCluster {
         for c in initial_cells(n, ones, self.seed) {
             let all = words.all_mut();
             all[c as usize] |= FLAG;
-            win.apply::<true>(isa, Part::WHOLE, all, c as usize, &mut scratch, |_, _| {});
+            win.apply::<true>(
+                isa,
+                Part::WHOLE,
+                all,
+                c as usize,
+                &mut scratch,
+                &mut NoTouch,
+            );
         }
         let mut st = Relax::new(isa, Part::WHOLE, win, tie, words);
         for step in 0..relax_limit(n) {
@@ -420,7 +427,7 @@ pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> 
             f.all_mut(),
             c,
             &mut scratch,
-            |_, _| {},
+            &mut NoTouch,
         );
     }
     f.all()[..n].to_vec()

@@ -5,7 +5,7 @@ use super::parts::Part;
 use super::simd::Isa;
 use super::tree::{Cells, FLAG, MinTree};
 use super::window::{Scratch, Window};
-use super::words::{Marks, Words};
+use super::words::{Marking, Marks, Words};
 
 /// Relaxation: one array of words, both trees, cells moving both ways.
 pub(super) struct Relax<'a, I> {
@@ -71,7 +71,10 @@ impl<'a, I: Isa> Relax<'a, I> {
             words,
             cell,
             &mut self.scratch,
-            |s, e| marks.run::<true>(grow_ref, s, e),
+            &mut Marking::<true> {
+                marks: &mut *marks,
+                tree: grow_ref,
+            },
         );
         let at = Cells {
             words,
@@ -153,17 +156,19 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         let words = self.words.all_mut();
         let marks = &mut self.marks;
         marks.clear();
-        let tree = &self.tree;
-        let mark = |s: usize, e: usize| marks.run::<false>(tree, s, e);
+        let mut mark = Marking::<false> {
+            marks,
+            tree: &self.tree,
+        };
         let (isa, part) = (self.isa, self.part);
         if CLUSTER {
             words[cell] &= !FLAG;
             self.win
-                .apply::<false>(isa, part, words, cell, &mut self.scratch, mark);
+                .apply::<false>(isa, part, words, cell, &mut self.scratch, &mut mark);
         } else {
             words[cell] |= FLAG;
             self.win
-                .apply::<true>(isa, part, words, cell, &mut self.scratch, mark);
+                .apply::<true>(isa, part, words, cell, &mut self.scratch, &mut mark);
         }
         let at = Cells {
             words,

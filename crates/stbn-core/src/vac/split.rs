@@ -9,7 +9,7 @@ use super::parts::{Exchange, Link, Part, Split, StopOnPanic};
 use super::search::{Relax, Search};
 use super::simd::{Isa, Job, dispatch};
 use super::tree::FLAG;
-use super::window::Window;
+use super::window::{NoTouch, Window};
 use super::words::Words;
 use super::{initial_cells, relax_limit};
 use crate::progress::proceed;
@@ -242,7 +242,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
             let all = words.all_mut();
             all[c as usize] |= FLAG;
             s.win
-                .apply::<true>(isa, part, all, c as usize, &mut scratch, |_, _| {});
+                .apply::<true>(isa, part, all, c as usize, &mut scratch, &mut NoTouch);
         }
         let mut st = Relax::new(isa, part, s.win, s.tie, words);
         for step in 0..relax_limit(n) {
@@ -387,7 +387,7 @@ pub(super) fn energy_all(isa: impl Isa, win: &Window, part: Part<'_>, n: usize) 
     let mut f = Words::zeroed(n);
     let mut scratch = win.scratch();
     for q in 0..n {
-        win.apply::<true>(isa, part, f.all_mut(), q, &mut scratch, |_, _| {});
+        win.apply::<true>(isa, part, f.all_mut(), q, &mut scratch, &mut NoTouch);
     }
     f.all()[..n].to_vec()
 }

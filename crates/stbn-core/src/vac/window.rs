@@ -17,6 +17,21 @@ use crate::{MAX_AXES, Shape};
 /// Spare cells every energy array needs after its last cell.
 pub(crate) const SLACK: usize = LANES;
 
+/// What an update tells about each run of cells it changed (a trait rather than a closure
+/// so that the hot loops inline it at every call site).
+pub(crate) trait Touch {
+    /// Cells `start..end` changed.
+    fn touch(&mut self, start: usize, end: usize);
+}
+
+/// Ignores the runs.
+pub(crate) struct NoTouch;
+
+impl Touch for NoTouch {
+    #[inline(always)]
+    fn touch(&mut self, _: usize, _: usize) {}
+}
+
 /// Marks a coordinate that falls off a non-toroidal axis.
 const OFF_AXIS: isize = isize::MIN;
 
@@ -64,6 +79,8 @@ pub(crate) struct Window {
     /// ([`Window::wrap_row`]).
     wrap: Vec<isize>,
     wrap_at: [usize; MAX_AXES],
+    /// log2 of every axis's size when all are powers of two.
+    shifts: Option<[u32; MAX_AXES]>,
     groups: Vec<GroupRows>,
     /// The self term (at [`SELF_TERM`]), then every row's weights.
     pool: Vec<u32>,
@@ -230,6 +247,10 @@ impl Window {
             span,
             wrap,
             wrap_at,
+            shifts: dims[..ndim]
+                .iter()
+                .all(|d| d.is_power_of_two())
+                .then(|| dims.map(|d| d.trailing_zeros())),
             groups,
             pool,
         }
@@ -240,6 +261,14 @@ impl Window {
     fn coords(&self, i: usize) -> [isize; MAX_AXES] {
         let mut c = [0isize; MAX_AXES];
         let mut rest = i;
+        if let Some(shift) = &self.shifts {
+            // Every axis a power of two: masks and shifts instead of a chain of divisions.
+            for (a, slot) in c.iter_mut().enumerate().take(self.ndim) {
+                *slot = (rest & (self.dims[a] - 1)) as isize;
+                rest >>= shift[a];
+            }
+            return c;
+        }
         for (a, slot) in c.iter_mut().enumerate().take(self.ndim) {
             *slot = (rest % self.dims[a]) as isize;
             rest /= self.dims[a];
@@ -257,7 +286,7 @@ impl Window {
     }
 
     /// Adds (`ADD`) or subtracts the kernel centred on `center` to the low 31 bits of `f`,
-    /// calling `touched(start, end)` for every run of cells changed. `f` holds the shape's
+    /// calling `touched.touch(start, end)` for every run of cells changed. `f` holds the shape's
     /// cells followed by at least [`SLACK`] spare ones.
     ///
     /// Groups whose window stays inside the shape (most centres) take the direct path: their
@@ -275,7 +304,7 @@ impl Window {
         f: &mut [u32],
         center: usize,
         scratch: &mut Scratch,
-        mut touched: impl FnMut(usize, usize),
+        touched: &mut impl Touch,
     ) {
         let c = self.coords(center);
         let parity = part.row_parity(c[1..self.ndim].iter().sum::<isize>() as usize);
@@ -306,13 +335,13 @@ impl Window {
                         &mut f[start..start + g.x_pad],
                         &self.pool[w..][..g.x_pad],
                     );
-                    touched(start, start + g.x_len);
+                    touched.touch(start, start + g.x_len);
                 }
             } else {
                 for &(off, w) in &g.direct[g.range(parity)] {
                     let start = (center as isize + off) as usize;
                     f[start] = op::<ADD>(f[start], self.pool[w]);
-                    touched(start, start + 1);
+                    touched.touch(start, start + 1);
                 }
             }
         }
@@ -330,14 +359,14 @@ impl Window {
             })
     }
 
-    /// Applies the runs [`Window::plan`] listed, calling `touched(start, end)` for each.
+    /// Applies the runs [`Window::plan`] listed, calling `touched.touch(start, end)` for each.
     #[inline(always)]
     fn execute<const ADD: bool>(
         &self,
         isa: impl Isa,
         f: &mut [u32],
         scratch: &Scratch,
-        mut touched: impl FnMut(usize, usize),
+        touched: &mut impl Touch,
     ) {
         for r in &scratch.runs {
             if r.lanes > 0 {
@@ -348,7 +377,7 @@ impl Window {
             } else {
                 add_run::<ADD>(&mut f[r.start..r.start + r.len], &self.pool[r.w..][..r.len]);
             }
-            touched(r.start, r.start + r.len);
+            touched.touch(r.start, r.start + r.len);
         }
     }
 

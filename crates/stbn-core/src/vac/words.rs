@@ -1,7 +1,7 @@
 //! The cell words of a search and the blocks an update marked for repair.
 
 use super::tree::{LEAF, MinTree};
-use super::window::SLACK;
+use super::window::{SLACK, Touch};
 
 /// Cell words, starting on a cache line (so a leaf block covers whole lines), followed by
 /// [`SLACK`] spare zero words for the window's padded rows.
@@ -90,5 +90,19 @@ impl Marks {
     pub(super) fn clear(&mut self) {
         self.touched.clear();
         self.dirty.clear();
+    }
+}
+
+/// Marks the blocks of every run an update touches against `tree`'s winners (`TOUCHED`:
+/// also lists them as touched).
+pub(super) struct Marking<'a, const TOUCHED: bool> {
+    pub(super) marks: &'a mut Marks,
+    pub(super) tree: &'a MinTree,
+}
+
+impl<const TOUCHED: bool> Touch for Marking<'_, TOUCHED> {
+    #[inline(always)]
+    fn touch(&mut self, start: usize, end: usize) {
+        self.marks.run::<TOUCHED>(self.tree, start, end);
     }
 }
