@@ -120,3 +120,13 @@ fn a_cancelled_split_search_stops_both_threads() {
         );
     }
 }
+
+/// With updates too narrow to split (2Dx1D), only the relaxation is split (where two cores
+/// are there); the ranks stay those of one thread.
+#[test]
+fn a_split_relaxation_gives_the_same_ranks() {
+    let b = VoidAndClusterBuilder::new(&[64, 64, 32]).seed(2);
+    let auto = b.clone().build().unwrap().generate(&mut Silent).unwrap();
+    let one = b.threads(1).build().unwrap().generate(&mut Silent).unwrap();
+    assert_eq!(auto, one);
+}

@@ -110,6 +110,8 @@ impl VoidAndCluster {
     }
 
     /// Relaxation, then phases 1 to 3: the removal order and the ranks of phases 2 and 3.
+    /// The relaxation (both cores would otherwise wait on one) is split between two threads
+    /// where the shape allows, whatever the width of its updates.
     fn run_all(
         &self,
         win: &Window,
@@ -118,17 +120,31 @@ impl VoidAndCluster {
         observer: &mut dyn Observer,
     ) -> Result<(Phase1, Vec<u32>), CoreError> {
         let n = tie.len();
-        let (words, voids, clusters) = dispatch(Relaxation {
-            config: self,
-            win,
-            tie,
-            ones,
-            observer: &mut *observer,
-        })?;
+        let relax_split = Split::new(&self.shape, self.threads, usize::MAX);
+        let (words, voids, clusters) = if relax_split.parts() == 2 {
+            let shared = split::Shared {
+                config: self,
+                win,
+                tie,
+                split: &relax_split,
+                ones,
+                resume: None,
+            };
+            (split::relax(&shared, observer)?, None, None)
+        } else {
+            let (words, voids, clusters) = dispatch(Relaxation {
+                config: self,
+                win,
+                tie,
+                ones,
+                observer: &mut *observer,
+            })?;
+            (words, Some(voids), Some(clusters))
+        };
         let mut ranks = vec![u32::MAX; n];
         let shared = Phase1::new(ones, &[]);
-        let p1 = Some((words.copy(), Some(clusters), 0));
-        let p2 = (words, Some(voids), ones, false);
+        let p1 = Some((words.copy(), clusters, 0));
+        let p2 = (words, voids, ones, false);
         self.run_phases(win, tie, p1, p2, &mut ranks, &shared, observer)?;
         Ok((shared, ranks))
     }

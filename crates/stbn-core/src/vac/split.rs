@@ -37,6 +37,33 @@ pub(super) fn run(
         first: resume.map_or(shared.ones, |st| st.next_rank as usize),
         from_other: None,
     };
+    run_parts(shared, &mut lead, false)?;
+    Ok((lead.order, lead.ranks))
+}
+
+/// Only the relaxation of the initial pattern, split: the relaxed words (merged over the
+/// parts), for a search that then goes on on one thread.
+pub(super) fn relax(shared: &Shared<'_>, observer: &mut dyn Observer) -> Result<Words, CoreError> {
+    let mut lead = Lead {
+        observer,
+        order: Vec::new(),
+        ranks: Vec::new(),
+        taken: Vec::new(),
+        first: 0,
+        from_other: None,
+    };
+    let [a, b] = run_parts(shared, &mut lead, true)?;
+    let (a, b) = (a.expect("relaxed words"), b.expect("relaxed words"));
+    Ok(Words::from_cells(&shared.split.merge(&[a.all(), b.all()])))
+}
+
+/// Runs part 0 here and part 1 on a second thread; with `relax_only`, returns each part's
+/// relaxed words.
+fn run_parts(
+    shared: &Shared<'_>,
+    lead: &mut Lead<'_>,
+    relax_only: bool,
+) -> Result<[Option<Words>; 2], CoreError> {
     let ex = Exchange::default();
     let (tx, rx) = mpsc::channel();
     lead.from_other = Some(rx);
@@ -48,6 +75,7 @@ pub(super) fn run(
                 part: shared.split.part(1),
                 link: Link::new(&ex, 1),
                 role: Role::Follow(tx),
+                relax_only,
             })
         });
         let _guard = StopOnPanic(&ex);
@@ -55,12 +83,12 @@ pub(super) fn run(
             shared,
             part: shared.split.part(0),
             link: Link::new(&ex, 0),
-            role: Role::Lead(&mut lead),
+            role: Role::Lead(lead),
+            relax_only,
         });
         let other = follower.join().expect("the second part's thread panicked");
-        r.and(other)
-    })?;
-    Ok((lead.order, lead.ranks))
+        Ok([r?, other?])
+    })
 }
 
 /// What every part reads.
@@ -110,21 +138,27 @@ struct PartRun<'a, 'l, 'o> {
     part: Part<'a>,
     link: Link<'a>,
     role: Role<'l, 'o>,
+    /// Stop after the relaxation and return the words.
+    relax_only: bool,
 }
 
 impl Job for PartRun<'_, '_, '_> {
-    type Out = Result<(), CoreError>;
+    type Out = Result<Option<Words>, CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
         let mut link = self.link;
-        let r = Runner {
+        let mut runner = Runner {
             isa,
             s: self.shared,
             part: self.part,
             role: self.role,
             n: self.shared.tie.len(),
-        }
-        .run(&mut link);
+        };
+        let r = if self.relax_only {
+            runner.relax(&mut link).map(|st| Some(st.words))
+        } else {
+            runner.run(&mut link).map(|()| None)
+        };
         if r.is_err() {
             link.stop();
         }
