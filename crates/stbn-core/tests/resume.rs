@@ -7,21 +7,8 @@ use stbn_core::{
     AxisGroups, CoreError, Event, Flow, Observer, ResumeState, Silent, VoidAndClusterBuilder,
 };
 
-/// Keeps every state a run sends (asking for one at every safe point).
-#[derive(Default)]
-struct Keep(Vec<ResumeState>);
-
-impl Observer for Keep {
-    fn event(&mut self, event: Event<'_>) -> Flow {
-        if let Event::State(s) = event {
-            self.0.push(s);
-        }
-        Flow::Continue
-    }
-    fn wants_state(&self) -> bool {
-        true
-    }
-}
+mod common;
+use common::Keep;
 
 /// Stops the run at its `k`-th state, which it keeps.
 struct StopAt(usize, Option<ResumeState>);

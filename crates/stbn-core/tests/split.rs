@@ -6,6 +6,9 @@ use stbn_core::{
     AxisGroups, CoreError, Event, Flow, Observer, ResumeState, Silent, VoidAndClusterBuilder,
 };
 
+mod common;
+use common::Keep;
+
 /// Shapes the split accepts: x a multiple of 64, the other axes even.
 fn cases() -> Vec<VoidAndClusterBuilder> {
     let b = |dims: &[usize], groups: &str| {
@@ -32,22 +35,6 @@ fn split_and_single_thread_searches_give_the_same_ranks() {
         let a = one.generate(&mut Silent).unwrap();
         assert!(a.is_permutation(), "{dims:?}");
         assert_eq!(two.generate(&mut Silent).unwrap(), a, "{dims:?}");
-    }
-}
-
-/// Keeps every state a run sends (asking for one at every safe point).
-#[derive(Default)]
-struct Keep(Vec<ResumeState>);
-
-impl Observer for Keep {
-    fn event(&mut self, event: Event<'_>) -> Flow {
-        if let Event::State(s) = event {
-            self.0.push(s);
-        }
-        Flow::Continue
-    }
-    fn wants_state(&self) -> bool {
-        true
     }
 }
 

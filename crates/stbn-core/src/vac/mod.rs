@@ -26,6 +26,7 @@ mod tree;
 mod vector_polish;
 mod window;
 mod words;
+mod wrap;
 
 pub use fast::incremental_energy;
 pub use polish::{PolishBudget, PolishOutcome, fast_loss, swap_delta};

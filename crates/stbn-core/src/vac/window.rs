@@ -11,6 +11,7 @@
 
 use super::parts::Part;
 use super::simd::{Isa, LANES};
+use super::wrap::{OFF_AXIS, WrapTable};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
 
@@ -31,9 +32,6 @@ impl Touch for NoTouch {
     #[inline(always)]
     fn touch(&mut self, _: usize, _: usize) {}
 }
-
-/// Marks a coordinate that falls off a non-toroidal axis.
-const OFF_AXIS: isize = isize::MIN;
 
 #[derive(Debug, Clone)]
 struct Row {
@@ -72,13 +70,8 @@ pub(crate) struct Window {
     toroidal: [bool; MAX_AXES],
     /// Smallest offset and number of offsets kept along each axis.
     span: [(isize, usize); MAX_AXES],
-    /// Memory offset, relative to the centre, of every kept offset along each axis but x:
-    /// wrapped on toroidal axes, [`OFF_AXIS`] off the others. Axis `a`'s table starts at
-    /// `wrap_at[a]` and has one row of `span[a].1` offsets per centre coordinate within
-    /// `span[a].1` of either end, and one row shared by every coordinate between
-    /// ([`Window::wrap_row`]).
-    wrap: Vec<isize>,
-    wrap_at: [usize; MAX_AXES],
+    /// The wrapped offsets along every axis but x.
+    wrap: WrapTable,
     /// log2 of every axis's size when all are powers of two.
     shifts: Option<[u32; MAX_AXES]>,
     groups: Vec<GroupRows>,
@@ -150,27 +143,7 @@ impl Window {
                 span[a] = (r.lo as isize, r.len());
             }
         }
-        let mut wrap = Vec::new();
-        let mut wrap_at = [0; MAX_AXES];
-        for a in 1..ndim {
-            wrap_at[a] = wrap.len();
-            let n = dims[a] as isize;
-            let (lo, len) = span[a];
-            let stride = strides[a] as isize;
-            for row in 0..wrap_rows(n as usize, len) {
-                let c = wrap_coord(row, n as usize, len) as isize;
-                wrap.extend((0..len as isize).map(|k| {
-                    let p = c + lo + k;
-                    if (0..n).contains(&p) {
-                        (lo + k) * stride
-                    } else if !toroidal[a] {
-                        OFF_AXIS
-                    } else {
-                        (p.rem_euclid(n) - c) * stride
-                    }
-                }));
-            }
-        }
+        let wrap = WrapTable::new(ndim, &dims, &strides, &toroidal, &span);
         let mut pool = vec![kernel.self_term];
         let groups = kernel
             .groups
@@ -246,7 +219,6 @@ impl Window {
             toroidal,
             span,
             wrap,
-            wrap_at,
             shifts: dims[..ndim]
                 .iter()
                 .all(|d| d.is_power_of_two())
@@ -508,8 +480,7 @@ impl Window {
         // Where each axis's offsets for this centre start in the wrap table.
         let mut at = [0usize; MAX_AXES];
         for a in 1..self.ndim {
-            let len = self.span[a].1;
-            at[a] = self.wrap_at[a] + wrap_row(c[a] as usize, self.dims[a], len) * len;
+            at[a] = self.wrap.start(a, c[a] as usize);
         }
         let runs = &mut scratch.runs;
         let mut push = |run: Run| {
@@ -524,7 +495,7 @@ impl Window {
             'rows: for row in &g.rows[g.range(parity)] {
                 let mut base = center as isize;
                 for (j, &a) in g.axes.iter().enumerate() {
-                    let d = self.wrap[at[a] + row.at[j] as usize];
+                    let d = self.wrap.offset(at[a] + row.at[j] as usize);
                     if d == OFF_AXIS {
                         continue 'rows;
                     }
@@ -583,35 +554,6 @@ impl Window {
                 }
             }
         }
-    }
-}
-
-/// Rows of an axis's wrap table: one per coordinate within `len` of either end, one for
-/// all between.
-fn wrap_rows(n: usize, len: usize) -> usize {
-    if n <= 2 * len { n } else { 2 * len + 1 }
-}
-
-/// The wrap-table row of centre coordinate `c` on an axis of `n` with `len` kept offsets.
-#[inline(always)]
-fn wrap_row(c: usize, n: usize, len: usize) -> usize {
-    if n <= 2 * len || c < len {
-        c
-    } else if c >= n - len {
-        len + 1 + (c - (n - len))
-    } else {
-        len
-    }
-}
-
-/// A centre coordinate whose offsets fill wrap-table row `row` (the inverse of [`wrap_row`]).
-fn wrap_coord(row: usize, n: usize, len: usize) -> usize {
-    if n <= 2 * len || row < len {
-        row
-    } else if row == len {
-        len
-    } else {
-        n - len + (row - len - 1)
     }
 }
 
