@@ -23,6 +23,12 @@ fn cases() -> Vec<VoidAndClusterBuilder> {
         b(&[64, 6, 4], "3D"),
         b(&[64, 4, 6, 6], "2Dx2D").non_toroidal(2),
         b(&[64, 10, 6], "2Dx1D").non_toroidal(1).sigma(&[1.2]),
+        // Stiff cases: axes of 2, tiny and huge σ, an axis of 1 (which the split refuses).
+        b(&[64, 2, 2, 2], "2Dx2D"),
+        b(&[64, 2], "2D"),
+        b(&[128, 2, 4], "2Dx1D").non_toroidal(2).sigma(&[0.3]),
+        b(&[64, 4, 4, 2], "2Dx2D").sigma(&[20.0]),
+        b(&[64, 1, 4], "2Dx1D"),
     ]
 }
 
