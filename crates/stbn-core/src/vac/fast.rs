@@ -12,13 +12,13 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use super::parts::{Part, Split};
-use super::search::{Relax, Search};
+use super::search::Search;
 use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
-use super::tree::{FLAG, MinTree};
-use super::window::{NoTouch, Window};
+use super::tree::MinTree;
+use super::window::Window;
 use super::words::Words;
-use super::{initial_cells, relax_limit, split, tie_keys};
+use super::{Taken, split, tie_keys};
 use crate::progress::proceed;
 use crate::{
     CoreError, Event, Observer, Phase, RankDomain, Ranks, ResumeState, VacState, VoidAndCluster,
@@ -110,8 +110,8 @@ impl VoidAndCluster {
     }
 
     /// Relaxation, then phases 1 to 3: the removal order and the ranks of phases 2 and 3.
-    /// The relaxation (both cores would otherwise wait on one) is split between two threads
-    /// where the shape allows, whatever the width of its updates.
+    /// The relaxation (a core would otherwise wait on it) is split between two threads
+    /// where the shape allows, whatever the width of its updates ([`split::relax`]).
     fn run_all(
         &self,
         win: &Window,
@@ -121,26 +121,15 @@ impl VoidAndCluster {
     ) -> Result<(Phase1, Vec<u32>), CoreError> {
         let n = tie.len();
         let relax_split = Split::new(&self.shape, self.threads, usize::MAX);
-        let (words, voids, clusters) = if relax_split.parts() == 2 {
-            let shared = split::Shared {
-                config: self,
-                win,
-                tie,
-                split: &relax_split,
-                ones,
-                resume: None,
-            };
-            (split::relax(&shared, observer)?, None, None)
-        } else {
-            let (words, voids, clusters) = dispatch(Relaxation {
-                config: self,
-                win,
-                tie,
-                ones,
-                observer: &mut *observer,
-            })?;
-            (words, Some(voids), Some(clusters))
+        let shared = split::Shared {
+            config: self,
+            win,
+            tie,
+            split: &relax_split,
+            ones,
+            resume: None,
         };
+        let (words, voids, clusters) = split::relax(&shared, observer)?;
         let mut ranks = vec![u32::MAX; n];
         let shared = Phase1::new(ones, &[]);
         let p1 = Some((words.copy(), clusters, 0));
@@ -201,50 +190,6 @@ impl VoidAndCluster {
         Ok(())
     }
 
-    /// The initial pattern, relaxed by moving the tightest cluster to the largest void until
-    /// the move would undo itself.
-    #[inline(always)]
-    fn relax<I: Isa>(
-        &self,
-        isa: I,
-        win: &Window,
-        tie: &[u32],
-        ones: usize,
-        observer: &mut dyn Observer,
-    ) -> Result<(Words, MinTree, MinTree), CoreError> {
-        let n = tie.len();
-        let total = n as u64;
-        let mut words = Words::zeroed(n);
-        let mut scratch = win.scratch();
-        for c in initial_cells(n, ones, self.seed) {
-            let all = words.all_mut();
-            all[c as usize] |= FLAG;
-            win.apply::<true>(
-                isa,
-                Part::WHOLE,
-                all,
-                c as usize,
-                &mut scratch,
-                &mut NoTouch,
-            );
-        }
-        let mut st = Relax::new(isa, Part::WHOLE, win, tie, words);
-        for step in 0..relax_limit(n) {
-            if step % REPORT_EVERY == REPORT_EVERY - 1 {
-                proceed(observer.event(Event::Progress { done: 0, total }))?;
-            }
-            let (_, c) = st.clusters.root();
-            st.toggle::<false>(c);
-            let (_, v) = st.voids.root();
-            if v == c {
-                st.toggle::<true>(c);
-                break;
-            }
-            st.toggle::<true>(v);
-        }
-        Ok((st.words, st.voids, st.clusters))
-    }
-
     /// Phases 2 and 3 on the calling thread, from rank `from` on; sends its state when the
     /// observer wants it and phase 1 (`order`) is complete.
     #[inline(always)]
@@ -266,8 +211,6 @@ impl VoidAndCluster {
         if second_half {
             proceed(observer.event(Event::Phase(Phase::SecondHalf)))?;
         }
-        // Cells ranked since the last flush, in rank order: appending them is cheaper than a
-        // scattered write into `ranks` on every step's critical path.
         let mut taken = Taken::new(from);
         for rank in from..n {
             if !second_half && rank >= half {
@@ -307,35 +250,11 @@ impl VoidAndCluster {
                 }
             }
             let v = search.next().expect("a candidate remains while ranks do");
-            taken.cells.push(v as u32);
+            taken.push(v);
             search.take(v);
         }
         taken.flush(ranks);
         Ok(())
-    }
-}
-
-/// Cells ranked `first..` in order, not yet written into the ranks.
-struct Taken {
-    first: usize,
-    cells: Vec<u32>,
-}
-
-impl Taken {
-    fn new(first: usize) -> Self {
-        Self {
-            first,
-            cells: Vec::with_capacity(REPORT_EVERY),
-        }
-    }
-
-    /// Writes the ranks of the cells taken since the last flush.
-    fn flush(&mut self, ranks: &mut [u32]) {
-        for (k, &c) in self.cells.iter().enumerate() {
-            ranks[c as usize] = (self.first + k) as u32;
-        }
-        self.first += self.cells.len();
-        self.cells.clear();
     }
 }
 
@@ -361,24 +280,6 @@ fn remove_clusters<I: Isa>(mut search: Search<'_, I, true>, from: usize, p: &Pha
     }
     p.removed.store(ones as u64, Ordering::Release);
     true
-}
-
-/// [`VoidAndCluster::relax`] as a [`Job`].
-struct Relaxation<'s> {
-    config: &'s VoidAndCluster,
-    win: &'s Window,
-    tie: &'s [u32],
-    ones: usize,
-    observer: &'s mut dyn Observer,
-}
-
-impl Job for Relaxation<'_> {
-    type Out = Result<(Words, MinTree, MinTree), CoreError>;
-    #[inline(always)]
-    fn run<I: Isa>(self, isa: I) -> Self::Out {
-        self.config
-            .relax(isa, self.win, self.tie, self.ones, self.observer)
-    }
 }
 
 /// [`VoidAndCluster::fill_voids`] as a [`Job`]; without a tree, one is built (resuming).
@@ -434,18 +335,7 @@ impl Job for RemoveClusters<'_> {
 pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> {
     let win = Window::new(&config.shape, &config.kernel);
     let n = config.shape.cells();
-    let mut f = Words::zeroed(n);
-    let mut scratch = win.scratch();
-    for &c in cells {
-        win.apply::<true>(
-            Portable,
-            Part::WHOLE,
-            f.all_mut(),
-            c,
-            &mut scratch,
-            &mut NoTouch,
-        );
-    }
+    let f = Words::with_kernels(Portable, &win, Part::WHOLE, n, cells.iter().copied(), false);
     f.all()[..n].to_vec()
 }
 

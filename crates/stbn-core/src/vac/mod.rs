@@ -51,6 +51,38 @@ pub(crate) fn initial_cells(n: usize, ones: usize, seed: u64) -> Vec<u32> {
     p
 }
 
+/// Cells given ranks `first..`, in rank order, not yet written into the ranks: appending
+/// them is cheaper than a scattered write into the ranks on every step's critical path.
+pub(crate) struct Taken {
+    first: usize,
+    cells: Vec<u32>,
+}
+
+impl Taken {
+    /// None taken yet; the next is given rank `first`.
+    pub(crate) fn new(first: usize) -> Self {
+        Self {
+            first,
+            cells: Vec::with_capacity(1024),
+        }
+    }
+
+    /// `cell` gets the next rank.
+    #[inline(always)]
+    pub(crate) fn push(&mut self, cell: usize) {
+        self.cells.push(cell as u32);
+    }
+
+    /// Writes the ranks of the cells taken since the last flush.
+    pub(crate) fn flush(&mut self, ranks: &mut [u32]) {
+        for (k, &c) in self.cells.iter().enumerate() {
+            ranks[c as usize] = (self.first + k) as u32;
+        }
+        self.first += self.cells.len();
+        self.cells.clear();
+    }
+}
+
 /// Most relaxation moves before giving up on a fixed point (it is reached long before).
 pub(crate) fn relax_limit(n: usize) -> usize {
     4 * n + 16

@@ -29,7 +29,6 @@ const SPINS: u32 = 1 << 12;
 pub(super) struct Split {
     /// Owner of every leaf block, or `None` for one part.
     owner: Option<Vec<u8>>,
-    cells: usize,
 }
 
 /// The blocks one thread owns.
@@ -99,7 +98,7 @@ impl Split {
                 })
                 .collect()
         });
-        Self { owner, cells }
+        Self { owner }
     }
 
     /// 1 or 2.
@@ -115,18 +114,16 @@ impl Split {
         }
     }
 
-    /// The cells' words, each block taken from the part that owns it (`parts[id]`).
-    pub(super) fn merge(&self, parts: &[&[u32]]) -> Vec<u32> {
-        let mut out = parts[0][..self.cells].to_vec();
+    /// Completes part 0's words `mine` with the blocks part 1 owns, from its words `theirs`.
+    pub(super) fn merge_into(&self, mine: &mut [u32], theirs: &[u32]) {
         if let Some(owner) = &self.owner {
             for (b, &o) in owner.iter().enumerate() {
                 if o != 0 {
                     let r = b * LEAF..(b + 1) * LEAF;
-                    out[r.clone()].copy_from_slice(&parts[o as usize][r]);
+                    mine[r.clone()].copy_from_slice(&theirs[r]);
                 }
             }
         }
-        out
     }
 }
 
@@ -172,9 +169,9 @@ impl Drop for StopOnPanic<'_> {
     }
 }
 
-/// One part's end of the exchange.
+/// One part's end of the exchange (none when the search is not split).
 pub(super) struct Link<'a> {
-    ex: &'a Exchange,
+    ex: Option<&'a Exchange>,
     me: usize,
     round: u64,
 }
@@ -183,15 +180,31 @@ pub(super) struct Link<'a> {
 pub(super) type Candidate = (u32, usize);
 
 impl<'a> Link<'a> {
-    /// Part `me` of a split search.
-    pub(super) fn new(ex: &'a Exchange, me: usize) -> Self {
-        Self { ex, me, round: 0 }
+    /// A search on one thread: every trade returns this part's own candidate.
+    pub(super) fn alone() -> Self {
+        Self {
+            ex: None,
+            me: 0,
+            round: 0,
+        }
     }
 
-    /// Publishes `mine` for the next round and waits for the other part's words.
+    /// Part `me` of a split search.
+    pub(super) fn new(ex: &'a Exchange, me: usize) -> Self {
+        Self {
+            ex: Some(ex),
+            me,
+            round: 0,
+        }
+    }
+
+    /// Publishes `mine` for the next round and waits for the other part's words (none
+    /// alone).
     #[inline(always)]
-    fn trade(&mut self, mine: [u64; 2]) -> Result<[u64; 2], CoreError> {
-        let ex = self.ex;
+    fn trade(&mut self, mine: [u64; 2]) -> Result<Option<[u64; 2]>, CoreError> {
+        let Some(ex) = self.ex else {
+            return Ok(None);
+        };
         self.round += 1;
         let r = self.round;
         let p = (r & 1) as usize;
@@ -212,10 +225,10 @@ impl<'a> Link<'a> {
                 std::thread::yield_now();
             }
         }
-        Ok([
+        Ok(Some([
             other.value[p][0].load(Ordering::Relaxed),
             other.value[p][1].load(Ordering::Relaxed),
-        ])
+        ]))
     }
 
     /// The better of this part's best candidate and the other's, ordered as the trees
@@ -229,7 +242,9 @@ impl<'a> Link<'a> {
         tie: &[u32],
     ) -> Result<(Candidate, u64), CoreError> {
         let packed = (u64::from(mine.0) << 32) | mine.1 as u64;
-        let [theirs, their_command] = self.trade([packed, command])?;
+        let Some([theirs, their_command]) = self.trade([packed, command])? else {
+            return Ok((mine, command));
+        };
         let other = (
             (theirs >> 32) as u32,
             (theirs & u64::from(u32::MAX)) as usize,
@@ -240,13 +255,17 @@ impl<'a> Link<'a> {
 
     /// The larger of this part's `value` and the other's.
     pub(super) fn max(&mut self, value: u32) -> Result<u32, CoreError> {
-        let [theirs, _] = self.trade([u64::from(value), 0])?;
-        Ok(value.max(theirs as u32))
+        Ok(match self.trade([u64::from(value), 0])? {
+            Some([theirs, _]) => value.max(theirs as u32),
+            None => value,
+        })
     }
 
     /// Stops the other part (this one is stopping early).
     pub(super) fn stop(&self) {
-        self.ex.stop();
+        if let Some(ex) = self.ex {
+            ex.stop();
+        }
     }
 }
 
@@ -276,9 +295,8 @@ mod tests {
         // Row (y, z) = (0, 0) and (1, 1) to part 0; (1, 0) and (0, 1) to part 1.
         assert!(a.owns(0) && a.owns(64 * 33) && b.owns(64) && b.owns(64 * 32));
         let n = shape.cells();
-        let zeros = vec![0u32; n];
-        let ones = vec![1u32; n];
-        let merged = split.merge(&[&zeros, &ones]);
+        let mut merged = vec![0u32; n];
+        split.merge_into(&mut merged, &vec![1u32; n]);
         for c in (0..n).step_by(7) {
             assert_eq!(merged[c] == 1, b.owns(c), "cell {c}");
         }

@@ -8,10 +8,10 @@ use std::sync::mpsc::{self, Receiver, Sender};
 use super::parts::{Exchange, Link, Part, Split, StopOnPanic};
 use super::search::{Relax, Search};
 use super::simd::{Isa, Job, dispatch};
-use super::tree::FLAG;
-use super::window::{NoTouch, Window};
+use super::tree::MinTree;
+use super::window::Window;
 use super::words::Words;
-use super::{initial_cells, relax_limit};
+use super::{Taken, initial_cells, relax_limit};
 use crate::progress::proceed;
 use crate::{CoreError, Event, Observer, Phase, ResumeState, VacState, VoidAndCluster};
 
@@ -33,37 +33,56 @@ pub(super) fn run(
         observer,
         order: resume.map_or_else(Vec::new, |st| st.order.clone()),
         ranks,
-        taken: Vec::with_capacity(REPORT_EVERY),
-        first: resume.map_or(shared.ones, |st| st.next_rank as usize),
+        taken: Taken::new(resume.map_or(shared.ones, |st| st.next_rank as usize)),
         from_other: None,
     };
     run_parts(shared, &mut lead, false)?;
     Ok((lead.order, lead.ranks))
 }
 
-/// Only the relaxation of the initial pattern, split: the relaxed words (merged over the
-/// parts), for a search that then goes on on one thread.
-pub(super) fn relax(shared: &Shared<'_>, observer: &mut dyn Observer) -> Result<Words, CoreError> {
+/// The relaxed pattern's words and, on one part, its void and cluster trees.
+pub(super) type Relaxed = (Words, Option<MinTree>, Option<MinTree>);
+
+/// Only the relaxation of the initial pattern (split if `shared.split` has two parts), for
+/// a search that then goes on on one thread: the relaxed words, merged over the parts, and
+/// the trees when there is one part.
+pub(super) fn relax(
+    shared: &Shared<'_>,
+    observer: &mut dyn Observer,
+) -> Result<Relaxed, CoreError> {
     let mut lead = Lead {
         observer,
         order: Vec::new(),
         ranks: Vec::new(),
-        taken: Vec::new(),
-        first: 0,
+        taken: Taken::new(0),
         from_other: None,
     };
     let [a, b] = run_parts(shared, &mut lead, true)?;
-    let (a, b) = (a.expect("relaxed words"), b.expect("relaxed words"));
-    Ok(Words::from_cells(&shared.split.merge(&[a.all(), b.all()])))
+    let (mut a, b) = (a.expect("relaxed words"), b);
+    if let Some((b, _, _)) = b {
+        shared.split.merge_into(a.0.all_mut(), b.all());
+        return Ok((a.0, None, None));
+    }
+    Ok(a)
 }
 
-/// Runs part 0 here and part 1 on a second thread; with `relax_only`, returns each part's
-/// relaxed words.
+/// Runs part 0 here and, when the search is split, part 1 on a second thread; with
+/// `relax_only`, returns each part's relaxation.
 fn run_parts(
     shared: &Shared<'_>,
     lead: &mut Lead<'_>,
     relax_only: bool,
-) -> Result<[Option<Words>; 2], CoreError> {
+) -> Result<[Option<Relaxed>; 2], CoreError> {
+    if shared.split.parts() == 1 {
+        let alone = dispatch(PartRun {
+            shared,
+            part: Part::WHOLE,
+            link: Link::alone(),
+            role: Role::Lead(lead),
+            relax_only,
+        })?;
+        return Ok([alone, None]);
+    }
     let ex = Exchange::default();
     let (tx, rx) = mpsc::channel();
     lead.from_other = Some(rx);
@@ -108,22 +127,8 @@ struct Lead<'a> {
     observer: &'a mut dyn Observer,
     order: Vec<u32>,
     ranks: Vec<u32>,
-    /// Cells given ranks `first..` and not yet written into `ranks` (appending is cheaper
-    /// than a scattered write on the critical path).
-    taken: Vec<u32>,
-    first: usize,
+    taken: Taken,
     from_other: Option<Receiver<Vec<Vec<u32>>>>,
-}
-
-impl Lead<'_> {
-    /// Writes the ranks of the cells taken since the last flush.
-    fn flush(&mut self) {
-        for (k, &c) in self.taken.iter().enumerate() {
-            self.ranks[c as usize] = (self.first + k) as u32;
-        }
-        self.first += self.taken.len();
-        self.taken.clear();
-    }
 }
 
 /// Leading, or following (sending its words to the leader when asked).
@@ -143,7 +148,7 @@ struct PartRun<'a, 'l, 'o> {
 }
 
 impl Job for PartRun<'_, '_, '_> {
-    type Out = Result<Option<Words>, CoreError>;
+    type Out = Result<Option<Relaxed>, CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
         let mut link = self.link;
@@ -155,7 +160,9 @@ impl Job for PartRun<'_, '_, '_> {
             n: self.shared.tie.len(),
         };
         let r = if self.relax_only {
-            runner.relax(&mut link).map(|st| Some(st.words))
+            runner
+                .relax(&mut link)
+                .map(|st| Some((st.words, Some(st.voids), Some(st.clusters))))
         } else {
             runner.run(&mut link).map(|()| None)
         };
@@ -219,16 +226,18 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
                 Ok(None)
             }
             Role::Lead(l) => {
-                let theirs = match &l.from_other {
-                    Some(rx) => Some(rx.recv().map_err(|_| CoreError::Cancelled)?),
-                    None => None,
-                };
+                let rx = l
+                    .from_other
+                    .as_ref()
+                    .expect("a split search has a follower");
+                let theirs = rx.recv().map_err(|_| CoreError::Cancelled)?;
                 Ok(Some(
                     mine.iter()
-                        .enumerate()
-                        .map(|(k, w)| match &theirs {
-                            Some(t) => split.merge(&[w, &t[k]]),
-                            None => w[..self.n].to_vec(),
+                        .zip(&theirs)
+                        .map(|(w, t)| {
+                            let mut out = w[..self.n].to_vec();
+                            split.merge_into(&mut out, t);
+                            out
                         })
                         .collect(),
                 ))
@@ -270,14 +279,15 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
     #[inline(always)]
     fn relax(&mut self, link: &mut Link<'_>) -> Result<Relax<'a, I>, CoreError> {
         let (s, isa, part, n) = (self.s, self.isa, self.part, self.n);
-        let mut words = Words::zeroed(n);
-        let mut scratch = s.win.scratch();
-        for c in initial_cells(n, s.ones, s.config.seed) {
-            let all = words.all_mut();
-            all[c as usize] |= FLAG;
-            s.win
-                .apply::<true>(isa, part, all, c as usize, &mut scratch, &mut NoTouch);
-        }
+        let pattern = initial_cells(n, s.ones, s.config.seed);
+        let words = Words::with_kernels(
+            isa,
+            s.win,
+            part,
+            n,
+            pattern.iter().map(|&c| c as usize),
+            true,
+        );
         let mut st = Relax::new(isa, part, s.win, s.tie, words);
         for step in 0..relax_limit(n) {
             if step % REPORT_EVERY == REPORT_EVERY - 1 {
@@ -377,7 +387,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
             let command = if rank % REPORT_EVERY == 0 {
                 let c = self.command(rank)?;
                 if let Some(l) = self.lead() {
-                    l.flush();
+                    l.taken.flush(&mut l.ranks);
                     if l.observer.wants_snapshot() {
                         proceed(l.observer.event(Event::Snapshot { ranks: &l.ranks }))?;
                     }
@@ -403,12 +413,12 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
             }
             assert!(key != u32::MAX, "a candidate remains while ranks do");
             if let Some(l) = self.lead() {
-                l.taken.push(v as u32);
+                l.taken.push(v);
             }
             search.take(v);
         }
         if let Some(l) = self.lead() {
-            l.flush();
+            l.taken.flush(&mut l.ranks);
         }
         Ok(())
     }
@@ -418,10 +428,5 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
 /// non-toroidal axes).
 #[inline(always)]
 pub(super) fn energy_all(isa: impl Isa, win: &Window, part: Part<'_>, n: usize) -> Vec<u32> {
-    let mut f = Words::zeroed(n);
-    let mut scratch = win.scratch();
-    for q in 0..n {
-        win.apply::<true>(isa, part, f.all_mut(), q, &mut scratch, &mut NoTouch);
-    }
-    f.all()[..n].to_vec()
+    Words::with_kernels(isa, win, part, n, 0..n, false).all()[..n].to_vec()
 }

@@ -1,7 +1,9 @@
 //! The cell words of a search and the blocks an update marked for repair.
 
-use super::tree::{LEAF, MinTree};
-use super::window::{SLACK, Touch};
+use super::parts::Part;
+use super::simd::Isa;
+use super::tree::{FLAG, LEAF, MinTree};
+use super::window::{NoTouch, SLACK, Touch, Window};
 
 /// Cell words, starting on a cache line (so a leaf block covers whole lines), followed by
 /// [`SLACK`] spare zero words for the window's padded rows.
@@ -23,6 +25,29 @@ impl Words {
     pub(super) fn from_cells(cells: &[u32]) -> Self {
         let mut w = Self::zeroed(cells.len());
         w.all_mut()[..cells.len()].copy_from_slice(cells);
+        w
+    }
+
+    /// Words with `cells` on (`on`) or not, and the energy of their kernels added to the
+    /// cells `part` owns, one update at a time.
+    #[inline(always)]
+    pub(super) fn with_kernels(
+        isa: impl Isa,
+        win: &Window,
+        part: Part<'_>,
+        n: usize,
+        cells: impl IntoIterator<Item = usize>,
+        on: bool,
+    ) -> Self {
+        let mut w = Self::zeroed(n);
+        let mut scratch = win.scratch();
+        for c in cells {
+            let all = w.all_mut();
+            if on {
+                all[c] |= FLAG;
+            }
+            win.apply::<true>(isa, part, all, c, &mut scratch, &mut NoTouch);
+        }
         w
     }
 
