@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use stbn_analysis::plot::{self, LinePlot, Series};
 use stbn_analysis::{
-    TemporalParams, fast_temporal_metric, halfspace_low_frequency_ratios,
+    TemporalParams, fast_temporal_metric,
     halfspace_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
 };
 use stbn_core::Silent;
@@ -18,10 +18,10 @@ fn main() {
         .skip(1)
         .filter(|a| !a.starts_with('-'))
         .collect();
-    let budgets = [0.1, 0.3, 1.0, 3.0, 10.0];
+    let budgets = [0.3, 1.0, 2.0, 3.0, 10.0];
     let mut series = Vec::new();
     println!(
-        "| size | budget s | swaps | accepted | energy | half-space FAST | half-space XY LF | half-space Z LF | ch0 FAST | ch0 XY LF | ch0 Z LF |"
+        "| size | channel weight | budget s | swaps | accepted | energy | half-space FAST | worst channel FAST | worst channel XY LF | worst channel Z LF | NVIDIA's four met |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for dims in [[64usize, 64, 16], [128, 128, 64]] {
@@ -29,38 +29,45 @@ fn main() {
         if !filter.is_empty() && !filter.iter().any(|f| size.contains(f.as_str())) {
             continue;
         }
-        let mut pts = Vec::new();
-        for &b in &budgets {
-            let out = SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2))
-                .seed(0)
-                .time_budget(Duration::from_secs_f64(b))
-                .build()
-                .unwrap()
-                .optimize(&mut Silent)
-                .unwrap();
-            let last = out.trace.last().unwrap();
-            let p = TemporalParams::default();
-            let hs = halfspace_temporal_metric(&out.mask, false, &p)
-                .unwrap()
-                .score();
-            let (hxy, hz) = halfspace_low_frequency_ratios(&out.mask, false, 64, 0);
-            let ch = out.mask.channel(0).quantized_u8();
-            let cf = fast_temporal_metric(&ch, &p).unwrap().score();
-            println!(
-                "| {size} | {b} | {} | {} | {:.5e} | {hs:.5} | {:.4} | {:.4} | {cf:.5} | {:.4} | {:.4} |",
-                last.proposed,
-                last.accepted,
-                last.energy,
-                hxy.unwrap_or(f64::NAN),
-                hz.unwrap_or(f64::NAN),
-                xy_low_frequency_ratio(&ch).unwrap_or(f64::NAN),
-                z_low_frequency_ratio(&ch).unwrap_or(f64::NAN),
-            );
-            pts.push((last.elapsed.as_secs_f64(), hs));
+        for lambda in [0.0, 0.08] {
+            let mut pts = Vec::new();
+            for &b in &budgets {
+                let out = SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2))
+                    .seed(0)
+                    .channel_weight(lambda)
+                    .time_budget(Duration::from_secs_f64(b))
+                    .build()
+                    .unwrap()
+                    .optimize(&mut Silent)
+                    .unwrap();
+                let last = out.trace.last().unwrap();
+                let p = TemporalParams::default();
+                let hs = halfspace_temporal_metric(&out.mask, false, &p)
+                    .unwrap()
+                    .score();
+                // The worst of the two channels on each scalar measure.
+                let (mut cf, mut xy, mut z) = (0f64, 0f64, 0f64);
+                for c in 0..2 {
+                    let ch = out.mask.channel(c).quantized_u8();
+                    cf = cf.max(fast_temporal_metric(&ch, &p).unwrap().score());
+                    xy = xy.max(xy_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
+                    z = z.max(z_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
+                }
+                // NVIDIA's vec2 64x64x16 result (issue 17): 0.0103, 0.0099, 0.059, 0.20.
+                let met = hs <= 0.0103 && cf <= 0.0099 && xy <= 0.059 && z <= 0.20;
+                println!(
+                    "| {size} | {lambda} | {b} | {} | {} | {:.5e} | {hs:.5} | {cf:.5} | {xy:.4} | {z:.4} | {} |",
+                    last.proposed,
+                    last.accepted,
+                    last.energy,
+                    if met { "yes" } else { "no" }
+                );
+                pts.push((last.elapsed.as_secs_f64(), hs));
+            }
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+            series.push(Series::new(format!("vec2 {size}, channel weight {lambda}"), &x, &y));
         }
-        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
-        series.push(Series::new(format!("vec2 {size}"), &x, &y));
     }
     if !series.is_empty() {
         let img = plot::lines(&LinePlot {

@@ -291,6 +291,96 @@ fn stratified_over_time_keeps_each_pixel_stratified() {
     assert!((per_slice - opt.energy().total(out.mask.values())).abs() < 1e-6 * per_slice);
 }
 
+/// The per-channel terms: windowed energies and swap deltas still equal brute force, the
+/// table still matches the exact term, and bad weights are refused.
+#[test]
+fn channel_terms_keep_the_energy_exact() {
+    for (dims, groups, space) in [
+        (&[6usize, 5, 4][..], "2Dx1D", SampleSpace::Uniform(2)),
+        (&[4, 4, 3, 3], "2Dx1Dx1D", SampleSpace::Uniform(3)),
+        (&[7, 7], "2D", SampleSpace::Uniform(1)),
+    ] {
+        let (shape, g, kernel, e) = energy_for(dims, groups, 1.9, &space, Distance::L2, 1.0);
+        let e = e.with_channel_weight(0.3).unwrap();
+        let mut rng = SplitMix64::new(5, 0);
+        let v = space.stratified(shape.cells(), &mut rng);
+        let (total, brute) = (e.total(&v), reference_total(&shape, &g, &kernel, &e, &v));
+        assert!(
+            (total - brute).abs() < 1e-9 * brute,
+            "{dims:?}: {total} vs {brute}"
+        );
+        let mut coords = vec![0; shape.ndim()];
+        let (p, q) = (1, shape.cells() - 2);
+        let mut w = v.clone();
+        let d = space.dim();
+        for k in 0..d {
+            w.swap(p * d + k, q * d + k);
+        }
+        let delta = e.swap_delta(&v, p, q, &mut coords);
+        let after = reference_total(&shape, &g, &kernel, &e, &w);
+        assert!(
+            (brute + delta - after).abs() < 1e-6 * brute,
+            "{dims:?}: delta {delta}"
+        );
+        for (a, b) in v.chunks(d).zip(v.chunks(d).skip(1)) {
+            let (t, x) = (e.value_term(a, b) as f64, e.value_term_exact(a, b));
+            assert!((t - x).abs() < 1e-6 * 3.0, "table {t} exact {x}");
+        }
+        // Without the weight the terms are lower by exactly the channel sum.
+        let (_, _, _, plain) = energy_for(dims, groups, 1.9, &space, Distance::L2, 1.0);
+        assert!(plain.total(&v) < total);
+    }
+    let (_, _, _, e) = energy_for(
+        &[4, 4],
+        "2D",
+        1.9,
+        &SampleSpace::Uniform(2),
+        Distance::L2,
+        1.0,
+    );
+    for bad in [-0.1, f64::NAN, f64::INFINITY] {
+        assert!(e.clone().with_channel_weight(bad).is_err(), "{bad}");
+    }
+}
+
+/// With the per-channel terms, the swaps keep each channel bluer (its own FAST-style
+/// energy, measured here by the channel's scalar energy) than without, at the same count.
+#[test]
+fn channel_weight_keeps_the_channels_blue() {
+    let run = |lambda: f64| {
+        SwapOptimizerBuilder::new(&[16, 16, 8], SampleSpace::Uniform(2))
+            .seed(4)
+            .channel_weight(lambda)
+            .max_swaps(40_000)
+            .build()
+            .unwrap()
+            .optimize(&mut Silent)
+            .unwrap()
+    };
+    let (plain, weighted) = (run(0.0), run(0.3));
+    // Each channel's energy as vec1 values under the same kernel.
+    let (_, _, _, scalar) = energy_for(
+        &[16, 16, 8],
+        "2Dx1D",
+        1.9,
+        &SampleSpace::Uniform(1),
+        Distance::L2,
+        1.0,
+    );
+    for c in 0..2 {
+        let of = |m: &stbn_core::VectorMask| {
+            let v: Vec<f32> = m.values().iter().skip(c).step_by(2).copied().collect();
+            scalar.total(&v)
+        };
+        assert!(
+            of(&weighted.mask) < of(&plain.mask),
+            "channel {c}: {} vs {}",
+            of(&weighted.mask),
+            of(&plain.mask)
+        );
+    }
+}
+
 #[test]
 fn the_value_table_matches_the_exact_term() {
     for (space, dist) in [

@@ -46,6 +46,7 @@ pub fn run(args: &GenerateArgs, space: SampleSpace, start: Start) -> Result<(), 
     let mut b = SwapOptimizerBuilder::new(&dims, space)
         .sigma(&args.kernel.sigma.0)
         .value_sigma(args.swap.value_sigma)
+        .channel_weight(args.swap.channel_weight)
         .distance(args.swap.distance.distance())
         .seed(args.seed)
         .stratified_time(args.swap.stratified_time)
@@ -109,9 +110,13 @@ pub fn run(args: &GenerateArgs, space: SampleSpace, start: Start) -> Result<(), 
         );
     }
     let algorithm = format!(
-        "swap optimization: value sigma {}, distance {}, {} swaps proposed, {} accepted{}",
+        "swap optimization: value sigma {}, distance {}{}, {} swaps proposed, {} accepted{}",
         opt.value_sigma(),
         opt.distance().name(),
+        match opt.channel_weight() {
+            0.0 => String::new(),
+            w => format!(", channel weight {w}"),
+        },
         last.proposed,
         last.accepted,
         if args.swap.stratified_time {

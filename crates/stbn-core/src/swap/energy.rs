@@ -16,6 +16,8 @@
 use crate::kernel::Kernel;
 use crate::{CoreError, Shape};
 
+pub(super) use super::form::with_term;
+
 /// How far apart two values are.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Distance {
@@ -70,6 +72,16 @@ struct Offset {
     w: f32,
 }
 
+/// The exponent e of the value term, by case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Power {
+    One,
+    Half,
+    OneAndHalf,
+    Two,
+    Other,
+}
+
 /// Entries of the value-term table.
 const TABLE: usize = 1 << 14;
 
@@ -78,7 +90,7 @@ const TABLE: usize = 1 << 14;
 pub struct Energy {
     /// exp(−u/σ_s²) for u = D^e in [0, max D^e], linearly interpolated: smooth in u, so the
     /// interpolation error is tiny.
-    table: Vec<f32>,
+    table: Box<[f32; TABLE]>,
     table_scale: f32,
     /// Flat index deltas of every offset, valid for cells whose window does not wrap.
     flat: Vec<isize>,
@@ -89,12 +101,17 @@ pub struct Energy {
     /// `wrap[a][c · (2·reach + 1) + o + reach]`, or `isize::MIN` off a non-toroidal edge.
     wrap: Vec<Vec<isize>>,
     dims: Vec<usize>,
+    toroidal: Vec<bool>,
     groups: Vec<Vec<usize>>,
     offsets: Vec<Offset>,
     dim: usize,
     distance: Distance,
     exponent: f32,
+    /// The exponent's case, matched once per term instead of compared.
+    power: Power,
     inv_sigma2: f32,
+    /// Weight λ of the per-channel terms (0: the joint term alone).
+    channel_weight: f32,
 }
 
 impl Energy {
@@ -185,9 +202,11 @@ impl Energy {
         };
         let max_u = max_d.powf(exponent as f64);
         let table_scale = ((TABLE - 2) as f64 / max_u) as f32;
-        let table: Vec<f32> = (0..TABLE)
+        let table: Box<[f32; TABLE]> = (0..TABLE)
             .map(|i| (-(i as f64 / table_scale as f64) * inv_sigma2 as f64).exp() as f32)
-            .collect();
+            .collect::<Vec<f32>>()
+            .try_into()
+            .expect("TABLE entries");
         Ok(Self {
             table,
             table_scale,
@@ -195,12 +214,21 @@ impl Energy {
             reach,
             wrap,
             dims: shape.dims().to_vec(),
+            toroidal: shape.toroidal().to_vec(),
             groups: groups.to_vec(),
             offsets,
             dim,
             distance,
             exponent,
+            power: match exponent {
+                1.0 => Power::One,
+                0.5 => Power::Half,
+                1.5 => Power::OneAndHalf,
+                2.0 => Power::Two,
+                _ => Power::Other,
+            },
             inv_sigma2,
+            channel_weight: 0.0,
         })
     }
 
@@ -209,37 +237,95 @@ impl Energy {
         self.offsets.len()
     }
 
+    /// Components per value.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Adds λ·Σ_c exp(−|a_c − b_c|^e / σ_s²) to every value term (the joint term's form on
+    /// each channel alone): each channel's own blue-noise energy beside the joint one, as
+    /// FAST keeps a loss per channel. Keeps the channels blue while the swaps improve the joint
+    /// values. λ must be finite and ≥ 0.
+    pub fn with_channel_weight(mut self, weight: f64) -> Result<Self, CoreError> {
+        if !(weight.is_finite() && weight >= 0.0) {
+            return Err(CoreError::InvalidParameter(format!(
+                "channel weight {weight}; expected a finite number >= 0"
+            )));
+        }
+        self.channel_weight = weight as f32;
+        Ok(self)
+    }
+
+    /// The distance, the exponent e and the per-channel weight λ (for loops compiled for one
+    /// form of the term).
+    pub(super) fn form(&self) -> (Distance, f32, f32) {
+        (self.distance, self.exponent, self.channel_weight)
+    }
+
+    /// exp(−|d|^e / σ_s²) for one channel's difference `d`, from the table.
+    #[inline(always)]
+    pub(super) fn channel_term(&self, d: f32) -> f32 {
+        self.term_of_distance(d.abs())
+    }
+
+    /// The largest u the table holds (lookups clamp there).
+    pub(super) fn table_end(&self) -> f32 {
+        (TABLE - 1) as f32 / self.table_scale
+    }
+
+    /// σ_s⁻², and the table's largest error against the exponential it samples (linear
+    /// interpolation: step² / 8 in units of u / σ_s², where the exponential's curvature ≤ 1).
+    pub(super) fn exponential(&self) -> (f32, f64) {
+        let step = self.inv_sigma2 as f64 / self.table_scale as f64;
+        (self.inv_sigma2, step * step / 8.0)
+    }
+
     /// The value term exp(−D^e / σ_s²), with the exponential from a table of 16384 samples
     /// (linear interpolation, error below 1e-6 at σ_s = 1); the same function everywhere, so
     /// energies and swap deltas agree.
     #[inline]
     pub fn value_term(&self, a: &[f32], b: &[f32]) -> f32 {
-        self.term_of_distance(self.distance.between(a, b))
+        let mut t = self.term_of_distance(self.distance.between(a, b));
+        if self.channel_weight > 0.0 {
+            let c: f32 = a.iter().zip(b).map(|(x, y)| self.channel_term(x - y)).sum();
+            t += self.channel_weight * c;
+        }
+        t
     }
 
     /// exp(−d^e / σ_s²) for a value distance `d`, from the table.
     #[inline(always)]
     fn term_of_distance(&self, d: f32) -> f32 {
-        let u = if self.exponent == 1.0 {
-            d
-        } else if self.exponent == 0.5 {
-            d.sqrt()
-        } else if self.exponent == 1.5 {
-            d * d.sqrt()
-        } else if self.exponent == 2.0 {
-            d * d
-        } else {
-            d.powf(self.exponent)
+        let u = match self.power {
+            Power::One => d,
+            Power::Half => d.sqrt(),
+            Power::OneAndHalf => d * d.sqrt(),
+            Power::Two => d * d,
+            Power::Other => d.powf(self.exponent),
         };
+        self.lookup(u)
+    }
+
+    /// exp(−u / σ_s²), linearly interpolated in the table (clamped at its end).
+    #[inline(always)]
+    pub(super) fn lookup(&self, u: f32) -> f32 {
         let x = u * self.table_scale;
-        let i = (x as usize).min(TABLE - 2);
+        // Through i32 (u ≥ 0, so the same index as a usize cast): fewer instructions.
+        let i = (x as i32).min(TABLE as i32 - 2) as usize;
         let f = (x - i as f32).min(1.0);
-        self.table[i] + f * (self.table[i + 1] - self.table[i])
+        let t = &self.table;
+        t[i & (TABLE - 1)] + f * (t[(i + 1) & (TABLE - 1)] - t[i & (TABLE - 1)])
     }
 
     /// [`Self::value_term`] on fixed-size values (the hot path).
     #[inline(always)]
     fn term<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
+        with_term!(self, D, t, t(a, b))
+    }
+
+    /// [`Self::term`] for any form.
+    #[inline(always)]
+    pub(crate) fn general_term<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
         let mut d = 0f32;
         match self.distance {
             Distance::L1 => {
@@ -266,7 +352,58 @@ impl Energy {
                 d = (1.0 - dot).max(0.0);
             }
         }
-        self.term_of_distance(d)
+        let mut t = self.term_of_distance(d);
+        if self.channel_weight > 0.0 {
+            let mut c = 0f32;
+            for k in 0..D {
+                c += self.channel_term(a[k] - b[k]);
+            }
+            t += self.channel_weight * c;
+        }
+        t
+    }
+
+    /// The L2 term for one power P (0: e = 1, 1: 1/2, 2: 3/2, 3: 2) with or without the
+    /// channel terms (`CH`): [`Self::term`]'s own arithmetic, without its branches, for loops
+    /// that pick their form once ([`with_term`]).
+    #[inline(always)]
+    pub(crate) fn term_l2<const D: usize, const P: u8, const CH: bool>(
+        &self,
+        a: &[f32; D],
+        b: &[f32; D],
+    ) -> f32 {
+        let pow = |d: f32| match P {
+            0 => d,
+            1 => d.sqrt(),
+            2 => d * d.sqrt(),
+            _ => d * d,
+        };
+        let mut d = 0f32;
+        for k in 0..D {
+            d += (a[k] - b[k]) * (a[k] - b[k]);
+        }
+        let mut t = self.lookup(pow(d.sqrt()));
+        if CH {
+            let mut c = 0f32;
+            for k in 0..D {
+                c += self.lookup(pow((a[k] - b[k]).abs()));
+            }
+            t += self.channel_weight * c;
+        }
+        t
+    }
+
+    /// (P, CH) of [`Self::term_l2`] where the term has that form.
+    #[inline(always)]
+    pub(crate) fn l2_form(&self) -> Option<(u8, bool)> {
+        let p = match self.power {
+            Power::One => 0,
+            Power::Half => 1,
+            Power::OneAndHalf => 2,
+            Power::Two => 3,
+            Power::Other => return None,
+        };
+        (self.distance == Distance::L2).then_some((p, self.channel_weight > 0.0))
     }
 
     /// Total energy of fixed-size values.
@@ -348,8 +485,29 @@ impl Energy {
             .collect()
     }
 
+    /// Axis sizes, per axis the reach of the windows, and whether every axis wraps.
+    pub(super) fn layout(&self) -> (&[usize], &[usize], bool) {
+        (&self.dims, &self.reach, self.toroidal.iter().all(|&t| t))
+    }
+
+    /// The axes of each group (a window entry differs from its cell along one group only).
+    pub(super) fn groups(&self) -> &[Vec<usize>] {
+        &self.groups
+    }
+
+    /// Every window offset as (offset along each axis, weight), in window order.
+    pub(super) fn offsets(&self) -> impl Iterator<Item = (Vec<isize>, f32)> + '_ {
+        self.offsets.iter().map(|o| {
+            let mut d = vec![0isize; self.dims.len()];
+            for (k, &a) in self.groups[o.group as usize].iter().enumerate() {
+                d[a] = o.d[k] as isize;
+            }
+            (d, o.w)
+        })
+    }
+
     /// [`Self::term`] for the optimizer.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn pair<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
         self.term(a, b)
     }
@@ -357,7 +515,14 @@ impl Energy {
     /// The value term computed directly (the table's reference).
     pub fn value_term_exact(&self, a: &[f32], b: &[f32]) -> f64 {
         let d = self.distance.between(a, b) as f64;
-        (-(d.powf(self.exponent as f64)) * self.inv_sigma2 as f64).exp()
+        let joint = (-(d.powf(self.exponent as f64)) * self.inv_sigma2 as f64).exp();
+        let e = self.exponent as f64;
+        let channels: f64 = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (-((x - y).abs() as f64).powf(e) * self.inv_sigma2 as f64).exp())
+            .sum();
+        joint + self.channel_weight as f64 * channels
     }
 
     /// Calls `f(neighbour, weight)` for every cell in the window of `cell`.
@@ -419,60 +584,4 @@ pub fn as_arrays<const D: usize>(values: &[f32]) -> Vec<[f32; D]> {
         .chunks_exact(D)
         .map(|c| std::array::from_fn(|k| c[k]))
         .collect()
-}
-
-/// Brute-force energy over all pairs, for tests: the same definition with no windows.
-pub fn reference_total(
-    shape: &Shape,
-    groups: &[Vec<usize>],
-    kernel: &Kernel,
-    energy: &Energy,
-    values: &[f32],
-) -> f64 {
-    let n = shape.cells();
-    let d = energy.dim;
-    let (mut cp, mut cq) = (vec![0; shape.ndim()], vec![0; shape.ndim()]);
-    let mut e = 0f64;
-    for p in 0..n {
-        shape.coords(p, &mut cp);
-        for q in 0..n {
-            if p == q {
-                continue;
-            }
-            shape.coords(q, &mut cq);
-            // The one group the pair differs in, if any.
-            let differ: Vec<usize> = (0..shape.ndim()).filter(|&a| cp[a] != cq[a]).collect();
-            let Some((gi, g)) = groups
-                .iter()
-                .enumerate()
-                .find(|(_, g)| differ.iter().all(|a| g.contains(a)))
-            else {
-                continue;
-            };
-            let off: Vec<i32> = g
-                .iter()
-                .map(|&a| {
-                    let n = shape.dims()[a] as i32;
-                    let mut o = cq[a] as i32 - cp[a] as i32;
-                    if shape.toroidal()[a] {
-                        o = o.rem_euclid(n);
-                        let r = &kernel.groups[gi].ranges[g.iter().position(|&x| x == a).unwrap()];
-                        if o > r.hi {
-                            o -= n;
-                        }
-                    }
-                    o
-                })
-                .collect();
-            if let Some(i) = kernel.groups[gi].index(&off) {
-                let w = kernel.groups[gi].table[i] as f64 / kernel.scale as f64;
-                if w > 0.0 {
-                    e += w * energy
-                        .value_term(&values[p * d..(p + 1) * d], &values[q * d..(q + 1) * d])
-                        as f64;
-                }
-            }
-        }
-    }
-    e
 }

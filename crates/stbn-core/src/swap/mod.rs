@@ -4,13 +4,19 @@
 //! checkpoints and stops on a swap count, a time budget or an energy target.
 
 mod energy;
+mod form;
 mod init;
 mod optimizer;
 mod options;
+mod reference;
+mod screen;
+#[cfg(target_arch = "x86_64")]
+mod screen_avx2;
 mod space;
 mod strata;
 
-pub use energy::{Distance, Energy, reference_total};
+pub use energy::{Distance, Energy};
 pub use optimizer::{SwapOptimizer, SwapOptimizerBuilder};
 pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
+pub use reference::reference_total;
 pub use space::{ImportanceMap, SampleSpace};

@@ -4,6 +4,7 @@
 use std::time::{Duration, Instant};
 
 use super::options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
+use super::screen::Screen;
 use super::strata::Strata;
 use super::{Distance, Energy, SampleSpace};
 use crate::kernel::{Kernel, Truncation};
@@ -34,6 +35,7 @@ pub struct SwapOptimizerBuilder {
     checkpoint_every: Duration,
     resync_every: Option<u64>,
     init: Option<Init>,
+    channel_weight: f64,
 }
 
 /// A checked swap-optimization configuration.
@@ -56,6 +58,9 @@ pub struct SwapOptimizer {
     pub(super) value_sigma: f64,
     pub(super) distance: Distance,
     pub(super) init: Init,
+    pub(super) channel_weight: f64,
+    /// Whether proposals get the quick look first (off only in tests: same decisions).
+    pub(super) screen: bool,
 }
 
 /// Default σ of the value term.
@@ -84,6 +89,7 @@ impl SwapOptimizerBuilder {
             checkpoint_every: Duration::from_millis(50),
             resync_every: None,
             init: None,
+            channel_weight: 0.0,
         }
     }
 
@@ -91,6 +97,12 @@ impl SwapOptimizerBuilder {
     /// stratified over time, else [`Init::Stratified`]).
     pub fn init(mut self, init: Init) -> Self {
         self.init = Some(init);
+        self
+    }
+
+    /// Weight of the per-channel terms beside the joint value term ([`Energy::with_channel_weight`]).
+    pub fn channel_weight(mut self, weight: f64) -> Self {
+        self.channel_weight = weight;
         self
     }
 
@@ -238,7 +250,8 @@ impl SwapOptimizerBuilder {
             self.distance,
             self.value_sigma,
             self.exponent,
-        )?;
+        )?
+        .with_channel_weight(self.channel_weight)?;
         if let Some(a) = self.annealing
             && !(a.start.is_finite() && a.start > 0.0 && a.decay > 0.0 && a.decay <= 1.0)
         {
@@ -277,6 +290,8 @@ impl SwapOptimizerBuilder {
             sigma,
             value_sigma: self.value_sigma,
             distance: self.distance,
+            channel_weight: self.channel_weight,
+            screen: true,
         })
     }
 }
@@ -310,6 +325,11 @@ impl SwapOptimizer {
     /// σ of the value term.
     pub fn value_sigma(&self) -> f64 {
         self.value_sigma
+    }
+
+    /// Weight of the per-channel terms (0: the joint term alone).
+    pub fn channel_weight(&self) -> f64 {
+        self.channel_weight
     }
 
     /// Value distance.
@@ -366,6 +386,24 @@ impl SwapOptimizer {
         }
     }
 
+    /// The next proposed pair (p, q), from `rng`.
+    fn draw(&self, rng: &mut SplitMix64) -> (usize, usize) {
+        let n = self.shape.cells();
+        let s = self.shape.slice_cells();
+        let slices = (n / s) as u64;
+        let p = rng.below(n as u64) as usize;
+        let q = match (self.scope, self.stratified_time) {
+            // Stratified over time: another slice, any pixel (the histograms decide).
+            (_, true) if slices > 1 => {
+                let z = rng.below(slices) as usize;
+                z * s + rng.below(s as u64) as usize
+            }
+            (SwapScope::WithinSlice, _) => (p / s) * s + rng.below(s as u64) as usize,
+            _ => rng.below(n as u64) as usize,
+        };
+        (p, q)
+    }
+
     fn run<const D: usize>(
         &self,
         resume: Option<SwapState>,
@@ -374,7 +412,6 @@ impl SwapOptimizer {
         let start = Instant::now();
         let n = self.shape.cells();
         let d = D;
-        let s = self.shape.slice_cells();
         // Without a swap count or a time budget, NVIDIA's 0.001·N² swaps bound the run (an
         // energy target alone could be out of reach).
         let max_swaps = match (self.max_swaps, self.time_budget) {
@@ -384,17 +421,15 @@ impl SwapOptimizer {
         };
         let total = if max_swaps == u64::MAX { 0 } else { max_swaps };
         proceed(observer.event(Event::Started { total }))?;
+        let fresh = resume.is_none();
         let st = match resume {
             Some(st) => st,
             None => {
                 let values = self.initial_values();
-                let local = self
-                    .energy
-                    .local_energies(&super::energy::as_arrays::<D>(&values));
                 SwapState {
-                    energy: local.iter().sum(),
+                    energy: 0.0,
                     values,
-                    local,
+                    local: Vec::new(),
                     rng: SplitMix64::new(self.seed, 0x5A_0002).state(),
                     proposed: 0,
                     accepted: 0,
@@ -406,19 +441,34 @@ impl SwapOptimizer {
             }
         };
         let mut values: Vec<[f32; D]> = super::energy::as_arrays(&st.values);
+        // The quick look decides only where the exact path would reject outright (no
+        // annealing: its random acceptance needs every exact delta).
+        let mut screen = (self.screen && self.annealing.is_none())
+            .then(|| Screen::new(&self.energy, &values))
+            .flatten();
+        let local_energies = |values: &[[f32; D]], screen: Option<&Screen<D>>| match screen {
+            Some(sc) => sc.local_energies(&self.energy),
+            None => self.energy.local_energies(values),
+        };
         // Each cell's energy, so a proposal needs only the new values' terms.
-        let (mut local, mut energy) = (st.local, st.energy);
+        let (mut local, mut energy) = if fresh {
+            let local = local_energies(&values, screen.as_ref());
+            let energy = local.iter().sum();
+            (local, energy)
+        } else {
+            (st.local, st.energy)
+        };
         let (mut buf_p, mut buf_q) = (Vec::new(), Vec::new());
         let mut strata = self
             .stratified_time
             .then(|| Strata::new(&self.shape, &self.space, &values));
         let mut rng = SplitMix64::from_state(st.rng);
         let mut coords = vec![0usize; self.shape.ndim()];
+        let (mut cp, mut cq) = (coords.clone(), coords.clone());
         let mut trace = st.trace;
         let (mut proposed, mut accepted) = (st.proposed, st.accepted);
         let mut temperature = st.temperature;
         let mut next_checkpoint = st.next_checkpoint;
-        let slices = (n / s) as u64;
         loop {
             if proposed % 256 == 0 || proposed >= max_swaps {
                 let elapsed = st.elapsed + start.elapsed();
@@ -467,20 +517,11 @@ impl SwapOptimizer {
             }
             if proposed > 0 && proposed % self.resync_every == 0 {
                 // The incremental updates round; start again from the exact energies.
-                local = self.energy.local_energies(&values);
+                local = local_energies(&values, screen.as_ref());
                 energy = local.iter().sum();
             }
+            let (p, q) = self.draw(&mut rng);
             proposed += 1;
-            let p = rng.below(n as u64) as usize;
-            let q = match (self.scope, self.stratified_time) {
-                // Stratified over time: another slice, any pixel (the histograms decide).
-                (_, true) if slices > 1 => {
-                    let z = rng.below(slices) as usize;
-                    z * s + rng.below(s as u64) as usize
-                }
-                (SwapScope::WithinSlice, _) => (p / s) * s + rng.below(s as u64) as usize,
-                _ => rng.below(n as u64) as usize,
-            };
             if p == q || values[p] == values[q] {
                 continue;
             }
@@ -491,8 +532,24 @@ impl SwapOptimizer {
             }
             let e = &self.energy;
             let (vp, vq) = (values[p], values[q]);
-            let (a, wpq) = e.window_sum(&values, p, &vq, q, &mut coords, &mut buf_p);
-            let (b, _) = e.window_sum(&values, q, &vp, p, &mut coords, &mut buf_q);
+            if let Some(sc) = &screen {
+                self.shape.coords(p, &mut cp);
+                self.shape.coords(q, &mut cq);
+                if sc.rejects(e, (&cp, &cq), (&vp, &vq), (local[p], local[q])) {
+                    continue;
+                }
+            }
+            let ((a, wpq), (b, _)) = match &screen {
+                // cp and cq hold p's and q's coordinates.
+                Some(sc) => (
+                    sc.exact_sum(e, sc.index(&cp), &vq, q, &mut buf_p),
+                    sc.exact_sum(e, sc.index(&cq), &vp, p, &mut buf_q),
+                ),
+                None => (
+                    e.window_sum(&values, p, &vq, q, &mut coords, &mut buf_p),
+                    e.window_sum(&values, q, &vp, p, &mut coords, &mut buf_q),
+                ),
+            };
             let pair = (wpq * e.pair(&vp, &vq)) as f64;
             let delta = 2.0 * ((a - (local[p] - pair)) + (b - (local[q] - pair)));
             let accept =
@@ -511,6 +568,10 @@ impl SwapOptimizer {
                 local[p] = a + pair;
                 local[q] = b + pair;
                 values.swap(p, q);
+                if let Some(sc) = &mut screen {
+                    sc.set(&cp, values[p]);
+                    sc.set(&cq, values[q]);
+                }
                 if let Some(st) = &mut strata {
                     st.swapped(&values, p, q);
                 }

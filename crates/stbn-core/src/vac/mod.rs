@@ -20,7 +20,7 @@ mod polish;
 pub mod reference;
 mod search;
 mod shared;
-mod simd;
+pub(crate) mod simd;
 mod split;
 mod tree;
 mod vector_polish;
