@@ -214,10 +214,11 @@ pub struct SwapArgs {
     /// σ of the value term.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub value_sigma: f64,
-    /// Weight λ of a per-channel term beside the joint one (0: NVIDIA's energy); 0.08 keeps
-    /// every channel blue while the swaps improve the joint values (docs/benchmarks.md).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub channel_weight: f64,
+    /// Weight λ of a per-channel term beside the joint one: keeps every channel blue while the
+    /// swaps improve the joint values [default: 0.08 for vec2 to vec4, else 0; 0 is NVIDIA's
+    /// energy].
+    #[arg(long, allow_hyphen_values = true)]
+    pub channel_weight: Option<f64>,
     /// Value distance.
     #[arg(long, value_enum, ignore_case = true, default_value = "l2")]
     pub distance: DistanceArg,

@@ -468,3 +468,21 @@ fn the_running_energy_is_resynchronized_and_stays_close_over_long_runs() {
     assert!(synced <= 1e-9, "re-synced drift {synced:.3e}");
     assert!(free <= 1e-9, "drift without re-syncs {free:.3e}");
 }
+
+#[test]
+fn refuses_over_the_memory_limit_before_allocating() {
+    let b = || SwapOptimizerBuilder::new(&[64, 64, 16], SampleSpace::Uniform(2));
+    let need = stbn_core::swap::swap_bytes(64 * 64 * 16, 2);
+    let r = b().memory_limit(need - 1).build();
+    assert!(
+        matches!(r, Err(stbn_core::CoreError::MemoryLimit { needed, .. }) if needed == need),
+        "{r:?}"
+    );
+    assert!(b().memory_limit(need).build().is_ok());
+    // A mask of 2^30 cells is refused under the default limit, not allocated.
+    let huge = SwapOptimizerBuilder::new(&[32768, 32768], SampleSpace::Uniform(4)).build();
+    assert!(
+        matches!(huge, Err(stbn_core::CoreError::MemoryLimit { .. })),
+        "{huge:?}"
+    );
+}

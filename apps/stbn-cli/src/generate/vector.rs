@@ -46,7 +46,7 @@ pub fn run(args: &GenerateArgs, space: SampleSpace, start: Start) -> Result<(), 
     let mut b = SwapOptimizerBuilder::new(&dims, space)
         .sigma(&args.kernel.sigma.0)
         .value_sigma(args.swap.value_sigma)
-        .channel_weight(args.swap.channel_weight)
+        .memory_limit(args.output.memory_limit)
         .distance(args.swap.distance.distance())
         .seed(args.seed)
         .stratified_time(args.swap.stratified_time)
@@ -57,6 +57,9 @@ pub fn run(args: &GenerateArgs, space: SampleSpace, start: Start) -> Result<(), 
         });
     if let Some(g) = &args.kernel.groups {
         b = b.groups(g.clone());
+    }
+    if let Some(w) = args.swap.channel_weight {
+        b = b.channel_weight(w);
     }
     if let Some(t) = &args.swap.time_budget {
         b = b.time_budget(*t);

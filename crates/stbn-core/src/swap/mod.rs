@@ -8,6 +8,7 @@ mod form;
 mod init;
 mod optimizer;
 mod options;
+mod propose;
 mod reference;
 mod screen;
 #[cfg(target_arch = "x86_64")]
@@ -16,7 +17,7 @@ mod space;
 mod strata;
 
 pub use energy::{Distance, Energy};
-pub use optimizer::{SwapOptimizer, SwapOptimizerBuilder};
-pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
+pub use optimizer::{DEFAULT_CHANNEL_WEIGHT, SwapOptimizer, SwapOptimizerBuilder};
+pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope, swap_bytes};
 pub use reference::reference_total;
 pub use space::{ImportanceMap, SampleSpace};

@@ -3,7 +3,7 @@
 
 use std::time::{Duration, Instant};
 
-use super::options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
+use super::options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope, swap_bytes};
 use super::screen::Screen;
 use super::strata::Strata;
 use super::{Distance, Energy, SampleSpace};
@@ -35,7 +35,8 @@ pub struct SwapOptimizerBuilder {
     checkpoint_every: Duration,
     resync_every: Option<u64>,
     init: Option<Init>,
-    channel_weight: f64,
+    channel_weight: Option<f64>,
+    memory_limit: u64,
 }
 
 /// A checked swap-optimization configuration.
@@ -63,6 +64,10 @@ pub struct SwapOptimizer {
     pub(super) screen: bool,
 }
 
+/// Default weight of the per-channel terms for vec2 to vec4: keeps every channel's own scores
+/// while the swaps improve the joint ones (docs/benchmarks.md, issue 17 session 8).
+pub const DEFAULT_CHANNEL_WEIGHT: f64 = 0.08;
+
 /// Default σ of the value term.
 pub const DEFAULT_VALUE_SIGMA: f64 = 1.0;
 
@@ -89,7 +94,8 @@ impl SwapOptimizerBuilder {
             checkpoint_every: Duration::from_millis(50),
             resync_every: None,
             init: None,
-            channel_weight: 0.0,
+            channel_weight: None,
+            memory_limit: crate::DEFAULT_MEMORY_LIMIT,
         }
     }
 
@@ -100,9 +106,18 @@ impl SwapOptimizerBuilder {
         self
     }
 
-    /// Weight of the per-channel terms beside the joint value term ([`Energy::with_channel_weight`]).
+    /// Weight of the per-channel terms beside the joint value term
+    /// ([`Energy::with_channel_weight`]; default [`DEFAULT_CHANNEL_WEIGHT`] for vec2 to vec4,
+    /// whose channels are used on their own too, and 0 — NVIDIA's energy — elsewhere).
     pub fn channel_weight(mut self, weight: f64) -> Self {
-        self.channel_weight = weight;
+        self.channel_weight = Some(weight);
+        self
+    }
+
+    /// Largest memory estimate accepted ([`swap_bytes`]; default 8 GiB): a larger shape is
+    /// refused before anything is allocated.
+    pub fn memory_limit(mut self, bytes: u64) -> Self {
+        self.memory_limit = bytes;
         self
     }
 
@@ -199,6 +214,13 @@ impl SwapOptimizerBuilder {
         let groups = self.groups.unwrap_or_else(|| default_groups(nd));
         groups.check_axes(nd)?;
         let sigma = crate::config::sigma_per_axis(&self.sigma, nd)?;
+        let needed = swap_bytes(shape.cells(), self.space.dim());
+        if needed > self.memory_limit {
+            return Err(CoreError::MemoryLimit {
+                needed,
+                limit: self.memory_limit,
+            });
+        }
         if let SampleSpace::Uniform(d) = self.space
             && !(1..=4).contains(&d)
         {
@@ -242,6 +264,10 @@ impl SwapOptimizerBuilder {
             .collect();
         let ones = vec![1.0; kept.len()];
         let kernel = Kernel::build(&shape, &kept, &sigma, &ones, Truncation::default())?;
+        let channel_weight = self.channel_weight.unwrap_or(match self.space {
+            SampleSpace::Uniform(d) if d >= 2 => DEFAULT_CHANNEL_WEIGHT,
+            _ => 0.0,
+        });
         let energy = Energy::new(
             &shape,
             &kept,
@@ -251,7 +277,7 @@ impl SwapOptimizerBuilder {
             self.value_sigma,
             self.exponent,
         )?
-        .with_channel_weight(self.channel_weight)?;
+        .with_channel_weight(channel_weight)?;
         if let Some(a) = self.annealing
             && !(a.start.is_finite() && a.start > 0.0 && a.decay > 0.0 && a.decay <= 1.0)
         {
@@ -290,7 +316,7 @@ impl SwapOptimizerBuilder {
             sigma,
             value_sigma: self.value_sigma,
             distance: self.distance,
-            channel_weight: self.channel_weight,
+            channel_weight,
             screen: true,
         })
     }
@@ -384,24 +410,6 @@ impl SwapOptimizer {
             3 => self.run::<3>(state, observer),
             _ => self.run::<4>(state, observer),
         }
-    }
-
-    /// The next proposed pair (p, q), from `rng`.
-    fn draw(&self, rng: &mut SplitMix64) -> (usize, usize) {
-        let n = self.shape.cells();
-        let s = self.shape.slice_cells();
-        let slices = (n / s) as u64;
-        let p = rng.below(n as u64) as usize;
-        let q = match (self.scope, self.stratified_time) {
-            // Stratified over time: another slice, any pixel (the histograms decide).
-            (_, true) if slices > 1 => {
-                let z = rng.below(slices) as usize;
-                z * s + rng.below(s as u64) as usize
-            }
-            (SwapScope::WithinSlice, _) => (p / s) * s + rng.below(s as u64) as usize,
-            _ => rng.below(n as u64) as usize,
-        };
-        (p, q)
     }
 
     fn run<const D: usize>(

@@ -62,3 +62,15 @@ pub struct SwapOutcome {
     /// Checkpoints from the start to the end.
     pub trace: Vec<Checkpoint>,
 }
+
+/// Upper bound on a swap optimization's memory for `cells` cells of `d` components: the
+/// values twice (the state's and the working copy), each cell's energy, the quick look's
+/// padded copy and its cell map (at most 4× the cells past 2^20 padded cells), and the
+/// void-and-cluster run behind the initial values.
+pub fn swap_bytes(cells: usize, d: usize) -> u64 {
+    let d = d as u64;
+    let per_cell = 2 * 4 * d + 8 + 4 * (4 * d + 4) + crate::BYTES_PER_CELL;
+    (cells as u64)
+        .saturating_mul(per_cell)
+        .saturating_add((1 << 20) * (4 * d + 4))
+}
