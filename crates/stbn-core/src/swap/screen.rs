@@ -32,6 +32,19 @@ pub(super) struct Screen<const D: usize> {
     approximation: f64,
 }
 
+#[cfg(test)]
+impl<const D: usize> Screen<D> {
+    /// The same screen on the plain Rust loop (tests reach it on any CPU).
+    fn portable(mut self) -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            self.simd = None;
+        }
+        self.approximation = 0.0;
+        self
+    }
+}
+
 /// The vector loop's window: offsets and weights padded to a multiple of 8 (weight 0).
 #[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone)]
@@ -147,8 +160,8 @@ impl<const D: usize> Screen<D> {
         differ == 0 || self.group_axes.iter().any(|&g| differ & !g == 0)
     }
 
-    /// Σ w·f(v, v_r) over the window of the cell at padded index `at`, in f32 (each term
-    /// the exact path's own; only the order of the sum differs).
+    /// Σ w·f(v, v_r) over the window of the cell at padded index `at`, in f32: with AVX2 the
+    /// vector loop, else each term the exact path's own (only the order of the sum differs).
     #[inline]
     pub(super) fn sum(&self, energy: &Energy, at: usize, v: &[f32; D]) -> f32 {
         #[cfg(target_arch = "x86_64")]
@@ -165,68 +178,23 @@ impl<const D: usize> Screen<D> {
                 }
             };
         }
-        let (distance, e, lambda) = energy.form();
-        let ch = lambda > 0.0;
-        // The default forms (L2 with the d/2 exponent, or with none) get their own loops.
-        match (distance, e) {
-            (Distance::L2, 1.0) if ch => self.sum_with::<true>(energy, at, v, |d2| d2.sqrt()),
-            (Distance::L2, 1.0) => self.sum_with::<false>(energy, at, v, |d2| d2.sqrt()),
-            (Distance::L2, 0.5) if ch => {
-                self.sum_with::<true>(energy, at, v, |d2| d2.sqrt().sqrt())
-            }
-            (Distance::L2, 0.5) => self.sum_with::<false>(energy, at, v, |d2| d2.sqrt().sqrt()),
-            (Distance::L2, 1.5) => self.sum_with::<false>(energy, at, v, |d2| {
-                let d = d2.sqrt();
-                d * d.sqrt()
-            }),
-            (Distance::L2, 2.0) => self.sum_with::<false>(energy, at, v, |d2| {
-                let d = d2.sqrt();
-                d * d
-            }),
-            _ => {
-                let mut acc = [0f32; 4];
-                for (k, (&o, &w)) in self.offsets.iter().zip(&self.weights).enumerate() {
-                    let r = &self.padded[(at as isize + o) as usize];
-                    acc[k % 4] += w * energy.pair(v, r);
-                }
-                acc.iter().sum()
-            }
-        }
-    }
-
-    /// [`Self::sum`] for an L2 distance: `u` maps the squared distance to the table's
-    /// argument; `CH` adds the per-channel terms.
-    #[inline(always)]
-    fn sum_with<const CH: bool>(
-        &self,
-        energy: &Energy,
-        at: usize,
-        v: &[f32; D],
-        u: impl Fn(f32) -> f32,
-    ) -> f32 {
-        let (_, _, lambda) = energy.form();
         let p = &self.padded;
-        // A macro, not a closure: every call site must inline.
-        macro_rules! t {
-            ($o:expr, $w:expr) => {
-                $w * quick_term::<D, CH>(energy, lambda, v, &p[(at as isize + $o) as usize], &u)
-            };
-        }
-        // Four independent sums: the terms' latency overlaps.
-        let (mut a0, mut a1, mut a2, mut a3) = (0f32, 0f32, 0f32, 0f32);
-        let offs = self.offsets.chunks_exact(4);
-        let ws = self.weights.chunks_exact(4);
-        let (rest_o, rest_w) = (offs.remainder(), ws.remainder());
-        for (o, w) in offs.zip(ws) {
-            a0 += t!(o[0], w[0]);
-            a1 += t!(o[1], w[1]);
-            a2 += t!(o[2], w[2]);
-            a3 += t!(o[3], w[3]);
-        }
-        for (&o, &w) in rest_o.iter().zip(rest_w) {
-            a0 += t!(o, w);
-        }
-        (a0 + a1) + (a2 + a3)
+        with_term!(energy, D, term, {
+            // Four independent sums, so the terms' latencies overlap.
+            let mut acc = [0f32; 4];
+            let offs = self.offsets.chunks_exact(4);
+            let ws = self.weights.chunks_exact(4);
+            let (rest_o, rest_w) = (offs.remainder(), ws.remainder());
+            for (o, w) in offs.zip(ws) {
+                for k in 0..4 {
+                    acc[k] += w[k] * term(v, &p[(at as isize + o[k]) as usize]);
+                }
+            }
+            for (&o, &w) in rest_o.iter().zip(rest_w) {
+                acc[0] += w * term(v, &p[(at as isize + o) as usize]);
+            }
+            (acc[0] + acc[1]) + (acc[2] + acc[3])
+        })
     }
 
     /// [`Energy::window_sum`] over the padded copy: the same terms in the same order, so the
@@ -390,30 +358,6 @@ impl Simd {
     }
 }
 
-/// One term of [`Screen::sum_with`], inlined into its unrolled loop.
-#[inline(always)]
-fn quick_term<const D: usize, const CH: bool>(
-    energy: &Energy,
-    lambda: f32,
-    v: &[f32; D],
-    r: &[f32; D],
-    u: &impl Fn(f32) -> f32,
-) -> f32 {
-    let mut d2 = 0f32;
-    for k in 0..D {
-        d2 += (v[k] - r[k]) * (v[k] - r[k]);
-    }
-    let mut t = energy.lookup(u(d2));
-    if CH {
-        let mut c = 0f32;
-        for k in 0..D {
-            c += energy.channel_term(v[k] - r[k]);
-        }
-        t += lambda * c;
-    }
-    t
-}
-
 /// Flat index of `c` in a shape of `dims` (first axis fastest).
 fn flat(c: &[usize], dims: &[usize]) -> usize {
     c.iter()
@@ -441,7 +385,9 @@ mod tests {
         let opt = b.build().unwrap();
         let e = &opt.energy;
         let mut values = super::super::energy::as_arrays::<D>(&opt.initial_values());
-        let mut sc = Screen::new(e, &values).expect("toroidal");
+        let fresh = Screen::new(e, &values).expect("toroidal");
+        let mut plain = fresh.clone().portable();
+        let mut sc = fresh;
         let n = values.len();
         let mut rng = SplitMix64::new(3, 0);
         let (mut c, mut c2) = (vec![0; opt.shape.ndim()], vec![0; opt.shape.ndim()]);
@@ -450,19 +396,23 @@ mod tests {
             let (p, q) = (rng.below(n as u64) as usize, rng.below(n as u64) as usize);
             opt.shape.coords(p, &mut c);
             let v = values[q];
-            let quick = sc.sum(e, sc.index(&c), &v) as f64;
             let (exact, _) = e.window_sum(&values, p, &v, usize::MAX, &mut c2, &mut buf);
-            let bound = sc.rounding * exact + sc.approximation / 4.0;
-            assert!(
-                (quick - exact).abs() <= bound,
-                "{:?}: quick {quick} exact {exact} bound {bound}",
-                opt.shape.dims()
-            );
+            for s in [&sc, &plain] {
+                let quick = s.sum(e, s.index(&c), &v) as f64;
+                let bound = s.rounding * exact + s.approximation / 4.0;
+                assert!(
+                    (quick - exact).abs() <= bound,
+                    "{:?}: quick {quick} exact {exact} bound {bound}",
+                    opt.shape.dims()
+                );
+            }
             // Swap and follow.
             values.swap(p, q);
             opt.shape.coords(q, &mut c2);
-            sc.set(&c, values[p]);
-            sc.set(&c2, values[q]);
+            for s in [&mut sc, &mut plain] {
+                s.set(&c, values[p]);
+                s.set(&c2, values[q]);
+            }
         }
         let fresh = Screen::new(e, &values).unwrap();
         assert!(sc.padded == fresh.padded, "padded copy drifted");
