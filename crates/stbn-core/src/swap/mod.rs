@@ -13,6 +13,8 @@ mod reference;
 mod screen;
 #[cfg(target_arch = "x86_64")]
 mod screen_avx2;
+#[cfg(target_arch = "x86_64")]
+mod screen_avx512;
 mod space;
 mod strata;
 

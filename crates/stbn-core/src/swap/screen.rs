@@ -7,6 +7,8 @@
 use super::energy::with_term;
 #[cfg(target_arch = "x86_64")]
 use super::screen_avx2 as avx2;
+#[cfg(target_arch = "x86_64")]
+use super::screen_avx512 as avx512;
 use super::{Distance, Energy};
 
 /// Padded values and the window's flat offsets into them.
@@ -18,6 +20,8 @@ pub(super) struct Screen<const D: usize> {
     /// Flat offset of every window entry in the padded layout, and its weight.
     offsets: Vec<isize>,
     weights: Vec<f32>,
+    /// The same entries heaviest first, for the quick look's early stop.
+    heavy: Vec<(isize, f32)>,
     dims: Vec<usize>,
     reach: Vec<usize>,
     strides: Vec<usize>,
@@ -43,15 +47,26 @@ impl<const D: usize> Screen<D> {
         self.approximation = 0.0;
         self
     }
+
+    /// The same screen on the AVX2 loop where AVX-512 would run (tests reach both loops).
+    fn narrow(mut self) -> Self {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(s) = &mut self.simd {
+            s.wide = false;
+        }
+        self
+    }
 }
 
-/// The vector loop's window: offsets and weights padded to a multiple of 8 (weight 0).
+/// The vector loop's window: offsets and weights padded to a multiple of 16 (weight 0).
 #[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone)]
 struct Simd {
     offsets: Vec<i32>,
     weights: Vec<f32>,
     form: avx2::Form,
+    /// Sixteen lanes (AVX-512F), else eight.
+    wide: bool,
 }
 
 /// Largest padded size against the values' own, beyond which the exact path runs alone
@@ -59,6 +74,8 @@ struct Simd {
 const MAX_GROWTH: usize = 4;
 /// Padded cells always allowed.
 const SMALL: usize = 1 << 20;
+/// Window entries summed between two looks at the quick look's running total.
+const BLOCK: usize = 32;
 
 impl<const D: usize> Screen<D> {
     /// The screen for `values`, or `None` where an axis does not wrap (its windows lose
@@ -96,8 +113,14 @@ impl<const D: usize> Screen<D> {
             .collect();
         let padded = cells.iter().map(|&i| values[i as usize]).collect();
         let n = offsets.len().max(1) as f64;
+        let mut heavy: Vec<(isize, f32)> = offsets
+            .iter()
+            .copied()
+            .zip(weights.iter().copied())
+            .collect();
+        heavy.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
         #[cfg(target_arch = "x86_64")]
-        let simd = Simd::new(energy, &offsets, &weights, padded_cells * D);
+        let simd = Simd::new(energy, &heavy, padded_cells * D);
         #[cfg(target_arch = "x86_64")]
         let approximation = simd.as_ref().map_or(0.0, |s| {
             let (_, table_error) = energy.exponential();
@@ -113,6 +136,7 @@ impl<const D: usize> Screen<D> {
             cells,
             offsets,
             weights,
+            heavy,
             dims: dims.to_vec(),
             reach: reach.to_vec(),
             strides,
@@ -158,43 +182,6 @@ impl<const D: usize> Screen<D> {
             differ |= ((d != 0) as u32) << a;
         }
         differ == 0 || self.group_axes.iter().any(|&g| differ & !g == 0)
-    }
-
-    /// Σ w·f(v, v_r) over the window of the cell at padded index `at`, in f32: with AVX2 the
-    /// vector loop, else each term the exact path's own (only the order of the sum differs).
-    #[inline]
-    pub(super) fn sum(&self, energy: &Energy, at: usize, v: &[f32; D]) -> f32 {
-        #[cfg(target_arch = "x86_64")]
-        if let Some(s) = &self.simd {
-            let flat = self.padded.as_flattened();
-            // SAFETY: `Simd::new` checked AVX2 and FMA, and that every padded index times D
-            // fits an i32; `at` is a padded cell's index and each offset stays in the halo.
-            #[allow(unsafe_code)]
-            return unsafe {
-                if s.form.lambda > 0.0 {
-                    avx2::window_sum::<D, true>(flat, &s.offsets, &s.weights, at as i32, v, s.form)
-                } else {
-                    avx2::window_sum::<D, false>(flat, &s.offsets, &s.weights, at as i32, v, s.form)
-                }
-            };
-        }
-        let p = &self.padded;
-        with_term!(energy, D, term, {
-            // Four independent sums, so the terms' latencies overlap.
-            let mut acc = [0f32; 4];
-            let offs = self.offsets.chunks_exact(4);
-            let ws = self.weights.chunks_exact(4);
-            let (rest_o, rest_w) = (offs.remainder(), ws.remainder());
-            for (o, w) in offs.zip(ws) {
-                for k in 0..4 {
-                    acc[k] += w[k] * term(v, &p[(at as isize + o[k]) as usize]);
-                }
-            }
-            for (&o, &w) in rest_o.iter().zip(rest_w) {
-                acc[0] += w * term(v, &p[(at as isize + o) as usize]);
-            }
-            (acc[0] + acc[1]) + (acc[2] + acc[3])
-        })
     }
 
     /// [`Energy::window_sum`] over the padded copy: the same terms in the same order, so the
@@ -270,17 +257,52 @@ impl<const D: usize> Screen<D> {
         if self.near(c.0, c.1) {
             return false;
         }
-        let a = self.sum(e, self.index(c.0), v.1) as f64;
-        let b = self.sum(e, self.index(c.1), v.0) as f64;
-        let quick = 2.0 * ((a - local.0) + (b - local.1));
-        quick >= self.margin(a, b, local.0 + local.1)
+        // The quick delta 2(s − L) of the two windows' sum s must clear the rounding of s
+        // (over both windows' entries: twice one window's bound), the exponential's
+        // approximation, and the local energies' f64 rounding.
+        let l = local.0 + local.1;
+        let keep = 2.0 - 4.0 * self.rounding;
+        if keep <= 0.0 {
+            return false;
+        }
+        let threshold = (2.0 * l + self.approximation + 1e-12 * l.abs() + f64::MIN_POSITIVE) / keep;
+        self.pair_sum(e, (self.index(c.0), self.index(c.1)), v, threshold) as f64 >= threshold
     }
 
-    /// Margin that the quick delta of two sums `a` and `b` must clear for the exact delta to
-    /// have the same sign (the local energies add only f64 rounding).
+    /// p's window with q's value plus q's window with p's value (padded indices `at`), in
+    /// f32, up to `threshold`: every term is ≥ 0, so the sum, heaviest entries first, stops
+    /// once it gets there. With AVX2 the vector loop, else each term the exact path's own.
     #[inline]
-    fn margin(&self, a: f64, b: f64, local: f64) -> f64 {
-        2.0 * self.rounding * (a + b) + self.approximation + 1e-12 * local.abs() + f64::MIN_POSITIVE
+    fn pair_sum(
+        &self,
+        energy: &Energy,
+        at: (usize, usize),
+        v: (&[f32; D], &[f32; D]),
+        threshold: f64,
+    ) -> f32 {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(s) = &self.simd {
+            let flat = self.padded.as_flattened();
+            // SAFETY: `Simd::new` checked the CPU, and that every padded index times D fits
+            // an i32; `at` holds padded cells' indices and each offset stays in the halo.
+            #[allow(unsafe_code)]
+            return unsafe { s.pair_sum(flat, (at.0 as i32, at.1 as i32), v, threshold) };
+        }
+        let p = &self.padded;
+        let (ap, aq) = (at.0 as isize, at.1 as isize);
+        with_term!(energy, D, term, {
+            let (mut a, mut b) = (0f32, 0f32);
+            for block in self.heavy.chunks(BLOCK) {
+                for &(o, w) in block {
+                    a += w * term(v.1, &p[(ap + o) as usize]);
+                    b += w * term(v.0, &p[(aq + o) as usize]);
+                }
+                if (a + b) as f64 >= threshold {
+                    return a + b;
+                }
+            }
+            a + b
+        })
     }
 
     /// Writes `v` to every image of the cell at `coords`.
@@ -326,9 +348,9 @@ impl<const D: usize> Screen<D> {
 
 #[cfg(target_arch = "x86_64")]
 impl Simd {
-    /// The vector loop for an L2 distance with one of the four exponents, on a CPU with AVX2
-    /// and FMA, where `len` padded floats index with i32.
-    fn new(energy: &Energy, offsets: &[isize], weights: &[f32], len: usize) -> Option<Self> {
+    /// The vector loop over window `entries` (offset, weight) for an L2 distance with one of
+    /// the four exponents, on a CPU with AVX2 and FMA, where `len` padded floats index with i32.
+    fn new(energy: &Energy, entries: &[(isize, f32)], len: usize) -> Option<Self> {
         let (distance, e, lambda) = energy.form();
         let power = avx2::Power::of(e)?;
         let ok = distance == Distance::L2
@@ -340,9 +362,9 @@ impl Simd {
             return None;
         }
         let (inv_sigma2, _) = energy.exponential();
-        let padded = offsets.len().div_ceil(8) * 8;
-        let mut o: Vec<i32> = offsets.iter().map(|&x| x as i32).collect();
-        let mut w = weights.to_vec();
+        let padded = entries.len().div_ceil(16) * 16;
+        let mut o: Vec<i32> = entries.iter().map(|&(x, _)| x as i32).collect();
+        let mut w: Vec<f32> = entries.iter().map(|&(_, w)| w).collect();
         o.resize(padded, 0);
         w.resize(padded, 0.0);
         Some(Self {
@@ -354,7 +376,34 @@ impl Simd {
                 lambda,
                 u_max: energy.table_end(),
             },
+            wide: std::arch::is_x86_feature_detected!("avx512f"),
         })
+    }
+
+    /// The pair sum on this CPU's widest loop, for the form's channel flag.
+    ///
+    /// # Safety
+    /// As the loops': every `(at + offset) · D + D − 1` indexes `padded`.
+    #[allow(unsafe_code)]
+    #[inline]
+    unsafe fn pair_sum<const D: usize>(
+        &self,
+        padded: &[f32],
+        at: (i32, i32),
+        v: (&[f32; D], &[f32; D]),
+        threshold: f64,
+    ) -> f32 {
+        let w = (&self.offsets[..], &self.weights[..]);
+        let (f, t) = (self.form, threshold);
+        // SAFETY: `new` checked AVX2 and FMA, and AVX-512F for `wide`; the caller the rest.
+        unsafe {
+            match (self.wide, f.lambda > 0.0) {
+                (true, true) => avx512::pair_sum::<D, true>(padded, w, at, v, f, t, BLOCK),
+                (true, false) => avx512::pair_sum::<D, false>(padded, w, at, v, f, t, BLOCK),
+                (false, true) => avx2::pair_sum::<D, true>(padded, w, at, v, f, t, BLOCK),
+                (false, false) => avx2::pair_sum::<D, false>(padded, w, at, v, f, t, BLOCK),
+            }
+        }
     }
 }
 
@@ -387,6 +436,7 @@ mod tests {
         let mut values = super::super::energy::as_arrays::<D>(&opt.initial_values());
         let fresh = Screen::new(e, &values).expect("toroidal");
         let mut plain = fresh.clone().portable();
+        let mut narrow = fresh.clone().narrow();
         let mut sc = fresh;
         let n = values.len();
         let mut rng = SplitMix64::new(3, 0);
@@ -395,21 +445,32 @@ mod tests {
         for _ in 0..300 {
             let (p, q) = (rng.below(n as u64) as usize, rng.below(n as u64) as usize);
             opt.shape.coords(p, &mut c);
-            let v = values[q];
-            let (exact, _) = e.window_sum(&values, p, &v, usize::MAX, &mut c2, &mut buf);
-            for s in [&sc, &plain] {
-                let quick = s.sum(e, s.index(&c), &v) as f64;
-                let bound = s.rounding * exact + s.approximation / 4.0;
+            opt.shape.coords(q, &mut c2);
+            let (vp, vq) = (values[p], values[q]);
+            let mut cs = vec![0; c.len()];
+            let (a, _) = e.window_sum(&values, p, &vq, usize::MAX, &mut cs, &mut buf);
+            let (b, _) = e.window_sum(&values, q, &vp, usize::MAX, &mut cs, &mut buf);
+            let exact = a + b;
+            for s in [&sc, &narrow, &plain] {
+                let at = (s.index(&c), s.index(&c2));
+                let quick = s.pair_sum(e, at, (&vp, &vq), f64::INFINITY) as f64;
+                // Both windows: twice one window's bounds (as `rejects` takes them).
+                let bound = 2.0 * s.rounding * exact + s.approximation / 2.0;
                 assert!(
                     (quick - exact).abs() <= bound,
                     "{:?}: quick {quick} exact {exact} bound {bound}",
                     opt.shape.dims()
                 );
+                // A threshold below the sum stops it there, at a partial sum below the whole.
+                let part = s.pair_sum(e, at, (&vp, &vq), quick * 0.5) as f64;
+                assert!(
+                    part >= quick * 0.5 && part <= quick * (1.0 + 1e-5),
+                    "{part} {quick}"
+                );
             }
             // Swap and follow.
             values.swap(p, q);
-            opt.shape.coords(q, &mut c2);
-            for s in [&mut sc, &mut plain] {
+            for s in [&mut sc, &mut narrow, &mut plain] {
                 s.set(&c, values[p]);
                 s.set(&c2, values[q]);
             }
@@ -437,6 +498,75 @@ mod tests {
         // Other distances take the scalar quick loop.
         bounds::<2>(builder(&[16, 16, 8], SampleSpace::Uniform(2)).distance(Distance::L1));
         bounds::<2>(builder(&[16, 16, 4], SampleSpace::Circle).distance(Distance::NegDot));
+    }
+
+    /// Every proposal the quick look rejects (vector and plain loops, early stop included)
+    /// has an exact delta ≥ 0, and at least `share` of random proposals are rejected.
+    fn rejections<const D: usize>(b: SwapOptimizerBuilder, share: f64) {
+        let opt = b.build().unwrap();
+        let out = opt.optimize(&mut Silent).unwrap();
+        let values = super::super::energy::as_arrays::<D>(out.mask.values());
+        let e = &opt.energy;
+        let local = e.local_energies(&values);
+        let sc = Screen::new(e, &values).unwrap();
+        let screens = [sc.clone(), sc.clone().narrow(), sc.portable()];
+        let nd = opt.shape.ndim();
+        let (mut cp, mut cq, mut c) = (vec![0; nd], vec![0; nd], vec![0; nd]);
+        let (mut buf, mut rng) = (Vec::new(), SplitMix64::new(5, 0));
+        let mut rejected = [0usize; 3];
+        let tries = 3000;
+        for _ in 0..tries {
+            let n = values.len() as u64;
+            let (p, q) = (rng.below(n) as usize, rng.below(n) as usize);
+            let (vp, vq) = (values[p], values[q]);
+            let (a, wpq) = e.window_sum(&values, p, &vq, q, &mut c, &mut buf);
+            let (b, _) = e.window_sum(&values, q, &vp, p, &mut c, &mut buf);
+            let pair = (wpq * e.pair(&vp, &vq)) as f64;
+            let delta = 2.0 * ((a - (local[p] - pair)) + (b - (local[q] - pair)));
+            opt.shape.coords(p, &mut cp);
+            opt.shape.coords(q, &mut cq);
+            for (k, s) in screens.iter().enumerate() {
+                if s.rejects(e, (&cp, &cq), (&vp, &vq), (local[p], local[q])) {
+                    assert!(delta >= 0.0, "{p} {q}: rejected, delta {delta}");
+                    rejected[k] += 1;
+                }
+            }
+        }
+        let least = (share * tries as f64) as usize;
+        assert!(
+            rejected.iter().all(|&r| r >= least),
+            "{rejected:?} of {tries}"
+        );
+    }
+
+    #[test]
+    fn rejected_proposals_raise_the_exact_energy() {
+        let b = |dims: &[usize], s| builder(dims, s).max_swaps(20_000);
+        rejections::<2>(b(&[32, 32, 8], SampleSpace::Uniform(2)), 0.8);
+        rejections::<2>(
+            b(&[32, 32, 8], SampleSpace::Uniform(2)).channel_weight(0.08),
+            0.8,
+        );
+        rejections::<1>(b(&[32, 32, 8], SampleSpace::Uniform(1)), 0.8);
+        rejections::<3>(b(&[16, 16, 8], SampleSpace::Sphere), 0.5);
+        rejections::<4>(
+            b(&[8, 8, 8], SampleSpace::Uniform(4)).channel_weight(0.1),
+            0.5,
+        );
+        // Stiff value σ (the table's coarse steps widen the vector loop's margin: it rejects
+        // 15 %, the plain loop 97 %), and huge σ (every delta ≈ 0: nothing need be rejected).
+        rejections::<2>(
+            b(&[32, 32, 8], SampleSpace::Uniform(2)).value_sigma(0.05),
+            0.1,
+        );
+        rejections::<2>(
+            b(&[16, 16, 8], SampleSpace::Uniform(2)).value_sigma(100.0),
+            0.0,
+        );
+        rejections::<2>(
+            b(&[16, 16, 8], SampleSpace::Uniform(2)).distance(Distance::L1),
+            0.5,
+        );
     }
 
     /// The optimizer gives the same bytes, trace and energy with and without the screen.

@@ -80,56 +80,91 @@ unsafe fn exp_neg(x: __m256) -> __m256 {
     }
 }
 
-/// Σ w·f(v, v_r) over a window whose entries (a multiple of 8, padded with weight 0) are at
-/// `at + offsets[i]` in `padded` (`D` components per cell).
+/// w·f(v, v_r) for eight window entries at `idx` (padded cell indices times D), eight lanes.
+#[inline(always)]
+unsafe fn terms<const D: usize, const CH: bool>(
+    base: *const f32,
+    idx: __m256i,
+    vs: &[__m256; D],
+    w: __m256,
+    form: Form,
+) -> __m256 {
+    unsafe {
+        let inv = _mm256_set1_ps(form.inv_sigma2);
+        let u_max = _mm256_set1_ps(form.u_max);
+        let abs = _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX));
+        let mut d2 = _mm256_setzero_ps();
+        let mut ch = _mm256_setzero_ps();
+        for (k, vk) in vs.iter().enumerate() {
+            let r = _mm256_i32gather_ps::<4>(base.add(k), idx);
+            let diff = _mm256_sub_ps(*vk, r);
+            d2 = _mm256_fmadd_ps(diff, diff, d2);
+            if CH {
+                let u = _mm256_min_ps(power(form.power, _mm256_and_ps(diff, abs)), u_max);
+                ch = _mm256_add_ps(ch, exp_neg(_mm256_mul_ps(u, inv)));
+            }
+        }
+        let u = _mm256_min_ps(power(form.power, _mm256_sqrt_ps(d2)), u_max);
+        let mut t = exp_neg(_mm256_mul_ps(u, inv));
+        if CH {
+            t = _mm256_fmadd_ps(_mm256_set1_ps(form.lambda), ch, t);
+        }
+        _mm256_mul_ps(w, t)
+    }
+}
+
+/// The sum of the eight lanes, in a fixed order.
+#[inline(always)]
+unsafe fn lanes_sum(acc: __m256) -> f32 {
+    let mut lanes = [0f32; 8];
+    unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), acc) };
+    ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]))
+        + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]))
+}
+
+/// Σ_p w·f(v_q, ·) + Σ_q w·f(v_p, ·), the two windows summed together entry by entry
+/// (`window`'s offsets and weights, padded with weight 0 to a multiple of 8, at `at + offset`
+/// in `padded`, `D` components per cell; `at` holds p's and q's padded indices, `v` the
+/// values moved there), up to
+/// `threshold`. The terms are ≥ 0, so a partial sum that reaches it decides: the loop looks
+/// every `block` entries (a multiple of 8) and returns the partial sum there.
 ///
 /// # Safety
 /// The CPU must have AVX2 and FMA; every `(at + offsets[i]) · D + D − 1` must index
-/// `padded`.
+/// `padded`, for both indices.
 #[target_feature(enable = "avx2,fma")]
-pub(super) unsafe fn window_sum<const D: usize, const CH: bool>(
+pub(super) unsafe fn pair_sum<const D: usize, const CH: bool>(
     padded: &[f32],
-    offsets: &[i32],
-    weights: &[f32],
-    at: i32,
-    v: &[f32; D],
+    window: (&[i32], &[f32]),
+    at: (i32, i32),
+    v: (&[f32; D], &[f32; D]),
     form: Form,
+    threshold: f64,
+    block: usize,
 ) -> f32 {
     unsafe {
         let base = padded.as_ptr();
-        let vs: [__m256; D] = std::array::from_fn(|k| _mm256_set1_ps(v[k]));
-        let at = _mm256_set1_epi32(at);
+        let vp: [__m256; D] = std::array::from_fn(|k| _mm256_set1_ps(v.0[k]));
+        let vq: [__m256; D] = std::array::from_fn(|k| _mm256_set1_ps(v.1[k]));
+        let (ap, aq) = (_mm256_set1_epi32(at.0), _mm256_set1_epi32(at.1));
         let dd = _mm256_set1_epi32(D as i32);
-        let inv = _mm256_set1_ps(form.inv_sigma2);
-        let lambda = _mm256_set1_ps(form.lambda);
-        let u_max = _mm256_set1_ps(form.u_max);
-        let abs = _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX));
         let mut acc = _mm256_setzero_ps();
-        for (o, w) in offsets.chunks_exact(8).zip(weights.chunks_exact(8)) {
-            let idx = _mm256_add_epi32(at, _mm256_loadu_si256(o.as_ptr() as *const __m256i));
-            let idx = _mm256_mullo_epi32(idx, dd);
-            let mut d2 = _mm256_setzero_ps();
-            let mut ch = _mm256_setzero_ps();
-            for (k, vk) in vs.iter().enumerate() {
-                let r = _mm256_i32gather_ps::<4>(base.add(k), idx);
-                let diff = _mm256_sub_ps(*vk, r);
-                d2 = _mm256_fmadd_ps(diff, diff, d2);
-                if CH {
-                    let u = _mm256_min_ps(power(form.power, _mm256_and_ps(diff, abs)), u_max);
-                    ch = _mm256_add_ps(ch, exp_neg(_mm256_mul_ps(u, inv)));
-                }
+        let blocks = window.0.chunks(block).zip(window.1.chunks(block));
+        for (ob, wb) in blocks {
+            for (o, w) in ob.chunks_exact(8).zip(wb.chunks_exact(8)) {
+                let o = _mm256_loadu_si256(o.as_ptr() as *const __m256i);
+                let w = _mm256_loadu_ps(w.as_ptr());
+                let ip = _mm256_mullo_epi32(_mm256_add_epi32(ap, o), dd);
+                let iq = _mm256_mullo_epi32(_mm256_add_epi32(aq, o), dd);
+                acc = _mm256_add_ps(acc, terms::<D, CH>(base, ip, &vq, w, form));
+                acc = _mm256_add_ps(acc, terms::<D, CH>(base, iq, &vp, w, form));
             }
-            let u = _mm256_min_ps(power(form.power, _mm256_sqrt_ps(d2)), u_max);
-            let mut t = exp_neg(_mm256_mul_ps(u, inv));
-            if CH {
-                t = _mm256_fmadd_ps(lambda, ch, t);
+            let sum = lanes_sum(acc);
+            if sum as f64 >= threshold {
+                return sum;
             }
-            acc = _mm256_fmadd_ps(_mm256_loadu_ps(w.as_ptr()), t, acc);
         }
-        let mut lanes = [0f32; 8];
-        _mm256_storeu_ps(lanes.as_mut_ptr(), acc);
-        ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]))
-            + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]))
+        lanes_sum(acc)
     }
 }
 
