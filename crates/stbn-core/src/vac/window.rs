@@ -11,7 +11,7 @@
 
 use super::parts::Part;
 use super::simd::{Isa, LANES};
-use super::wrap::{OFF_AXIS, WrapTable};
+use super::wrap::{Combos, OFF_AXIS, WrapTable};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
 
@@ -60,6 +60,8 @@ struct GroupRows {
     /// Per row: memory offset of its first cell from the centre when nothing wraps, and
     /// its first weight (the direct path of [`Window::apply`]).
     direct: Vec<(isize, usize)>,
+    /// Without x: every row's offset for each wrapping centre, where the table is small.
+    combos: Option<Combos>,
 }
 
 /// The update window of a kernel on a shape.
@@ -201,8 +203,14 @@ impl Window {
                 let odd = rows.iter().take_while(|r| !r.0).count();
                 let rows: Vec<Row> = rows.into_iter().map(|r| r.1).collect();
                 let x_off = if xpos.is_some() { x_lo } else { 0 };
+                let axes: Vec<usize> = others.iter().map(|&k| g.axes[k]).collect();
+                let at: Vec<_> = rows.iter().map(|r| r.at).collect();
+                let combos = xpos
+                    .is_none()
+                    .then(|| wrap.cell_offsets(&axes, &at, 1 << 20));
                 GroupRows {
-                    axes: others.iter().map(|&k| g.axes[k]).collect(),
+                    combos: combos.flatten(),
+                    axes,
                     has_x: xpos.is_some(),
                     x_lo,
                     x_len,
@@ -491,6 +499,23 @@ impl Window {
         for g in &self.groups {
             if self.rows_fixed(g, c) {
                 continue; // planned by the caller
+            }
+            if let Some(t) = &g.combos {
+                let k = self.wrap.combo(t, &g.axes, c) * g.rows.len();
+                let r = g.range(parity);
+                let offs = &t.offsets[k + r.start..k + r.end];
+                for (row, &d) in g.rows[r].iter().zip(offs) {
+                    if d != OFF_AXIS {
+                        let (start, w) = ((center as isize + d) as usize, row.start);
+                        push(Run {
+                            start,
+                            len: 1,
+                            w,
+                            lanes: 0,
+                        });
+                    }
+                }
+                continue;
             }
             'rows: for row in &g.rows[g.range(parity)] {
                 let mut base = center as isize;

@@ -71,6 +71,68 @@ impl WrapTable {
     pub(super) fn offset(&self, i: usize) -> isize {
         self.offsets[i]
     }
+
+    /// For single cells spread over `axes` (x not among them; each cell's index into every
+    /// axis's offsets in `cells`): each cell's memory offset from the centre, for every
+    /// combination of the axes' table rows — `cells.len()` per combination, `OFF_AXIS` where
+    /// a cell falls off — so that a wrapping window's cells are one lookup each. `None` past
+    /// `limit` entries.
+    pub(super) fn cell_offsets(
+        &self,
+        axes: &[usize],
+        cells: &[[u32; MAX_AXES]],
+        limit: usize,
+    ) -> Option<Combos> {
+        let rows: Vec<usize> = axes
+            .iter()
+            .map(|&a| wrap_rows(self.dims[a], self.len[a]))
+            .collect();
+        let mut stride = [0usize; MAX_AXES];
+        let mut combos = 1usize;
+        for j in (0..axes.len()).rev() {
+            stride[j] = combos;
+            combos = combos.checked_mul(rows[j])?;
+        }
+        if combos.checked_mul(cells.len())? > limit {
+            return None;
+        }
+        let mut offsets = Vec::with_capacity(combos * cells.len());
+        for k in 0..combos {
+            let start: Vec<usize> = (0..axes.len())
+                .map(|j| self.at[axes[j]] + (k / stride[j]) % rows[j] * self.len[axes[j]])
+                .collect();
+            offsets.extend(cells.iter().map(|at| {
+                let mut d = 0isize;
+                for (j, s) in start.iter().enumerate() {
+                    let o = self.offsets[s + at[j] as usize];
+                    if o == OFF_AXIS {
+                        return OFF_AXIS;
+                    }
+                    d += o;
+                }
+                d
+            }));
+        }
+        Some(Combos { stride, offsets })
+    }
+
+    /// The combination of table rows, in [`Combos`], of a centre at `c`.
+    #[inline(always)]
+    pub(super) fn combo(&self, combos: &Combos, axes: &[usize], c: &[isize; MAX_AXES]) -> usize {
+        axes.iter()
+            .zip(&combos.stride)
+            .map(|(&a, &s)| wrap_row(c[a] as usize, self.dims[a], self.len[a]) * s)
+            .sum()
+    }
+}
+
+/// Per combination of table rows, the memory offsets of a set of cells
+/// ([`WrapTable::cell_offsets`]).
+#[derive(Debug, Clone)]
+pub(super) struct Combos {
+    stride: [usize; MAX_AXES],
+    /// `offsets[combo · cells + cell]`.
+    pub(super) offsets: Vec<isize>,
 }
 
 /// Rows of an axis's table: one per coordinate within `len` of either end, one for all
