@@ -6,7 +6,8 @@
 Builds both (the earlier commit in a temporary git worktree), then runs them alternately
 `--rounds` times so that both see the same spell of this machine (its speed drifts by
 ~1.4x between spells), and prints every table row with both medians and the ratio.
-CASE arguments are passed to the bench (e.g. `128x128x64`, `2Dx2D`, `table1`).
+CASE arguments are passed to the bench (e.g. `128x128x64`, `2Dx2D`, `table1`). Time columns
+give old / new; the swap bench's swap counts (`--bench swap`) give new / old.
 """
 
 import argparse
@@ -19,6 +20,8 @@ import sys
 import tempfile
 
 TIME_COLUMNS = ("median s", "ours s")
+# Columns where more is better (the swap bench's proposals within a time budget).
+COUNT_COLUMNS = ("swaps",)
 
 
 def build(bench_dir, bench, target):
@@ -37,7 +40,8 @@ def build(bench_dir, bench, target):
 
 
 def rows(text):
-    """(table header, row key) -> seconds, for every markdown table with a time column."""
+    """(table header, row key) -> (value, is_count), for every markdown table with a time or
+    count column; the row key is the cells before that column."""
     found, col, header = {}, None, None
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
@@ -45,15 +49,16 @@ def rows(text):
             if not line.startswith("|"):
                 col = None
             continue
-        hit = [i for i, c in enumerate(cells) if c in TIME_COLUMNS]
+        hit = [i for i, c in enumerate(cells) if c in TIME_COLUMNS + COUNT_COLUMNS]
         if hit:
             col, header = hit[0], tuple(cells)
             continue
         if col is not None and col < len(cells):
             try:
-                found[(header, tuple(cells[:2]))] = float(cells[col])
+                value = float(cells[col])
             except ValueError:
-                pass
+                continue
+            found[(header, tuple(cells[:col]))] = (value, header[col] in COUNT_COLUMNS)
     return found
 
 
@@ -83,23 +88,27 @@ def main():
                 out = subprocess.run([binary, *a.cases], capture_output=True, text=True, env=env)
                 if out.returncode != 0:
                     sys.exit(f"{name} bench failed:\n{out.stderr}")
-                for key, secs in rows(out.stdout).items():
-                    times[name].setdefault(key, []).append(secs)
+                for key, value in rows(out.stdout).items():
+                    times[name].setdefault(key, []).append(value)
             print(f"round {r + 1} of {a.rounds} done", file=sys.stderr)
     finally:
         subprocess.run(["git", "worktree", "remove", "--force", tree], cwd=root)
         shutil.rmtree(tmp, ignore_errors=True)
-    print(f"| row | {a.rev[:10]} s | working tree s | speed-up |")
-    print("|---|---|---|---|")
+    # Seconds (speed-up = old / new) or counts such as swaps in a budget (new / old).
+    print(f"| row | measure | {a.rev[:10]} | working tree | speed-up |")
+    print("|---|---|---|---|---|")
     for key, new in times["new"].items():
         old = times["old"].get(key)
         label = " ".join(key[1])
-        n = statistics.median(new)
+        count = new[0][1]
+        n = statistics.median(v for v, _ in new)
+        unit, fmt = ("count", "{:.0f}") if count else ("s", "{:.3f}")
         if old:
-            o = statistics.median(old)
-            print(f"| {label} | {o:.3f} | {n:.3f} | {o / n:.2f}x |")
+            o = statistics.median(v for v, _ in old)
+            ratio = "-" if 0 in (o, n) else f"{(n / o if count else o / n):.2f}x"
+            print(f"| {label} | {unit} | {fmt.format(o)} | {fmt.format(n)} | {ratio} |")
         else:
-            print(f"| {label} | - | {n:.3f} | - |")
+            print(f"| {label} | {unit} | - | {fmt.format(n)} | - |")
 
 
 if __name__ == "__main__":
