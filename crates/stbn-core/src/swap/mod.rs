@@ -6,15 +6,15 @@
 mod energy;
 mod form;
 mod init;
+#[cfg(target_arch = "x86_64")]
+mod lanes;
 mod optimizer;
 mod options;
 mod propose;
 mod reference;
 mod screen;
 #[cfg(target_arch = "x86_64")]
-mod screen_avx2;
-#[cfg(target_arch = "x86_64")]
-mod screen_avx512;
+mod screen_simd;
 mod space;
 mod strata;
 

@@ -6,9 +6,7 @@
 
 use super::energy::with_term;
 #[cfg(target_arch = "x86_64")]
-use super::screen_avx2 as avx2;
-#[cfg(target_arch = "x86_64")]
-use super::screen_avx512 as avx512;
+use super::screen_simd as vector;
 use super::{Distance, Energy};
 
 /// Padded values and the window's flat offsets into them.
@@ -64,7 +62,7 @@ impl<const D: usize> Screen<D> {
 struct Simd {
     offsets: Vec<i32>,
     weights: Vec<f32>,
-    form: avx2::Form,
+    form: vector::Form,
     /// Sixteen lanes (AVX-512F), else eight.
     wide: bool,
 }
@@ -125,7 +123,7 @@ impl<const D: usize> Screen<D> {
         let approximation = simd.as_ref().map_or(0.0, |s| {
             let (_, table_error) = energy.exponential();
             let per_term =
-                (table_error + avx2::EXP_ERROR) * (1.0 + s.form.lambda as f64 * D as f64);
+                (table_error + vector::EXP_ERROR) * (1.0 + s.form.lambda as f64 * D as f64);
             // Both windows, and the delta doubles them.
             4.0 * per_term * weights.iter().map(|&w| w as f64).sum::<f64>()
         });
@@ -352,7 +350,7 @@ impl Simd {
     /// the four exponents, on a CPU with AVX2 and FMA, where `len` padded floats index with i32.
     fn new(energy: &Energy, entries: &[(isize, f32)], len: usize) -> Option<Self> {
         let (distance, e, lambda) = energy.form();
-        let power = avx2::Power::of(e)?;
+        let power = vector::Power::of(e)?;
         let ok = distance == Distance::L2
             && len < i32::MAX as usize
             && !crate::vac::simd::FORCE_PORTABLE.load(std::sync::atomic::Ordering::Relaxed)
@@ -370,7 +368,7 @@ impl Simd {
         Some(Self {
             offsets: o,
             weights: w,
-            form: avx2::Form {
+            form: vector::Form {
                 inv_sigma2,
                 power,
                 lambda,
@@ -398,10 +396,10 @@ impl Simd {
         // SAFETY: `new` checked AVX2 and FMA, and AVX-512F for `wide`; the caller the rest.
         unsafe {
             match (self.wide, f.lambda > 0.0) {
-                (true, true) => avx512::pair_sum::<D, true>(padded, w, at, v, f, t, BLOCK),
-                (true, false) => avx512::pair_sum::<D, false>(padded, w, at, v, f, t, BLOCK),
-                (false, true) => avx2::pair_sum::<D, true>(padded, w, at, v, f, t, BLOCK),
-                (false, false) => avx2::pair_sum::<D, false>(padded, w, at, v, f, t, BLOCK),
+                (true, true) => vector::pair_sum_avx512::<D, true>(padded, w, at, v, f, t, BLOCK),
+                (true, false) => vector::pair_sum_avx512::<D, false>(padded, w, at, v, f, t, BLOCK),
+                (false, true) => vector::pair_sum_avx2::<D, true>(padded, w, at, v, f, t, BLOCK),
+                (false, false) => vector::pair_sum_avx2::<D, false>(padded, w, at, v, f, t, BLOCK),
             }
         }
     }
