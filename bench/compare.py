@@ -80,7 +80,7 @@ def main():
                               os.path.join(tmp, "new"))
         old_bin = shutil.copy(build(os.path.join(tree, "bench"), a.bench, target),
                               os.path.join(tmp, "old"))
-        env = dict(os.environ)
+        env = dict(os.environ, STBN_BENCH_NO_PLOT="1")
         env.setdefault("STBN_REFERENCE_DIR", os.path.join(root, "..", "shared", "reference"))
         times = {"old": {}, "new": {}}
         for r in range(a.rounds):

@@ -1,14 +1,14 @@
 //! Error against run time of the vec2 swap optimizer (issue 4): for each time budget, the
 //! swaps done, the energy, and the half-space and per-channel quality scores, run over 64
 //! frames. `cargo bench --manifest-path bench/Cargo.toml --bench swap [64x64x16|128x128x64]`
-//! Writes the plot to docs/swap-quality-vs-time.png.
+//! Writes the plot to docs/swap-quality-vs-time.png (not with `STBN_BENCH_NO_PLOT` set).
 
 use std::time::Duration;
 
 use stbn_analysis::plot::{self, LinePlot, Series};
 use stbn_analysis::{
-    TemporalParams, fast_temporal_metric,
-    halfspace_temporal_metric, xy_low_frequency_ratio, z_low_frequency_ratio,
+    TemporalParams, fast_temporal_metric, halfspace_temporal_metric, xy_low_frequency_ratio,
+    z_low_frequency_ratio,
 };
 use stbn_core::Silent;
 use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
@@ -66,10 +66,15 @@ fn main() {
             }
             pts.sort_by(|a, b| a.0.total_cmp(&b.0));
             let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
-            series.push(Series::new(format!("vec2 {size}, channel weight {lambda}"), &x, &y));
+            series.push(Series::new(
+                format!("vec2 {size}, channel weight {lambda}"),
+                &x,
+                &y,
+            ));
         }
     }
-    if !series.is_empty() {
+    // bench/compare.py runs two versions: neither writes the plot.
+    if !series.is_empty() && std::env::var_os("STBN_BENCH_NO_PLOT").is_none() {
         let img = plot::lines(&LinePlot {
             title: "vec2 swap optimizer: half-space temporal metric against run time".into(),
             x_label: "seconds (initial STBN channels included)".into(),
