@@ -1,8 +1,8 @@
-//! A quick first look at a proposed swap: both window sums in f32 over a padded copy of the
-//! values (a halo of each axis's reach, so no window wraps), without the exact path's f64
-//! sums, wrap tables and neighbour lists. Most proposals raise the energy and are rejected
-//! here; any proposal whose quick delta lies within its rounding bound of zero is decided by
-//! the exact sums, so every decision is the exact path's and the runs give the same bytes.
+//! A quick first look at a proposed swap: both windows summed in f32 over a padded copy of
+//! the values (a halo of each axis's reach: no window wraps), heaviest entries first, stopping
+//! once the sum reaches the cells' present energies. Most proposals are rejected here; any
+//! whose quick sum does not clear its error bound is decided by the exact f64 sums, so every
+//! decision is the exact path's and the runs give the same bytes.
 
 use super::energy::with_term;
 #[cfg(target_arch = "x86_64")]
@@ -269,7 +269,7 @@ impl<const D: usize> Screen<D> {
 
     /// p's window with q's value plus q's window with p's value (padded indices `at`), in
     /// f32, up to `threshold`: every term is ≥ 0, so the sum, heaviest entries first, stops
-    /// once it gets there. With AVX2 the vector loop, else each term the exact path's own.
+    /// once it gets there. With AVX-512 or AVX2 the vector loop, else the exact path's terms.
     #[inline]
     fn pair_sum(
         &self,

@@ -204,10 +204,10 @@ impl Window {
                 let rows: Vec<Row> = rows.into_iter().map(|r| r.1).collect();
                 let x_off = if xpos.is_some() { x_lo } else { 0 };
                 let axes: Vec<usize> = others.iter().map(|&k| g.axes[k]).collect();
-                let at: Vec<_> = rows.iter().map(|r| r.at).collect();
-                let combos = xpos
-                    .is_none()
-                    .then(|| wrap.cell_offsets(&axes, &at, 1 << 20));
+                let combos = xpos.is_none().then(|| {
+                    let at: Vec<_> = rows.iter().map(|r| r.at).collect();
+                    wrap.cell_offsets(&axes, &at, 1 << 20)
+                });
                 GroupRows {
                     combos: combos.flatten(),
                     axes,
@@ -506,11 +506,10 @@ impl Window {
                 let offs = &t.offsets[k + r.start..k + r.end];
                 for (row, &d) in g.rows[r].iter().zip(offs) {
                     if d != OFF_AXIS {
-                        let (start, w) = ((center as isize + d) as usize, row.start);
                         push(Run {
-                            start,
+                            start: (center as isize + d) as usize,
                             len: 1,
-                            w,
+                            w: row.start,
                             lanes: 0,
                         });
                     }
