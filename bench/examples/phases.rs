@@ -1,4 +1,5 @@
-//! Wall time per void-and-cluster stage: `cargo run --release --example phases -- 128x128x64 2Dx1D`.
+//! Wall time per void-and-cluster stage: `cargo run --release --example phases -- 128x128x64 2Dx1D
+//! [runs [threads]]`.
 
 use std::time::Instant;
 
@@ -44,11 +45,13 @@ fn main() {
         .map(|d| d.parse().unwrap())
         .collect();
     let groups = args.get(1).map(|s| s.as_str()).unwrap_or("2Dx1D");
-    let cfg = VoidAndClusterBuilder::new(&dims)
+    let mut b = VoidAndClusterBuilder::new(&dims)
         .groups(AxisGroups::parse(groups).unwrap())
-        .seed(1)
-        .build()
-        .unwrap();
+        .seed(1);
+    if let Some(t) = args.get(3) {
+        b = b.threads(t.parse().unwrap());
+    }
+    let cfg = b.build().unwrap();
     for _ in 0..args.get(2).map(|r| r.parse().unwrap()).unwrap_or(1) {
         let now = Instant::now();
         let mut o = Stages {

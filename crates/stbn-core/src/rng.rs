@@ -40,13 +40,16 @@ impl SplitMix64 {
     /// Uniform in `0..n` (n > 0), by Lemire's multiply-shift with rejection: unbiased.
     pub fn below(&mut self, n: u64) -> u64 {
         debug_assert!(n > 0);
-        let threshold = n.wrapping_neg() % n;
-        loop {
-            let m = (self.next_u64() as u128) * (n as u128);
-            if (m as u64) >= threshold {
-                return (m >> 64) as u64;
+        let mut m = (self.next_u64() as u128) * (n as u128);
+        // The threshold 2^64 mod n is below n: only a low word under n needs it (the same
+        // draws as computing it every time, without the division).
+        if (m as u64) < n {
+            let threshold = n.wrapping_neg() % n;
+            while (m as u64) < threshold {
+                m = (self.next_u64() as u128) * (n as u128);
             }
         }
+        (m >> 64) as u64
     }
 
     /// Uniform in [0, 1) with 53 random bits.
@@ -78,6 +81,40 @@ mod tests {
             seen[r.below(5) as usize] += 1;
         }
         assert!(seen.iter().all(|&c| (850..1150).contains(&c)), "{seen:?}");
+    }
+
+    /// Lemire's method as first written: the threshold computed on every call.
+    fn below_slow(r: &mut SplitMix64, n: u64) -> u64 {
+        let threshold = n.wrapping_neg() % n;
+        loop {
+            let m = (r.next_u64() as u128) * (n as u128);
+            if (m as u64) >= threshold {
+                return (m >> 64) as u64;
+            }
+        }
+    }
+
+    /// Skipping the division changes no draw (masks and ranks stay the same bytes), also
+    /// where rejections are frequent (n just above 2^63 rejects almost half the draws).
+    #[test]
+    fn below_draws_as_the_division_every_time() {
+        for n in [
+            1u64,
+            2,
+            3,
+            5,
+            1000,
+            1 << 20,
+            (1 << 63) + 1,
+            (1 << 63) + 12345,
+            u64::MAX,
+        ] {
+            let (mut a, mut b) = (SplitMix64::new(n, 3), SplitMix64::new(n, 3));
+            for _ in 0..2000 {
+                assert_eq!(a.below(n), below_slow(&mut b, n), "n {n}");
+            }
+            assert_eq!(a.state(), b.state(), "same draws consumed, n {n}");
+        }
     }
 
     #[test]

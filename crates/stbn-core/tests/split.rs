@@ -29,6 +29,9 @@ fn cases() -> Vec<VoidAndClusterBuilder> {
         b(&[128, 2, 4], "2Dx1D").non_toroidal(2).sigma(&[0.3]),
         b(&[64, 4, 4, 2], "2Dx2D").sigma(&[20.0]),
         b(&[64, 1, 4], "2Dx1D"),
+        // Large enough for full batches, with picks whose windows meet now and then.
+        b(&[128, 32, 16], "2Dx1D"),
+        b(&[64, 8, 8, 8], "2Dx1Dx1D").sigma(&[2.5]),
     ]
 }
 

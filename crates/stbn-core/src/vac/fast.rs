@@ -18,7 +18,7 @@ use super::simd::{Isa, Job, Portable, dispatch};
 use super::tree::MinTree;
 use super::window::Window;
 use super::words::Words;
-use super::{Taken, split, tie_keys};
+use super::{Taken, split, tie_and_pattern};
 use crate::progress::proceed;
 use crate::{
     CoreError, Event, Observer, Phase, RankDomain, Ranks, ResumeState, VacState, VoidAndCluster,
@@ -61,7 +61,7 @@ impl VoidAndCluster {
             return Ok(Ranks::new(self.shape.clone(), vec![0], RankDomain::Global));
         }
         let win = Window::new(&self.shape, &self.kernel);
-        let tie = tie_keys(n, self.seed);
+        let (tie, pattern) = tie_and_pattern(n, ones, self.seed, resume.is_none());
         let split = Split::new(&self.shape, self.threads, win.rows());
         let (order, mut ranks) = if split.parts() == 2 {
             let mut resume = resume;
@@ -73,6 +73,7 @@ impl VoidAndCluster {
                 config: self,
                 win: &win,
                 tie: &tie,
+                pattern: &pattern,
                 split: &split,
                 ones,
                 resume: resume.as_ref(),
@@ -90,7 +91,7 @@ impl VoidAndCluster {
                     self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
                     (shared, ranks)
                 }
-                None => self.run_all(&win, &tie, ones, observer)?,
+                None => self.run_all(&win, &tie, &pattern, observer)?,
             };
             let order = phase1
                 .order
@@ -116,15 +117,17 @@ impl VoidAndCluster {
         &self,
         win: &Window,
         tie: &[u32],
-        ones: usize,
+        pattern: &[u32],
         observer: &mut dyn Observer,
     ) -> Result<(Phase1, Vec<u32>), CoreError> {
         let n = tie.len();
+        let ones = pattern.len();
         let relax_split = Split::new(&self.shape, self.threads, usize::MAX);
         let shared = split::Shared {
             config: self,
             win,
             tie,
+            pattern,
             split: &relax_split,
             ones,
             resume: None,

@@ -13,6 +13,7 @@
 //! [`VoidAndCluster::generate`](crate::VoidAndCluster::generate) is the fast one;
 //! [`reference::generate`] recomputes every energy from scratch at every step, for tests.
 
+mod batch;
 mod fast;
 mod neighbours;
 mod parts;
@@ -49,6 +50,39 @@ pub(crate) fn initial_cells(n: usize, ones: usize, seed: u64) -> Vec<u32> {
     let mut p = permutation(n, seed, PATTERN_STREAM);
     p.truncate(ones);
     p
+}
+
+/// Cells from which a run on more than this many starts compute the tie keys and the
+/// initial pattern on two threads.
+const TWO_THREAD_SEEDS: usize = 1 << 16;
+
+/// The tie keys and, if `pattern`, the initial pattern's cells in index order (in which
+/// their kernels are added with the fewest cache misses; the order changes no energy):
+/// on two threads for large shapes.
+pub(crate) fn tie_and_pattern(
+    n: usize,
+    ones: usize,
+    seed: u64,
+    pattern: bool,
+) -> (Vec<u32>, Vec<u32>) {
+    let cells = || {
+        if !pattern {
+            return Vec::new();
+        }
+        let mut on = vec![false; n];
+        for c in initial_cells(n, ones, seed) {
+            on[c as usize] = true;
+        }
+        (0..n as u32).filter(|&c| on[c as usize]).collect()
+    };
+    if n < TWO_THREAD_SEEDS {
+        return (tie_keys(n, seed), cells());
+    }
+    std::thread::scope(|s| {
+        let p = s.spawn(cells);
+        let tie = tie_keys(n, seed);
+        (tie, p.join().expect("the pattern's thread panicked"))
+    })
 }
 
 /// Cells given ranks `first..`, in rank order, not yet written into the ranks: appending

@@ -1,7 +1,8 @@
 //! One search on two threads: each thread owns the leaf blocks of alternate rows, keeps its
 //! own copy of the words and its own trees over the blocks it owns, and applies only the
-//! runs of an update that fall in them. Every step the two trade their best candidates
-//! and both take the better one, so the ranks are exactly those of one thread.
+//! runs of an update that fall in them. The searches trade their best few candidates once
+//! per batch of steps and both take the same ones ([`super::batch`]; the relaxation trades
+//! its single best every step), so the ranks are exactly those of one thread.
 //!
 //! A row (the cells that share every coordinate but x) belongs to the part given by the
 //! parity of its coordinates' sum, so an XY window's rows, a Z line's cells and a ZW
@@ -13,13 +14,22 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use super::tree::LEAF;
 use crate::{CoreError, Shape};
 
-/// Below this many cells a search stays on one thread (the trades would cost more than
+/// Below this many cells a search stays on one thread (the batches would cost more than
 /// the halved updates save).
 pub(super) const MIN_SPLIT_CELLS: usize = 1 << 17;
 
-/// Below this many rows per update a search stays on one thread: each thread would save
-/// less than the ~150 ns a trade between two cores costs (measured on the 2-core machine).
+/// Below this many rows per update a search stays on one thread: each part's pops and
+/// merges of a batch ([`super::batch`]) cost more than half an update saves. Measured on
+/// the 2-core machine: 32×32×16×16 2Dx2D (≈ 180 rows) gains, 1024×1024 2D (13) loses.
 pub(super) const MIN_SPLIT_ROWS: usize = 64;
+
+/// From this many cells, updates of [`MIN_WIDE_ROWS`] rows already gain: an update's
+/// cache misses grow with the shape (128×128×64 2Dx1D, 25 rows, and 64×64×16×16
+/// 2Dx1Dx1D gain 10–15 %; 128×128×32 2Dx1D neither gains nor loses).
+const WIDE_CELLS: usize = 1 << 20;
+
+/// See [`WIDE_CELLS`].
+const MIN_WIDE_ROWS: usize = 24;
 
 /// Spins on a trade before yielding the core to another thread.
 const SPINS: u32 = 1 << 12;
@@ -66,7 +76,7 @@ impl Split {
     /// Two parts when the shape's rows are whole blocks and its other axes even (so that
     /// wrapping keeps a row's parity) and either `threads` is `Some(2 or more)` or, unset,
     /// the machine has two cores to spare, the shape is large and an update visits at least
-    /// [`MIN_SPLIT_ROWS`] rows (`rows`); else one.
+    /// [`MIN_SPLIT_ROWS`] rows (`rows`; fewer on the largest shapes); else one.
     pub(super) fn new(shape: &Shape, threads: Option<usize>, rows: usize) -> Self {
         let dims = shape.dims();
         let cells = shape.cells();
@@ -77,7 +87,7 @@ impl Split {
                 rayon::current_thread_index().is_none()
                     && rayon::current_num_threads() >= 2
                     && cells >= MIN_SPLIT_CELLS
-                    && rows >= MIN_SPLIT_ROWS
+                    && (rows >= MIN_SPLIT_ROWS || (cells >= WIDE_CELLS && rows >= MIN_WIDE_ROWS))
             }
         };
         let two = wanted
@@ -127,15 +137,29 @@ impl Split {
     }
 }
 
+/// Candidates each part offers per batch of steps ([`super::batch`]).
+pub(super) const BATCH: usize = 16;
+
+/// Words a part publishes per round: a batch of candidates, their count and a command.
+const SLOT_WORDS: usize = BATCH + 2;
+
 /// What one part publishes for one round, padded to its own cache lines.
 #[repr(align(128))]
-#[derive(Default)]
 struct Slot {
     /// The last round published.
     round: AtomicU64,
-    /// Two words per round, double-buffered by the round's parity: a part can be at most
+    /// The round's words, double-buffered by the round's parity: a part can be at most
     /// one round ahead of the other, so the buffer being read is never overwritten.
-    value: [[AtomicU64; 2]; 2],
+    value: [[AtomicU64; SLOT_WORDS]; 2],
+}
+
+impl Default for Slot {
+    fn default() -> Self {
+        Self {
+            round: AtomicU64::new(0),
+            value: std::array::from_fn(|_| std::array::from_fn(|_| AtomicU64::new(0))),
+        }
+    }
 }
 
 /// The meeting point of the two parts.
@@ -201,7 +225,7 @@ impl<'a> Link<'a> {
     /// Publishes `mine` for the next round and waits for the other part's words (none
     /// alone).
     #[inline(always)]
-    fn trade(&mut self, mine: [u64; 2]) -> Result<Option<[u64; 2]>, CoreError> {
+    fn trade<const M: usize>(&mut self, mine: [u64; M]) -> Result<Option<[u64; M]>, CoreError> {
         let Some(ex) = self.ex else {
             return Ok(None);
         };
@@ -209,8 +233,9 @@ impl<'a> Link<'a> {
         let r = self.round;
         let p = (r & 1) as usize;
         let slot = &ex.slots[self.me];
-        slot.value[p][0].store(mine[0], Ordering::Relaxed);
-        slot.value[p][1].store(mine[1], Ordering::Relaxed);
+        for (v, &w) in slot.value[p].iter().zip(&mine) {
+            v.store(w, Ordering::Relaxed);
+        }
         slot.round.store(r, Ordering::Release);
         let other = &ex.slots[1 - self.me];
         let mut spins = 0u32;
@@ -225,10 +250,40 @@ impl<'a> Link<'a> {
                 std::thread::yield_now();
             }
         }
-        Ok(Some([
-            other.value[p][0].load(Ordering::Relaxed),
-            other.value[p][1].load(Ordering::Relaxed),
-        ]))
+        Ok(Some(std::array::from_fn(|i| {
+            other.value[p][i].load(Ordering::Relaxed)
+        })))
+    }
+
+    /// Publishes this part's candidates (at most [`BATCH`]) and returns the other part's
+    /// (none alone) in `theirs`, with their count.
+    #[inline(always)]
+    pub(super) fn trade_list(
+        &mut self,
+        mine: &[Candidate],
+        theirs: &mut [Candidate; BATCH],
+    ) -> Result<usize, CoreError> {
+        let mut words = [0u64; SLOT_WORDS];
+        words[0] = mine.len() as u64;
+        for (w, &(k, c)) in words[1..].iter_mut().zip(mine) {
+            *w = (u64::from(k) << 32) | c as u64;
+        }
+        let Some(got) = self.trade(words)? else {
+            return Ok(0);
+        };
+        let count = (got[0] as usize).min(BATCH);
+        for (t, &w) in theirs.iter_mut().zip(&got[1..=count]) {
+            *t = ((w >> 32) as u32, (w & u64::from(u32::MAX)) as usize);
+        }
+        Ok(count)
+    }
+
+    /// The leader's `command` on both parts.
+    pub(super) fn command(&mut self, command: u64) -> Result<u64, CoreError> {
+        Ok(match self.trade([command])? {
+            Some([theirs]) if self.me != 0 => theirs,
+            _ => command,
+        })
     }
 
     /// The better of this part's best candidate and the other's, ordered as the trees
@@ -271,7 +326,7 @@ impl<'a> Link<'a> {
 
 /// The better of two candidates: the smaller key, equal keys by the smaller `tie ^ flip`.
 #[inline(always)]
-fn better(a: Candidate, b: Candidate, flip: u32, tie: &[u32]) -> Candidate {
+pub(super) fn better(a: Candidate, b: Candidate, flip: u32, tie: &[u32]) -> Candidate {
     if a.0 != b.0 {
         return if a.0 < b.0 { a } else { b };
     }

@@ -3,7 +3,7 @@
 
 use super::parts::Part;
 use super::simd::Isa;
-use super::tree::{Cells, FLAG, MinTree};
+use super::tree::{Cells, FLAG, LEAF, MinTree};
 use super::window::{Scratch, Window};
 use super::words::{Marking, Marks, Words};
 
@@ -177,6 +177,39 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         for &b in &self.marks.dirty {
             self.tree.refresh_grown(isa, b as usize, at);
         }
+    }
+
+    /// Takes `cell` out of the candidates without its update (its key only grows), so that
+    /// the tree's root is the next best of the present keys.
+    #[inline(always)]
+    pub(super) fn pop(&mut self, cell: usize) {
+        let words = self.words.all_mut();
+        if CLUSTER {
+            words[cell] &= !FLAG;
+        } else {
+            words[cell] |= FLAG;
+        }
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        self.tree.refresh_grown(self.isa, cell / LEAF, at);
+    }
+
+    /// Undoes [`Search::pop`] of `cell`.
+    #[inline(always)]
+    pub(super) fn unpop(&mut self, cell: usize) {
+        let words = self.words.all_mut();
+        if CLUSTER {
+            words[cell] |= FLAG;
+        } else {
+            words[cell] &= !FLAG;
+        }
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        self.tree.refresh_shrunk(self.isa, cell / LEAF, at);
     }
 
     /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.

@@ -1,5 +1,5 @@
-//! A search split between two threads ([`super::parts`]): relaxation and phases 1 to 3 as
-//! each part runs them, in step with the other. The leading part talks to the observer,
+//! A search split between two threads ([`super::parts`]): relaxation step by step and
+//! phases 1 to 3 in batches of steps ([`super::batch`]), each part in step with the other. The leading part talks to the observer,
 //! keeps the removal order and the ranks, and gathers the other part's words for a state.
 //! Phase 1 runs before phase 2 here (both cores are busy with each phase).
 
@@ -11,7 +11,7 @@ use super::simd::{Isa, Job, dispatch};
 use super::tree::MinTree;
 use super::window::Window;
 use super::words::Words;
-use super::{Taken, initial_cells, relax_limit};
+use super::{Taken, batch, relax_limit};
 use crate::progress::proceed;
 use crate::{CoreError, Event, Observer, Phase, ResumeState, VacState, VoidAndCluster};
 
@@ -115,6 +115,8 @@ pub(super) struct Shared<'a> {
     pub(super) config: &'a VoidAndCluster,
     pub(super) win: &'a Window,
     pub(super) tie: &'a [u32],
+    /// The initial pattern's cells in index order (empty when resuming).
+    pub(super) pattern: &'a [u32],
     pub(super) split: &'a Split,
     pub(super) ones: usize,
     /// The state to continue from, if resuming.
@@ -279,13 +281,12 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
     #[inline(always)]
     fn relax(&mut self, link: &mut Link<'_>) -> Result<Relax<'a, I>, CoreError> {
         let (s, isa, part, n) = (self.s, self.isa, self.part, self.n);
-        let pattern = initial_cells(n, s.ones, s.config.seed);
         let words = Words::with_kernels(
             isa,
             s.win,
             part,
             n,
-            pattern.iter().map(|&c| c as usize),
+            s.pattern.iter().map(|&c| c as usize),
             true,
         );
         let mut st = Relax::new(isa, part, s.win, s.tie, words);
@@ -315,34 +316,34 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         from: usize,
         phase2: &Words,
     ) -> Result<(), CoreError> {
-        let tie = self.s.tie;
-        for k in from..self.s.ones {
-            let command = if k % REPORT_EVERY == 0 {
-                self.command(k)?
-            } else {
-                0
-            };
-            let ((key, c), command) = link.best(search.best(), command, u32::MAX, tie)?;
-            if command == SEND_STATE {
-                let words = self.gather(vec![search.words.all(), phase2.all()])?;
-                if let Some(mut w) = words {
-                    let l = self.lead().expect("the leader gathers");
-                    let state = VacState {
-                        order: l.order.clone(),
-                        words: w.pop().expect("two arrays"),
-                        phase1: w.pop().expect("two arrays"),
-                        ranks: l.ranks.clone(),
-                        next_rank: self.s.ones as u64,
-                        second_half: false,
-                    };
-                    self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+        let ones = self.s.ones;
+        let mut steps = Steps::default();
+        let mut k = from;
+        while k < ones {
+            if k.is_multiple_of(REPORT_EVERY) {
+                let command = self.command(k)?;
+                if link.command(command)? == SEND_STATE {
+                    let words = self.gather(vec![search.words.all(), phase2.all()])?;
+                    if let Some(mut w) = words {
+                        let l = self.lead().expect("the leader gathers");
+                        let state = VacState {
+                            order: l.order.clone(),
+                            words: w.pop().expect("two arrays"),
+                            phase1: w.pop().expect("two arrays"),
+                            ranks: l.ranks.clone(),
+                            next_rank: self.s.ones as u64,
+                            second_half: false,
+                        };
+                        self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+                    }
                 }
             }
-            assert!(key != u32::MAX, "a candidate remains while ranks do");
+            let end = ones.min(next_report(k));
+            let cells = steps.take(&mut search, link, end - k, self.s.tie)?;
             if let Some(l) = self.lead() {
-                l.order.push(c as u32);
+                l.order.extend_from_slice(cells);
             }
-            search.take(c);
+            k += cells.len();
         }
         Ok(())
     }
@@ -356,13 +357,15 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         from: usize,
         mut second_half: bool,
     ) -> Result<(), CoreError> {
-        let (n, tie) = (self.n, self.s.tie);
+        let n = self.n;
         let half = n / 2;
         let non_toroidal = self.s.config.shape.toroidal().iter().any(|t| !t);
         if second_half {
             self.tell(Event::Phase(Phase::SecondHalf))?;
         }
-        for rank in from..n {
+        let mut steps = Steps::default();
+        let mut rank = from;
+        while rank < n {
             if !second_half && rank >= half {
                 second_half = true;
                 self.tell(Event::Phase(Phase::SecondHalf))?;
@@ -384,7 +387,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
                     search.shift(&offset);
                 }
             }
-            let command = if rank % REPORT_EVERY == 0 {
+            if rank.is_multiple_of(REPORT_EVERY) {
                 let c = self.command(rank)?;
                 if let Some(l) = self.lead() {
                     l.taken.flush(&mut l.ranks);
@@ -392,35 +395,64 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
                         proceed(l.observer.event(Event::Snapshot { ranks: &l.ranks }))?;
                     }
                 }
-                c
-            } else {
-                0
-            };
-            let ((key, v), command) = link.best(search.best(), command, 0, tie)?;
-            if command == SEND_STATE
-                && let Some(mut w) = self.gather(vec![search.words.all()])?
-            {
-                let l = self.lead().expect("the leader gathers");
-                let state = VacState {
-                    order: l.order.clone(),
-                    phase1: Vec::new(),
-                    words: w.pop().expect("one array"),
-                    ranks: l.ranks.clone(),
-                    next_rank: rank as u64,
-                    second_half,
-                };
-                self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+                if link.command(c)? == SEND_STATE
+                    && let Some(mut w) = self.gather(vec![search.words.all()])?
+                {
+                    let l = self.lead().expect("the leader gathers");
+                    let state = VacState {
+                        order: l.order.clone(),
+                        phase1: Vec::new(),
+                        words: w.pop().expect("one array"),
+                        ranks: l.ranks.clone(),
+                        next_rank: rank as u64,
+                        second_half,
+                    };
+                    self.tell(Event::State(ResumeState::VoidAndCluster(state)))?;
+                }
             }
-            assert!(key != u32::MAX, "a candidate remains while ranks do");
+            let end = n.min(next_report(rank));
+            let end = if second_half { end } else { end.min(half) };
+            let cells = steps.take(&mut search, link, end - rank, self.s.tie)?;
             if let Some(l) = self.lead() {
-                l.taken.push(v);
+                for &c in cells {
+                    l.taken.push(c as usize);
+                }
             }
-            search.take(v);
+            rank += cells.len();
         }
         if let Some(l) = self.lead() {
             l.taken.flush(&mut l.ranks);
         }
         Ok(())
+    }
+}
+
+/// The first report point after step `k`.
+fn next_report(k: usize) -> usize {
+    (k / REPORT_EVERY + 1) * REPORT_EVERY
+}
+
+/// The cells of one batch of steps, and scratch for the next.
+#[derive(Default)]
+struct Steps {
+    cells: Vec<u32>,
+    picks: batch::Picks,
+}
+
+impl Steps {
+    /// Takes the next batch of at most `limit` steps (at least one) and returns its cells.
+    #[inline(always)]
+    fn take<I: Isa, const CLUSTER: bool>(
+        &mut self,
+        search: &mut Search<'_, I, CLUSTER>,
+        link: &mut Link<'_>,
+        limit: usize,
+        tie: &[u32],
+    ) -> Result<&[u32], CoreError> {
+        self.cells.clear();
+        batch::step(search, link, limit, tie, &mut self.cells, &mut self.picks)?;
+        assert!(!self.cells.is_empty(), "a candidate remains while ranks do");
+        Ok(&self.cells)
     }
 }
 

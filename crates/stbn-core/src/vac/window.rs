@@ -9,9 +9,14 @@
 //! adds 0 to the cells after the row, which changes nothing, so energy arrays carry
 //! [`SLACK`] spare cells at their end.
 
+mod reach;
+mod wrapping;
+
+pub(crate) use reach::Coords;
+
 use super::parts::Part;
 use super::simd::{Isa, LANES};
-use super::wrap::{Combos, OFF_AXIS, WrapTable};
+use super::wrap::{Combos, WrapTable};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
 
@@ -47,6 +52,8 @@ struct Row {
 struct GroupRows {
     /// The group's axes other than x.
     axes: Vec<usize>,
+    /// Bit `a` set for every axis `a` of the group, x included.
+    mask: u32,
     /// Whether the group contains x; if not, each row is a single cell at the centre's x.
     has_x: bool,
     x_lo: isize,
@@ -69,6 +76,7 @@ struct GroupRows {
 pub(crate) struct Window {
     ndim: usize,
     dims: [usize; MAX_AXES],
+    strides: [usize; MAX_AXES],
     toroidal: [bool; MAX_AXES],
     /// Smallest offset and number of offsets kept along each axis.
     span: [(isize, usize); MAX_AXES],
@@ -209,6 +217,7 @@ impl Window {
                     wrap.cell_offsets(&axes, &at, 1 << 20)
                 });
                 GroupRows {
+                    mask: g.axes.iter().map(|&a| 1u32 << a).sum(),
                     combos: combos.flatten(),
                     axes,
                     has_x: xpos.is_some(),
@@ -224,6 +233,7 @@ impl Window {
         Self {
             ndim,
             dims,
+            strides,
             toroidal,
             span,
             wrap,
@@ -238,7 +248,7 @@ impl Window {
 
     /// Coordinates of cell `i`.
     #[inline(always)]
-    fn coords(&self, i: usize) -> [isize; MAX_AXES] {
+    pub(crate) fn coords(&self, i: usize) -> [isize; MAX_AXES] {
         let mut c = [0isize; MAX_AXES];
         let mut rest = i;
         if let Some(shift) = &self.shifts {
@@ -471,113 +481,6 @@ impl Window {
             let (lo, len) = self.span[a];
             c[a] + lo >= 0 && c[a] + lo + len as isize <= self.dims[a] as isize
         })
-    }
-
-    /// [`Window::plan`] for the groups whose window leaves the shape on some axis.
-    #[cold]
-    #[inline(never)]
-    fn plan_wrapping(
-        &self,
-        isa: impl Isa,
-        f: &[u32],
-        center: usize,
-        c: &[isize; MAX_AXES],
-        parity: Option<usize>,
-        scratch: &mut Scratch,
-    ) {
-        // Where each axis's offsets for this centre start in the wrap table.
-        let mut at = [0usize; MAX_AXES];
-        for a in 1..self.ndim {
-            at[a] = self.wrap.start(a, c[a] as usize);
-        }
-        let runs = &mut scratch.runs;
-        let mut push = |run: Run| {
-            isa.prefetch(&f[run.start]);
-            runs.push(run);
-        };
-        let nx = self.dims[0] as isize;
-        for g in &self.groups {
-            if self.rows_fixed(g, c) {
-                continue; // planned by the caller
-            }
-            if let Some(t) = &g.combos {
-                let k = self.wrap.combo(t, &g.axes, c) * g.rows.len();
-                let r = g.range(parity);
-                let offs = &t.offsets[k + r.start..k + r.end];
-                for (row, &d) in g.rows[r].iter().zip(offs) {
-                    if d != OFF_AXIS {
-                        push(Run {
-                            start: (center as isize + d) as usize,
-                            len: 1,
-                            w: row.start,
-                            lanes: 0,
-                        });
-                    }
-                }
-                continue;
-            }
-            'rows: for row in &g.rows[g.range(parity)] {
-                let mut base = center as isize;
-                for (j, &a) in g.axes.iter().enumerate() {
-                    let d = self.wrap.offset(at[a] + row.at[j] as usize);
-                    if d == OFF_AXIS {
-                        continue 'rows;
-                    }
-                    base += d;
-                }
-                if !g.has_x {
-                    push(Run {
-                        start: base as usize,
-                        len: 1,
-                        w: row.start,
-                        lanes: 0,
-                    });
-                    continue;
-                }
-                let x0 = c[0] + g.x_lo;
-                let x1 = x0 + g.x_len as isize; // exclusive
-                let row0 = base - c[0]; // the row's cell at x = 0
-                if x0 >= 0 && x1 <= nx {
-                    push(Run {
-                        start: (row0 + x0) as usize,
-                        len: g.x_len,
-                        w: row.start,
-                        lanes: g.x_pad,
-                    });
-                    continue;
-                }
-                // Middle part, inside the axis.
-                let m0 = x0.max(0);
-                let m1 = x1.min(nx);
-                if m1 > m0 {
-                    push(Run {
-                        start: (row0 + m0) as usize,
-                        len: (m1 - m0) as usize,
-                        w: row.start + (m0 - x0) as usize,
-                        lanes: 0,
-                    });
-                }
-                if self.toroidal[0] {
-                    let row0 = row0 as usize;
-                    if x0 < 0 {
-                        push(Run {
-                            start: row0 + (nx + x0) as usize,
-                            len: (-x0) as usize,
-                            w: row.start,
-                            lanes: 0,
-                        });
-                    }
-                    if x1 > nx {
-                        push(Run {
-                            start: row0,
-                            len: (x1 - nx) as usize,
-                            w: row.start + (nx - x0) as usize,
-                            lanes: 0,
-                        });
-                    }
-                }
-            }
-        }
     }
 }
 

@@ -1,0 +1,98 @@
+//! Batches of a split search's steps. Each part takes its best few candidates out of its
+//! tree, the two trade them once, and both take the longest run of the merged order in
+//! which no earlier pick's window reaches a later pick: an update only raises the keys
+//! inside its window, so that run is exactly the next steps of one thread, for one trade
+//! instead of one per step.
+
+use super::parts::{BATCH, Candidate, Link, better};
+use super::search::Search;
+use super::simd::Isa;
+use super::window::Coords;
+use crate::{CoreError, MAX_AXES};
+
+/// The batch's picks so far: coordinates and [`super::window::Window::lines`].
+#[derive(Default)]
+pub(super) struct Picks {
+    coords: Vec<Coords>,
+    lines: Vec<[u32; MAX_AXES]>,
+}
+
+impl Picks {
+    fn clear(&mut self) {
+        self.coords.clear();
+        self.lines.clear();
+    }
+}
+
+/// Takes the next steps of a split search, at most `limit` (at least one while candidates
+/// remain), appending their cells to `out` in order.
+#[inline(always)]
+pub(super) fn step<I: Isa, const CLUSTER: bool>(
+    search: &mut Search<'_, I, CLUSTER>,
+    link: &mut Link<'_>,
+    limit: usize,
+    tie: &[u32],
+    out: &mut Vec<u32>,
+    picks: &mut Picks,
+) -> Result<(), CoreError> {
+    let k = limit.min(BATCH);
+    let mut mine = [(u32::MAX, 0usize); BATCH];
+    let mut m = 0;
+    while m < k {
+        let (key, c) = search.best();
+        if key == u32::MAX {
+            break;
+        }
+        mine[m] = (key, c);
+        m += 1;
+        search.pop(c);
+    }
+    let mut theirs = [(u32::MAX, 0usize); BATCH];
+    let t = link.trade_list(&mine[..m], &mut theirs)?;
+    // A full list may go on beyond what it shows: the merge stops where it ends.
+    let (full_m, full_t) = (m == k, t == k);
+    let flip = Search::<I, CLUSTER>::FLIP;
+    let win = search.win;
+    let start = out.len();
+    picks.clear();
+    let (mut i, mut j) = (0, 0);
+    while out.len() - start < limit {
+        let (a, b) = ((i < m).then(|| mine[i]), (j < t).then(|| theirs[j]));
+        if (a.is_none() && full_m) || (b.is_none() && full_t) {
+            break;
+        }
+        let (pick, own): (Candidate, bool) = match (a, b) {
+            (Some(a), Some(b)) => {
+                let best = better(a, b, flip, tie);
+                (best, best == a)
+            }
+            (Some(a), None) => (a, true),
+            (None, Some(b)) => (b, false),
+            (None, None) => break,
+        };
+        let at = win.coords(pick.1);
+        let lines = win.lines(&at);
+        let groups = win.group_count();
+        let near = picks.lines.iter().zip(&picks.coords).any(|(l, p)| {
+            l[..groups].iter().zip(&lines).any(|(a, b)| a == b) && win.reaches(p, &at)
+        });
+        if near {
+            break;
+        }
+        picks.coords.push(at);
+        picks.lines.push(lines);
+        out.push(pick.1 as u32);
+        if own {
+            i += 1;
+        } else {
+            j += 1;
+        }
+    }
+    for &(_, c) in mine[i..m].iter().rev() {
+        search.unpop(c);
+    }
+    for &c in &out[start..] {
+        search.take(c as usize);
+    }
+    Ok(())
+}
