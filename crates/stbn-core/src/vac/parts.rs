@@ -31,8 +31,10 @@ const WIDE_CELLS: usize = 1 << 20;
 /// See [`WIDE_CELLS`].
 const MIN_WIDE_ROWS: usize = 24;
 
-/// Spins on a trade before yielding the core to another thread.
-const SPINS: u32 = 1 << 12;
+/// Spins on a trade before yielding the core to another thread: few, so that a part
+/// whose partner was descheduled (or shares its core) gives the core back soon; a batch's
+/// imbalance between the parts is mostly well under this.
+const SPINS: u32 = 1 << 8;
 
 /// Which part owns each leaf block; one part owns everything when the search is not split.
 #[derive(Debug)]
@@ -143,21 +145,40 @@ pub(super) const BATCH: usize = 16;
 /// Words a part publishes per round: a batch of candidates, their count and a command.
 const SLOT_WORDS: usize = BATCH + 2;
 
+/// Words of a round that share the cache line of `round` (a step's trade), per parity.
+const HEAD: usize = 2;
+
 /// What one part publishes for one round, padded to its own cache lines.
 #[repr(align(128))]
 struct Slot {
     /// The last round published.
     round: AtomicU64,
-    /// The round's words, double-buffered by the round's parity: a part can be at most
-    /// one round ahead of the other, so the buffer being read is never overwritten.
-    value: [[AtomicU64; SLOT_WORDS]; 2],
+    /// The round's first words, double-buffered by the round's parity: a part can be at
+    /// most one round ahead of the other, so the buffer being read is never overwritten.
+    /// On the line of `round`, so that a step's trade moves one line.
+    head: [[AtomicU64; HEAD]; 2],
+    /// The rest of a batch's words, as `head`.
+    tail: [[AtomicU64; SLOT_WORDS - HEAD]; 2],
+}
+
+impl Slot {
+    /// Word `i` of the buffer of parity `p`.
+    #[inline(always)]
+    fn word(&self, p: usize, i: usize) -> &AtomicU64 {
+        if i < HEAD {
+            &self.head[p][i]
+        } else {
+            &self.tail[p][i - HEAD]
+        }
+    }
 }
 
 impl Default for Slot {
     fn default() -> Self {
         Self {
             round: AtomicU64::new(0),
-            value: std::array::from_fn(|_| std::array::from_fn(|_| AtomicU64::new(0))),
+            head: std::array::from_fn(|_| std::array::from_fn(|_| AtomicU64::new(0))),
+            tail: std::array::from_fn(|_| std::array::from_fn(|_| AtomicU64::new(0))),
         }
     }
 }
@@ -233,8 +254,8 @@ impl<'a> Link<'a> {
         let r = self.round;
         let p = (r & 1) as usize;
         let slot = &ex.slots[self.me];
-        for (v, &w) in slot.value[p].iter().zip(&mine) {
-            v.store(w, Ordering::Relaxed);
+        for (i, &w) in mine.iter().enumerate() {
+            slot.word(p, i).store(w, Ordering::Relaxed);
         }
         slot.round.store(r, Ordering::Release);
         let other = &ex.slots[1 - self.me];
@@ -251,7 +272,7 @@ impl<'a> Link<'a> {
             }
         }
         Ok(Some(std::array::from_fn(|i| {
-            other.value[p][i].load(Ordering::Relaxed)
+            other.word(p, i).load(Ordering::Relaxed)
         })))
     }
 
