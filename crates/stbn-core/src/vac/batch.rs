@@ -10,9 +10,33 @@ use super::simd::Isa;
 use super::window::Coords;
 use crate::{CoreError, MAX_AXES};
 
+/// The cells of one batch of steps, and scratch for the next.
+#[derive(Default)]
+pub(super) struct Steps {
+    cells: Vec<u32>,
+    picks: Picks,
+}
+
+impl Steps {
+    /// Takes the next batch of at most `limit` steps (at least one) and returns its cells.
+    #[inline(always)]
+    pub(super) fn take<I: Isa, const CLUSTER: bool>(
+        &mut self,
+        search: &mut Search<'_, I, CLUSTER>,
+        link: &mut Link<'_>,
+        limit: usize,
+        tie: &[u32],
+    ) -> Result<&[u32], CoreError> {
+        self.cells.clear();
+        step(search, link, limit, tie, &mut self.cells, &mut self.picks)?;
+        assert!(!self.cells.is_empty(), "a candidate remains while ranks do");
+        Ok(&self.cells)
+    }
+}
+
 /// The batch's picks so far: coordinates and [`super::window::Window::lines`].
 #[derive(Default)]
-pub(super) struct Picks {
+struct Picks {
     coords: Vec<Coords>,
     lines: Vec<[u32; MAX_AXES]>,
 }
@@ -27,7 +51,7 @@ impl Picks {
 /// Takes the next steps of a split search, at most `limit` (at least one while candidates
 /// remain), appending their cells to `out` in order.
 #[inline(always)]
-pub(super) fn step<I: Isa, const CLUSTER: bool>(
+fn step<I: Isa, const CLUSTER: bool>(
     search: &mut Search<'_, I, CLUSTER>,
     link: &mut Link<'_>,
     limit: usize,
@@ -53,6 +77,7 @@ pub(super) fn step<I: Isa, const CLUSTER: bool>(
     let (full_m, full_t) = (m == k, t == k);
     let flip = Search::<I, CLUSTER>::FLIP;
     let win = search.win;
+    let groups = win.group_count();
     let start = out.len();
     picks.clear();
     let (mut i, mut j) = (0, 0);
@@ -72,7 +97,6 @@ pub(super) fn step<I: Isa, const CLUSTER: bool>(
         };
         let at = win.coords(pick.1);
         let lines = win.lines(&at);
-        let groups = win.group_count();
         let near = picks.lines.iter().zip(&picks.coords).any(|(l, p)| {
             l[..groups].iter().zip(&lines).any(|(a, b)| a == b) && win.reaches(p, &at)
         });

@@ -52,8 +52,7 @@ pub(crate) fn initial_cells(n: usize, ones: usize, seed: u64) -> Vec<u32> {
     p
 }
 
-/// Cells from which a run on more than this many starts compute the tie keys and the
-/// initial pattern on two threads.
+/// From this many cells, the tie keys and the initial pattern are drawn on two threads.
 const TWO_THREAD_SEEDS: usize = 1 << 16;
 
 /// The tie keys and, if `pattern`, the initial pattern's cells in index order (in which

@@ -161,12 +161,11 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
             tree: &self.tree,
         };
         let (isa, part) = (self.isa, self.part);
+        Self::set_taken(words, cell, true);
         if CLUSTER {
-            words[cell] &= !FLAG;
             self.win
                 .apply::<false>(isa, part, words, cell, &mut self.scratch, &mut mark);
         } else {
-            words[cell] |= FLAG;
             self.win
                 .apply::<true>(isa, part, words, cell, &mut self.scratch, &mut mark);
         }
@@ -179,16 +178,23 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         }
     }
 
+    /// Marks `cell` taken by this search (`taken`: turned on by the void search, off by
+    /// the cluster search) or not.
+    #[inline(always)]
+    fn set_taken(words: &mut [u32], cell: usize, taken: bool) {
+        if taken != CLUSTER {
+            words[cell] |= FLAG;
+        } else {
+            words[cell] &= !FLAG;
+        }
+    }
+
     /// Takes `cell` out of the candidates without its update (its key only grows), so that
     /// the tree's root is the next best of the present keys.
     #[inline(always)]
     pub(super) fn pop(&mut self, cell: usize) {
         let words = self.words.all_mut();
-        if CLUSTER {
-            words[cell] &= !FLAG;
-        } else {
-            words[cell] |= FLAG;
-        }
+        Self::set_taken(words, cell, true);
         let at = Cells {
             words,
             tie: self.tie,
@@ -200,11 +206,7 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
     #[inline(always)]
     pub(super) fn unpop(&mut self, cell: usize) {
         let words = self.words.all_mut();
-        if CLUSTER {
-            words[cell] |= FLAG;
-        } else {
-            words[cell] &= !FLAG;
-        }
+        Self::set_taken(words, cell, false);
         let at = Cells {
             words,
             tie: self.tie,

@@ -317,7 +317,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         phase2: &Words,
     ) -> Result<(), CoreError> {
         let ones = self.s.ones;
-        let mut steps = Steps::default();
+        let mut steps = batch::Steps::default();
         let mut k = from;
         while k < ones {
             if k.is_multiple_of(REPORT_EVERY) {
@@ -363,7 +363,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         if second_half {
             self.tell(Event::Phase(Phase::SecondHalf))?;
         }
-        let mut steps = Steps::default();
+        let mut steps = batch::Steps::default();
         let mut rank = from;
         while rank < n {
             if !second_half && rank >= half {
@@ -430,30 +430,6 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
 /// The first report point after step `k`.
 fn next_report(k: usize) -> usize {
     (k / REPORT_EVERY + 1) * REPORT_EVERY
-}
-
-/// The cells of one batch of steps, and scratch for the next.
-#[derive(Default)]
-struct Steps {
-    cells: Vec<u32>,
-    picks: batch::Picks,
-}
-
-impl Steps {
-    /// Takes the next batch of at most `limit` steps (at least one) and returns its cells.
-    #[inline(always)]
-    fn take<I: Isa, const CLUSTER: bool>(
-        &mut self,
-        search: &mut Search<'_, I, CLUSTER>,
-        link: &mut Link<'_>,
-        limit: usize,
-        tie: &[u32],
-    ) -> Result<&[u32], CoreError> {
-        self.cells.clear();
-        batch::step(search, link, limit, tie, &mut self.cells, &mut self.picks)?;
-        assert!(!self.cells.is_empty(), "a candidate remains while ranks do");
-        Ok(&self.cells)
-    }
 }
 
 /// Energy of every cell `part` owns with every cell on (the total phase 3 needs on
