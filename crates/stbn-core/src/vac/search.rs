@@ -86,6 +86,9 @@ impl<'a, I: Isa> Relax<'a, I> {
         for &b in &marks.touched {
             shrink.refresh_shrunk(self.isa, b as usize, at);
         }
+        for &c in &marks.cells {
+            shrink.offer(c as usize, at);
+        }
     }
 }
 

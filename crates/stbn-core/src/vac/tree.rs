@@ -144,14 +144,27 @@ impl MinTree {
     #[inline(always)]
     pub(crate) fn refresh_shrunk(&mut self, isa: impl Isa, b: usize, at: Cells<'_>) {
         let (k, a) = scan_block(isa, at, self.flip, self.cells, b);
+        self.lift(b, k, a, at.tie);
+    }
+
+    /// Repairs the tree after the key of `cell` alone in its block shrank: the block's new
+    /// winner is the old one or `cell`, so no rescan is needed.
+    #[inline(always)]
+    pub(crate) fn offer(&mut self, cell: usize, at: Cells<'_>) {
+        let k = at.words[cell] ^ self.flip;
+        if k < FLAG {
+            self.lift(cell / LEAF, k, cell as u32, at.tie);
+        }
+    }
+
+    /// Puts candidate `(k, a)` of leaf block `b` into every node it now wins.
+    #[inline(always)]
+    fn lift(&mut self, b: usize, k: u32, a: u32, tie: &[u32]) {
         let mut idx = b;
         for level in &mut self.levels {
             let (old_k, old_a) = (level.key[idx], level.arg[idx]);
             let beats = k < old_k
-                || (k == old_k
-                    && k != u32::MAX
-                    && a != old_a
-                    && before(at.tie, self.flip, a, old_a));
+                || (k == old_k && k != u32::MAX && a != old_a && before(tie, self.flip, a, old_a));
             if !beats {
                 return;
             }
@@ -281,8 +294,10 @@ mod tests {
                 let grow = step % 2 == 0;
                 // A few cells of one block change the same way, as a window update does.
                 let b = rng.below(n.div_ceil(LEAF) as u64) as usize;
-                for _ in 0..3 {
+                let mut changed = [0; 3];
+                for c in &mut changed {
                     let i = (b * LEAF + rng.below(LEAF as u64) as usize).min(n - 1);
+                    *c = i;
                     let key = words[i] ^ flip;
                     let new = if grow {
                         key.saturating_add(rng.below(3) as u32)
@@ -302,6 +317,11 @@ mod tests {
                 let b = b.min((n - 1) / LEAF);
                 if grow {
                     tree.refresh_grown(Portable, b, at);
+                } else if step % 4 == 1 {
+                    // Shrunk keys offered cell by cell instead of rescanning the block.
+                    for &i in &changed {
+                        tree.offer(i, at);
+                    }
                 } else {
                     tree.refresh_shrunk(Portable, b, at);
                 }

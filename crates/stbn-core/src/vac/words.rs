@@ -69,10 +69,13 @@ impl Words {
     }
 }
 
-/// The blocks a window update touched (`touched`) and those among them whose tree winner
-/// changed energy (`dirty`). A block may be listed twice; repairing it again is a no-op.
+/// The blocks a window update touched with runs of several cells (`touched`), the single
+/// cells it touched (`cells`: a tree whose keys only shrank takes them one by one instead of
+/// rescanning their blocks), and the blocks whose tree winner changed energy (`dirty`). A
+/// block or cell may be listed twice; repairing it again is a no-op.
 pub(super) struct Marks {
     pub(super) touched: Vec<u32>,
+    pub(super) cells: Vec<u32>,
     pub(super) dirty: Vec<u32>,
 }
 
@@ -80,19 +83,24 @@ impl Marks {
     pub(super) fn new() -> Self {
         Self {
             touched: Vec::with_capacity(256),
+            cells: Vec::with_capacity(256),
             dirty: Vec::with_capacity(256),
         }
     }
 
-    /// Marks every block of the run `s..e` as touched, and as dirty if `grow`'s winner of
-    /// the block lies in the run.
+    /// Marks every block of the run `s..e` as touched (a run of one cell: the cell), and as
+    /// dirty if `grow`'s winner of the block lies in the run.
     #[inline(always)]
     pub(super) fn run<const TOUCHED: bool>(&mut self, grow: &MinTree, s: usize, e: usize) {
         let (first, last) = (s / LEAF, (e - 1) / LEAF);
         if first == last {
             // The common case: a run inside one block.
             if TOUCHED {
-                self.touched.push(first as u32);
+                if e - s == 1 {
+                    self.cells.push(s as u32);
+                } else {
+                    self.touched.push(first as u32);
+                }
             }
             let a = grow.block_arg(first);
             if a >= s && a < e {
@@ -114,6 +122,7 @@ impl Marks {
     #[inline(always)]
     pub(super) fn clear(&mut self) {
         self.touched.clear();
+        self.cells.clear();
         self.dirty.clear();
     }
 }
