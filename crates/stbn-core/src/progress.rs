@@ -8,8 +8,8 @@ pub enum Phase {
     /// Choosing and relaxing the initial binary pattern.
     InitialPattern,
     /// Phases 1 and 2: removing tightest clusters from the initial pattern and filling the
-    /// largest voids up to half the cells. Phase 1 runs alongside on a second thread, or
-    /// first when the search itself is split between two threads; progress counts both.
+    /// largest voids up to half the cells. Phase 1 runs alongside on a second thread (a
+    /// split search takes over both threads once it ends); progress counts both.
     FillVoids,
     /// Phase 3: the second half, with the roles of on and off cells swapped.
     SecondHalf,

@@ -3,7 +3,7 @@
 //! any saved state (in either mode), and stops cleanly when cancelled.
 
 use stbn_core::{
-    AxisGroups, CoreError, Event, Flow, Observer, ResumeState, Silent, VoidAndClusterBuilder,
+    AxisGroups, CoreError, Event, Flow, Observer, Phase, ResumeState, Silent, VoidAndClusterBuilder,
 };
 
 mod common;
@@ -125,4 +125,47 @@ fn a_split_relaxation_gives_the_same_ranks() {
     let auto = b.clone().build().unwrap().generate(&mut Silent).unwrap();
     let one = b.threads(1).build().unwrap().generate(&mut Silent).unwrap();
     assert_eq!(auto, one);
+}
+
+/// Keeps the phases a run announces and its last progress report.
+#[derive(Default)]
+struct Phases {
+    seen: Vec<Phase>,
+    done: Vec<u64>,
+}
+
+impl Observer for Phases {
+    fn event(&mut self, event: Event<'_>) -> Flow {
+        match event {
+            Event::Phase(p) => self.seen.push(p),
+            Event::Progress { done, .. } => self.done.push(done),
+            _ => {}
+        }
+        Flow::Continue
+    }
+}
+
+/// A split search runs phase 2 on one thread beside phase 1, then hands over to the split
+/// at a report point: each phase is announced once, in order, and progress never goes back.
+#[test]
+fn a_handed_over_search_announces_each_phase_once() {
+    for b in [cases().remove(11), cases().remove(12)] {
+        let two = b.clone().threads(2).build().unwrap();
+        let one = b.threads(1).build().unwrap();
+        let mut phases = Phases::default();
+        assert_eq!(
+            two.generate(&mut phases).unwrap(),
+            one.generate(&mut Silent).unwrap()
+        );
+        assert_eq!(
+            phases.seen,
+            [Phase::InitialPattern, Phase::FillVoids, Phase::SecondHalf]
+        );
+        assert!(
+            phases.done.windows(2).all(|w| w[0] <= w[1]),
+            "{:?}",
+            phases.done
+        );
+        assert_eq!(phases.done.last(), Some(&(one.shape().cells() as u64)));
+    }
 }

@@ -1,6 +1,7 @@
 //! The fast generator: incremental fixed-point energies, a tournament tree per search.
 //! Phase 1 runs on a second thread beside phases 2 and 3; a search whose updates are wide
-//! enough is instead split between two threads ([`super::split`]).
+//! enough is split between two threads ([`super::split`]) once phase 1 has ended, since
+//! until then each core has a phase of its own.
 //!
 //! Every cell has one 32-bit word, `on << 31 | energy`. The void search reads the words as
 //! they are, the cluster search reads their complement ([`super::tree`]), so relaxation keeps
@@ -63,8 +64,26 @@ impl VoidAndCluster {
         let win = Window::new(&self.shape, &self.kernel);
         let (tie, pattern) = tie_and_pattern(n, ones, self.seed, resume.is_none());
         let split = Split::new(&self.shape, self.threads, win.rows());
-        let (order, mut ranks) = if split.parts() == 2 {
+        let (order, ranks) = if split.parts() == 2 {
             let mut resume = resume;
+            let mut handed_over = false;
+            if resume.is_none() {
+                // Phase 1 on the second core beside phase 2 on one thread, then the split.
+                let (phase1, ranks, hand) = self.run_all(&win, &tie, &pattern, true, observer)?;
+                let order = phase1.snapshot().0;
+                let Some(h) = hand else {
+                    return self.finish(start, order, ranks, observer);
+                };
+                handed_over = true;
+                resume = Some(VacState {
+                    order,
+                    phase1: Vec::new(),
+                    words: h.words.all()[..n].to_vec(),
+                    ranks,
+                    next_rank: h.rank as u64,
+                    second_half: h.second_half,
+                });
+            }
             let ranks = match &mut resume {
                 Some(st) => std::mem::take(&mut st.ranks),
                 None => vec![u32::MAX; n],
@@ -77,6 +96,7 @@ impl VoidAndCluster {
                 split: &split,
                 ones,
                 resume: resume.as_ref(),
+                handed_over,
             };
             split::run(&shared, observer, ranks)?
         } else {
@@ -88,18 +108,29 @@ impl VoidAndCluster {
                         .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
                     let mut ranks = st.ranks;
                     let p2 = (words, None, st.next_rank as usize, st.second_half);
-                    self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, observer)?;
+                    self.run_phases(&win, &tie, p1, p2, &mut ranks, &shared, false, observer)?;
                     (shared, ranks)
                 }
-                None => self.run_all(&win, &tie, &pattern, observer)?,
+                None => {
+                    let (phase1, ranks, _) = self.run_all(&win, &tie, &pattern, false, observer)?;
+                    (phase1, ranks)
+                }
             };
-            let order = phase1
-                .order
-                .iter()
-                .map(|c| c.load(Ordering::Relaxed))
-                .collect();
-            (order, ranks)
+            (phase1.snapshot().0, ranks)
         };
+        self.finish(start, order, ranks, observer)
+    }
+
+    /// Writes phase 1's ranks from its removal `order` and reports the end.
+    fn finish(
+        &self,
+        start: Instant,
+        order: Vec<u32>,
+        mut ranks: Vec<u32>,
+        observer: &mut dyn Observer,
+    ) -> Result<Ranks, CoreError> {
+        let ones = order.len();
+        let total = ranks.len() as u64;
         for (k, &c) in order.iter().enumerate() {
             ranks[c as usize] = (ones - 1 - k) as u32;
         }
@@ -112,14 +143,17 @@ impl VoidAndCluster {
 
     /// Relaxation, then phases 1 to 3: the removal order and the ranks of phases 2 and 3.
     /// The relaxation (a core would otherwise wait on it) is split between two threads
-    /// where the shape allows, whatever the width of its updates ([`split::relax`]).
+    /// where the shape allows, whatever the width of its updates ([`split::relax`]). With
+    /// `hand_over`, phase 2 stops once phase 1 has ended, for a split search to go on from
+    /// where it stopped.
     fn run_all(
         &self,
         win: &Window,
         tie: &[u32],
         pattern: &[u32],
+        hand_over: bool,
         observer: &mut dyn Observer,
-    ) -> Result<(Phase1, Vec<u32>), CoreError> {
+    ) -> Result<(Phase1, Vec<u32>, Option<Handover>), CoreError> {
         let n = tie.len();
         let ones = pattern.len();
         let relax_split = Split::new(&self.shape, self.threads, usize::MAX);
@@ -131,19 +165,21 @@ impl VoidAndCluster {
             split: &relax_split,
             ones,
             resume: None,
+            handed_over: false,
         };
         let (words, voids, clusters) = split::relax(&shared, observer)?;
         let mut ranks = vec![u32::MAX; n];
         let shared = Phase1::new(ones, &[]);
         let p1 = Some((words.copy(), clusters, 0));
         let p2 = (words, voids, ones, false);
-        self.run_phases(win, tie, p1, p2, &mut ranks, &shared, observer)?;
-        Ok((shared, ranks))
+        let hand = self.run_phases(win, tie, p1, p2, &mut ranks, &shared, hand_over, observer)?;
+        Ok((shared, ranks, hand))
     }
 
     /// Phase 1 (if it has cells left: its words, tree and removals done) on a second thread
     /// beside phases 2 and 3 (words, tree, next rank, whether phase 3's shift is applied) on
-    /// this one; a missing tree is built from the words.
+    /// this one; a missing tree is built from the words. With `hand_over`, phases 2 and 3
+    /// stop at the first report point after phase 1 has ended and return where they are.
     #[allow(clippy::too_many_arguments, clippy::type_complexity)]
     fn run_phases(
         &self,
@@ -153,8 +189,9 @@ impl VoidAndCluster {
         p2: (Words, Option<MinTree>, usize, bool),
         ranks: &mut [u32],
         shared: &Phase1,
+        hand_over: bool,
         observer: &mut dyn Observer,
-    ) -> Result<(), CoreError> {
+    ) -> Result<Option<Handover>, CoreError> {
         let (words, tree, from, second_half) = p2;
         let complete = std::thread::scope(|s| {
             let phase1 = p1.map(|(w, t, done)| {
@@ -179,22 +216,25 @@ impl VoidAndCluster {
                 from,
                 second_half,
                 shared,
+                hand_over,
                 observer,
             });
             if r.is_err() {
                 shared.cancel.store(true, Ordering::Relaxed);
             }
             let complete = phase1.is_none_or(|p| p.join().expect("phase 1 thread panicked"));
-            r.map(|()| complete)
+            r.map(|hand| (complete, hand))
         })?;
-        if !complete {
+        if !complete.0 {
             return Err(CoreError::Cancelled);
         }
-        Ok(())
+        Ok(complete.1)
     }
 
     /// Phases 2 and 3 on the calling thread, from rank `from` on; sends its state when the
-    /// observer wants it and phase 1 (`order`) is complete.
+    /// observer wants it. With `hand_over`, stops at the first report point after phase 1
+    /// has ended and returns its words and rank.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn fill_voids<I: Isa>(
         &self,
@@ -203,8 +243,9 @@ impl VoidAndCluster {
         from: usize,
         mut second_half: bool,
         phase1: &Phase1,
+        hand_over: bool,
         observer: &mut dyn Observer,
-    ) -> Result<(), CoreError> {
+    ) -> Result<Option<Handover>, CoreError> {
         let n = ranks.len();
         let total = n as u64;
         let half = n / 2;
@@ -233,6 +274,13 @@ impl VoidAndCluster {
                 if phase1.cancel.load(Ordering::Relaxed) {
                     return Err(CoreError::Cancelled);
                 }
+                if hand_over && phase1.complete() {
+                    return Ok(Some(Handover {
+                        words: search.words,
+                        rank,
+                        second_half,
+                    }));
+                }
                 let done = (rank - ones) as u64 + phase1.removed.load(Ordering::Relaxed);
                 proceed(observer.event(Event::Progress { done, total }))?;
                 if observer.wants_snapshot() {
@@ -257,8 +305,16 @@ impl VoidAndCluster {
             search.take(v);
         }
         taken.flush(ranks);
-        Ok(())
+        Ok(None)
     }
+}
+
+/// Where phases 2 and 3 on one thread stopped for a split search to go on: their words
+/// (phase 3's shift applied if `second_half`) and the next rank.
+struct Handover {
+    words: Words,
+    rank: usize,
+    second_half: bool,
 }
 
 /// Phase 1 from `from` removals on: writes the removal order of the initial pattern's
@@ -296,11 +352,12 @@ struct FillVoids<'s> {
     from: usize,
     second_half: bool,
     shared: &'s Phase1,
+    hand_over: bool,
     observer: &'s mut dyn Observer,
 }
 
 impl Job for FillVoids<'_> {
-    type Out = Result<(), CoreError>;
+    type Out = Result<Option<Handover>, CoreError>;
     #[inline(always)]
     fn run<I: Isa>(self, isa: I) -> Self::Out {
         self.config.fill_voids(
@@ -309,6 +366,7 @@ impl Job for FillVoids<'_> {
             self.from,
             self.second_half,
             self.shared,
+            self.hand_over,
             self.observer,
         )
     }

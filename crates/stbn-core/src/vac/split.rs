@@ -1,7 +1,8 @@
 //! A search split between two threads ([`super::parts`]): relaxation step by step and
 //! phases 1 to 3 in batches of steps ([`super::batch`]), each part in step with the other. The leading part talks to the observer,
 //! keeps the removal order and the ranks, and gathers the other part's words for a state.
-//! Phase 1 runs before phase 2 here (both cores are busy with each phase).
+//! A fresh run comes here once phase 1 has ended beside phase 2 on one thread (a state that
+//! [`super::fast`] hands over); a resumed one whose phase 1 is unfinished runs it first.
 
 use std::sync::mpsc::{self, Receiver, Sender};
 
@@ -121,6 +122,8 @@ pub(super) struct Shared<'a> {
     pub(super) ones: usize,
     /// The state to continue from, if resuming.
     pub(super) resume: Option<&'a VacState>,
+    /// The state is where a run on one thread handed over (its phase events are sent).
+    pub(super) handed_over: bool,
 }
 
 /// The leading part's own: the observer, the removal order and the ranks, and the other
@@ -262,7 +265,9 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
                 (p1, ((st.words, Some(st.voids), s.ones), false))
             }
         };
-        self.tell(Event::Phase(Phase::FillVoids))?;
+        if !s.handed_over {
+            self.tell(Event::Phase(Phase::FillVoids))?;
+        }
         let ((words, tree, from), second_half) = p2;
         let words = match p1 {
             Some((w1, t1, done)) => {
@@ -360,7 +365,7 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         let n = self.n;
         let half = n / 2;
         let non_toroidal = self.s.config.shape.toroidal().iter().any(|t| !t);
-        if second_half {
+        if second_half && !self.s.handed_over {
             self.tell(Event::Phase(Phase::SecondHalf))?;
         }
         let mut steps = batch::Steps::default();
