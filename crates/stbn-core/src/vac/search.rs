@@ -196,25 +196,30 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
     /// the tree's root is the next best of the present keys.
     #[inline(always)]
     pub(super) fn pop(&mut self, cell: usize) {
-        let words = self.words.all_mut();
-        Self::set_taken(words, cell, true);
-        let at = Cells {
-            words,
-            tie: self.tie,
-        };
-        self.tree.refresh_grown(self.isa, cell / LEAF, at);
+        self.flag(cell, true);
     }
 
     /// Undoes [`Search::pop`] of `cell`.
     #[inline(always)]
     pub(super) fn unpop(&mut self, cell: usize) {
+        self.flag(cell, false);
+    }
+
+    /// Sets whether `cell` is taken, without its update, and repairs the tree: its block is
+    /// rescanned when the cell leaves the candidates, and the cell offered when it returns.
+    #[inline(always)]
+    fn flag(&mut self, cell: usize, taken: bool) {
         let words = self.words.all_mut();
-        Self::set_taken(words, cell, false);
+        Self::set_taken(words, cell, taken);
         let at = Cells {
             words,
             tie: self.tie,
         };
-        self.tree.refresh_shrunk(self.isa, cell / LEAF, at);
+        if taken {
+            self.tree.refresh_grown(self.isa, cell / LEAF, at);
+        } else {
+            self.tree.offer(cell, at);
+        }
     }
 
     /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.
