@@ -193,7 +193,7 @@ impl VoidAndCluster {
         observer: &mut dyn Observer,
     ) -> Result<Option<Handover>, CoreError> {
         let (words, tree, from, second_half) = p2;
-        let complete = std::thread::scope(|s| {
+        let (complete, hand) = std::thread::scope(|s| {
             let phase1 = p1.map(|(w, t, done)| {
                 s.spawn(move || {
                     dispatch(RemoveClusters {
@@ -225,10 +225,10 @@ impl VoidAndCluster {
             let complete = phase1.is_none_or(|p| p.join().expect("phase 1 thread panicked"));
             r.map(|hand| (complete, hand))
         })?;
-        if !complete.0 {
+        if !complete {
             return Err(CoreError::Cancelled);
         }
-        Ok(complete.1)
+        Ok(hand)
     }
 
     /// Phases 2 and 3 on the calling thread, from rank `from` on; sends its state when the
