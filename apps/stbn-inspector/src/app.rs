@@ -1,143 +1,122 @@
-//! The app: persisted [`Settings`] apart from runtime state, one `show` that draws every
-//! panel (used by eframe and by the egui_kittest tests alike).
+//! The app: persisted settings apart from runtime state, one `show` that polls the workers,
+//! draws every panel and view from a read-only [`ViewCtx`], and applies the [`Action`]s
+//! they return (used by eframe and by the egui_kittest tests alike).
 
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::time::Duration;
+use std::path::Path;
+use std::time::{Duration, Instant};
 
-use crossbeam_channel::{Receiver, bounded};
+use crossbeam_channel::Receiver;
 use eframe::egui;
-use stbn_core::{Ranks, ScalarMask, VectorMask};
+use stbn_core::{Ranks, ScalarMask};
 
-use crate::generation::{Generation, LiveStatus};
-use crate::jobs::Jobs;
+use crate::budget::{FrameStats, Share, Wake, WakeSoon, thread_cpu};
+use crate::ctx::{Action, ViewCtx};
+use crate::generation::Generation;
 use crate::live::Live;
-use crate::panels;
-use crate::settings::Settings;
+use crate::panels::{self, OpenDialog};
+use crate::plane::Plane;
+use crate::settings::{Settings, Stored};
+use crate::slot::{A, B, Slot};
 use crate::vectors::Vectors;
-use crate::view::Plane;
-
-/// A mask being shown.
-pub(crate) struct Shown {
-    /// Where it came from (file path or "generated …").
-    pub name: String,
-    /// Its values in [0, 1).
-    pub mask: Arc<ScalarMask>,
-    /// Ranks, when it was generated here (saved exactly).
-    pub ranks: Option<Ranks>,
-    /// Changes whenever the mask does, so cached images refresh.
-    pub id: u64,
-}
-
-/// The inspector: persisted settings plus runtime state.
-pub struct Inspector {
-    /// What persists between runs.
-    pub settings: Settings,
-    pub(crate) shown: Option<Shown>,
-    /// A second mask compared with the first (A/B), and its analyses.
-    pub(crate) b: Option<Shown>,
-    pub(crate) b_jobs: Jobs,
-    pub(crate) loading_b: Option<(PathBuf, Receiver<Result<Loaded, String>>)>,
-    /// The open dialog opens B, not A.
-    pub(crate) open_as_b: bool,
-    /// Axes asked for before a mask was open (applied to the next mask that has them).
-    pub(crate) plane_requested: Option<[usize; 2]>,
-    pub(crate) plane: Plane,
-    pub(crate) jobs: Jobs,
-    pub(crate) generation: Option<Generation>,
-    pub(crate) live: Live,
-    pub(crate) error: Option<String>,
-    pub(crate) notice: Option<String>,
-    pub(crate) open_dialog: Option<String>,
-    pub(crate) loading: Option<(PathBuf, Receiver<Result<Loaded, String>>)>,
-    /// The scenes player, once a scene is loaded, and whether it plays.
-    pub(crate) player: Option<crate::scene_player::ScenePlayer>,
-    pub(crate) playing: bool,
-    pub(crate) play_pending: bool,
-    /// The vector mask shown as A, when it has several components.
-    pub(crate) vectors: Option<Vectors>,
-    pub(crate) vector_texture: Option<((u64, Plane), egui::TextureHandle)>,
-    pub(crate) saving: Option<Receiver<Result<String, String>>>,
-    pub(crate) start_pending: bool,
-    pub(crate) slice_texture: Option<(SliceKey, egui::TextureHandle)>,
-    pub(crate) slice_texture_b: Option<(SliceKey, egui::TextureHandle)>,
-    /// DFT images by plane, mask id and slot (0 = A, 1 = B).
-    pub(crate) dft_textures: Vec<([usize; 2], u64, u8, egui::TextureHandle)>,
-    next_id: u64,
-}
-
-/// Everything the slice image depends on.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct SliceKey {
-    pub source: u64,
-    pub plane: Plane,
-    pub points: Option<u32>,
-    pub tile: bool,
-}
+use crate::views::Views;
 
 /// Time the UI spends per frame applying worker messages.
 const DRAIN_BUDGET: Duration = Duration::from_millis(3);
 
+/// The inspector: persisted settings plus runtime state.
+pub struct Inspector {
+    /// The app's persisted settings (the views hold their own).
+    pub settings: Settings,
+    pub(crate) views: Views,
+    /// A and B.
+    pub(crate) slots: [Slot; 2],
+    /// Axes asked for before a mask was open (applied to the next mask that has them).
+    plane_requested: Option<[usize; 2]>,
+    plane: Plane,
+    generation: Option<Generation>,
+    live: Live,
+    /// The vector mask shown as A, when it has several components.
+    vectors: Option<Vectors>,
+    error: Option<String>,
+    notice: Option<String>,
+    open_dialog: Option<OpenDialog>,
+    saving: Option<Receiver<Result<String, String>>>,
+    start_pending: bool,
+    next_id: u64,
+    /// Frames and UI CPU of the last generation.
+    frames: Option<FrameStats>,
+    /// CPU share of the UI thread and the live analyses during a generation.
+    live_cost: Share,
+}
+
 impl Inspector {
-    /// An inspector with `settings` and nothing open.
+    /// An inspector with `settings` (and the views' defaults) and nothing open.
     pub fn new(settings: Settings) -> Self {
-        Self {
+        Self::restore(Stored {
             settings,
-            shown: None,
-            b: None,
-            b_jobs: Jobs::default(),
-            loading_b: None,
-            open_as_b: false,
+            ..Stored::default()
+        })
+    }
+
+    /// An inspector with everything `stored` remembers and nothing open.
+    pub fn restore(stored: Stored) -> Self {
+        let mut views = Views::default();
+        views.slice.settings = stored.slice;
+        views.scenes.settings = stored.player;
+        Self {
+            settings: stored.settings,
+            views,
+            slots: Default::default(),
             plane_requested: None,
             plane: Plane::default_for(&[1, 1]),
-            jobs: Jobs::default(),
             generation: None,
             live: Live::default(),
+            vectors: None,
             error: None,
             notice: None,
             open_dialog: None,
-            loading: None,
-            player: None,
-            playing: false,
-            play_pending: false,
-            vectors: None,
-            vector_texture: None,
             saving: None,
             start_pending: false,
-            slice_texture: None,
-            slice_texture_b: None,
-            dft_textures: Vec::new(),
             next_id: 1,
+            frames: None,
+            live_cost: Share::default(),
+        }
+    }
+
+    /// What persists: the settings and the views' own.
+    pub fn stored(&self) -> Stored {
+        Stored {
+            settings: self.settings.clone(),
+            slice: self.views.slice.settings.clone(),
+            player: self.views.scenes.settings.clone(),
         }
     }
 
     /// Starts loading `path` (any layout stbn-io reads) on a worker thread.
     pub fn open(&mut self, path: &Path) {
-        self.loading = Some((path.to_path_buf(), load(path)));
+        self.slots[A].load(path);
         self.error = None;
     }
 
     /// Starts loading `path` as B, compared side by side with the mask shown (A).
     pub fn open_b(&mut self, path: &Path) {
-        self.loading_b = Some((path.to_path_buf(), load(path)));
+        self.slots[B].load(path);
         self.error = None;
     }
 
     /// Closes B.
     pub fn close_b(&mut self) {
-        self.b = None;
-        self.b_jobs.set_mask(None);
-        self.slice_texture_b = None;
+        self.slots[B].clear();
     }
 
-    /// Axis sizes of B, if one is open.
-    pub fn b_dims(&self) -> Option<&[usize]> {
-        self.b.as_ref().map(|s| s.mask.dims())
+    /// Shows an error in the status line.
+    pub fn show_error(&mut self, e: String) {
+        self.error = Some(e);
     }
 
     /// Loads and plays the player's scene at the next frame.
     pub fn play_scene_soon(&mut self) {
-        self.play_pending = true;
+        self.views.scenes.play_soon = true;
     }
 
     /// Starts the generator set up in the settings at the next frame.
@@ -146,80 +125,23 @@ impl Inspector {
     }
 
     /// Starts the generator set up in the settings; a bad setting becomes the error shown.
-    pub(crate) fn start_generation(&mut self, ctx: &egui::Context) {
-        match crate::generation::configure(&self.settings.generator) {
+    fn start_generation(&mut self, ctx: &egui::Context) {
+        match crate::generator::configure(&self.settings.generator) {
             Ok(job) => {
                 self.error = None;
-                self.generation = Some(Generation::start(job, Self::repaint(ctx)));
+                self.live.reset();
+                self.live_cost = Share::default();
+                self.frames = Some(FrameStats::start());
+                self.generation = Some(Generation::start(job, WakeSoon::of(ctx)));
             }
             Err(e) => self.error = Some(e),
         }
-    }
-
-    /// Axis sizes of the mask shown, if any.
-    pub fn mask_dims(&self) -> Option<&[usize]> {
-        self.shown.as_ref().map(|s| s.mask.dims())
-    }
-
-    /// The last error message, if any.
-    pub fn error(&self) -> Option<&str> {
-        self.error.as_deref()
-    }
-
-    /// Whether a mask is being loaded.
-    pub fn is_loading(&self) -> bool {
-        self.loading.is_some()
-    }
-
-    /// State of the live generation, if one was started.
-    pub fn live_status(&self) -> Option<&LiveStatus> {
-        self.generation.as_ref().map(|g| &g.status)
-    }
-
-    /// How long the last cancel took to stop the worker.
-    pub fn cancel_latency(&self) -> Option<Duration> {
-        self.generation.as_ref().and_then(|g| g.cancel_latency)
     }
 
     /// Shows the plane of axes `axes` (checked against each mask's axis count when drawn).
     pub fn set_plane_axes(&mut self, axes: [usize; 2]) {
         self.plane.axes = axes;
         self.plane_requested = Some(axes);
-    }
-
-    /// Index of the shown plane along every axis.
-    pub fn slice_indices(&self) -> &[usize] {
-        &self.plane.fixed
-    }
-
-    /// Analyses still running (of A and B).
-    pub fn jobs_running(&self) -> usize {
-        self.jobs.running() + self.b_jobs.running()
-    }
-
-    /// Whether a mask (A or B) is being loaded.
-    pub fn is_loading_any(&self) -> bool {
-        self.loading.is_some() || self.loading_b.is_some()
-    }
-
-    /// Live refreshes started during generations, and the cells ranked in the last one.
-    pub fn live_refreshes(&self) -> (u64, usize) {
-        (self.live.refreshes, self.live.ranked.0)
-    }
-
-    /// Shows channel `c` of the vector mask open (the views analyse it from now on).
-    pub(crate) fn show_channel(&mut self, c: usize) {
-        let Some(v) = self.vectors.as_mut() else {
-            return;
-        };
-        v.channel = c;
-        let mask = v.mask.channel(c);
-        let name = self
-            .shown
-            .as_ref()
-            .map(|s| s.name.clone())
-            .unwrap_or_default();
-        self.show_mask(name, mask, None);
     }
 
     /// Brings the tile of `pane` to the front of its tab group.
@@ -229,52 +151,8 @@ impl Inspector {
             .make_active(|_, t| matches!(t, egui_tiles::Tile::Pane(p) if *p == pane));
     }
 
-    /// Loads the player's scene (its settings) and plays it.
-    pub fn play_scene(&mut self, ctx: &egui::Context) {
-        let s = &self.settings.player;
-        let Some(scene) = stbn_scenes::SceneName::ALL
-            .into_iter()
-            .find(|x| x.name() == s.scene)
-        else {
-            self.error = Some(format!("unknown scene '{}'", s.scene));
-            return;
-        };
-        let noises = s
-            .noises
-            .iter()
-            .filter_map(|n| n.parse().ok().map(stbn_scenes::Noise::Kind))
-            .collect();
-        self.player = Some(crate::scene_player::ScenePlayer::start(
-            scene,
-            noises,
-            s.size,
-            Self::repaint(ctx),
-        ));
-        self.playing = true;
-        self.show_pane(crate::Pane::Scenes);
-    }
-
-    /// Whether the scenes player's worker has a request out.
-    pub fn player_busy(&self) -> bool {
-        self.player.as_ref().is_some_and(|p| !p.idle())
-    }
-
-    /// Frames the scenes player has rendered (none before a scene is loaded).
-    pub fn player_frames(&self) -> Option<u64> {
-        self.player.as_ref().map(|p| p.frames())
-    }
-
-    /// The channel of the vector mask the views show (none for a scalar mask).
-    pub fn vector_channel(&self) -> Option<usize> {
-        self.vectors.as_ref().map(|v| v.channel)
-    }
-
-    /// Components of the vector mask open as A (none for a scalar mask).
-    pub fn vector_channels(&self) -> Option<usize> {
-        self.vectors.as_ref().map(|v| v.mask.channels())
-    }
-
-    pub(crate) fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
+    /// Shows `mask` as A.
+    fn show_mask(&mut self, name: String, mask: ScalarMask, ranks: Option<Ranks>) {
         if let Some(axes) = self.plane_requested
             && axes.iter().all(|&a| a < mask.dims().len())
         {
@@ -282,60 +160,30 @@ impl Inspector {
             self.plane_requested = None;
         }
         self.plane.fit(mask.dims());
-        let mask = Arc::new(mask);
-        self.jobs.set_mask(Some(mask.clone()));
-        self.shown = Some(Shown {
-            name,
-            mask,
-            ranks,
-            id: self.fresh_id(),
-        });
-    }
-
-    pub(crate) fn fresh_id(&mut self) -> u64 {
         self.next_id += 1;
-        self.next_id
-    }
-
-    /// A callback that wakes the UI from another thread.
-    pub(crate) fn repaint(ctx: &egui::Context) -> Arc<dyn Fn() + Send + Sync> {
-        let ctx = ctx.clone();
-        Arc::new(move || ctx.request_repaint())
+        self.slots[A].show(name, mask, ranks, self.next_id);
     }
 
     /// Applies what the workers finished; never blocks.
     fn poll(&mut self, ctx: &egui::Context) {
-        if let Some((path, rx)) = &self.loading {
-            if let Ok(r) = rx.try_recv() {
-                let path = path.clone();
-                self.loading = None;
-                match r {
-                    Ok((mask, vectors)) => {
-                        self.settings.remember(path.clone());
-                        self.show_mask(path.display().to_string(), mask, None);
-                        self.vectors = vectors.map(|v| Vectors::new(v, Self::repaint(ctx)));
-                    }
-                    Err(e) => self.error = Some(format!("cannot open {}: {e}", path.display())),
-                }
-            } else {
-                ctx.request_repaint_after(Duration::from_millis(30));
-            }
-        }
-        if let Some((path, rx)) = &self.loading_b
-            && let Ok(r) = rx.try_recv()
-        {
+        let wake = Wake::of(ctx);
+        for slot in [A, B] {
+            let Some((path, rx)) = &self.slots[slot].loading else {
+                continue;
+            };
+            let Ok(r) = rx.try_recv() else { continue };
             let path = path.clone();
-            self.loading_b = None;
+            self.slots[slot].loading = None;
             match r {
+                Ok((mask, vectors)) if slot == A => {
+                    self.settings.remember(path.clone());
+                    self.show_mask(path.display().to_string(), mask, None);
+                    self.vectors = vectors.map(|v| Vectors::new(v, &wake));
+                }
                 Ok((mask, _)) => {
-                    let mask = Arc::new(mask);
-                    self.b_jobs.set_mask(Some(mask.clone()));
-                    self.b = Some(Shown {
-                        name: path.display().to_string(),
-                        mask,
-                        ranks: None,
-                        id: self.fresh_id(),
-                    });
+                    self.next_id += 1;
+                    let name = path.display().to_string();
+                    self.slots[B].show(name, mask, None, self.next_id);
                 }
                 Err(e) => self.error = Some(format!("cannot open {}: {e}", path.display())),
             }
@@ -349,11 +197,13 @@ impl Inspector {
         }
         if let Some(g) = &mut self.generation {
             g.drain(DRAIN_BUDGET);
-            if g.status == LiveStatus::Running {
-                ctx.request_repaint_after(Duration::from_millis(100));
-            }
-            if Live::follows(Some(g)) {
-                self.live.update(g, self.settings.live_view);
+            if g.running() {
+                self.live
+                    .update(g, self.settings.live_view, &WakeSoon::of(ctx));
+                self.live_cost
+                    .sample(Instant::now(), thread_cpu() + self.live.cpu.get());
+            } else if let Some(f) = &mut self.frames {
+                f.end();
             }
             if let Some((mask, ranks)) = g.result.take() {
                 let name = format!("generated {}", self.settings.generator.kind.label());
@@ -361,14 +211,14 @@ impl Inspector {
                 self.show_mask(name, mask, ranks);
             }
         }
-        self.jobs.poll();
-        self.b_jobs.poll();
-        self.live.jobs.poll();
+        for slot in &mut self.slots {
+            slot.jobs.poll();
+        }
+        if let Some(v) = &mut self.vectors {
+            v.poll();
+        }
         if std::mem::take(&mut self.start_pending) {
             self.start_generation(ctx);
-        }
-        if std::mem::take(&mut self.play_pending) {
-            self.play_scene(ctx);
         }
         let dropped = ctx.input(|i| i.raw.dropped_files.first().map(|f| f.path().to_path_buf()));
         if let Some(p) = dropped {
@@ -378,47 +228,122 @@ impl Inspector {
 
     /// Draws the whole UI into `ui` (the window's root).
     pub fn show(&mut self, ui: &mut egui::Ui) {
+        let t = Instant::now();
         let ctx = ui.ctx().clone();
         self.poll(&ctx);
-        panels::menu::show(self, ui);
+        let live_cost = self
+            .generation
+            .as_ref()
+            .filter(|g| g.running())
+            .and_then(|_| self.live_cost.fraction());
+        let view_ctx = ViewCtx {
+            slots: &self.slots,
+            plane: &self.plane,
+            generation: self.generation.as_ref(),
+            live: &self.live.results,
+            live_view: self.settings.live_view,
+            vectors: self.vectors.as_ref(),
+            error: self.error.as_deref(),
+            notice: self.notice.as_deref(),
+            live_cost,
+        };
+        let mut actions = panels::menu::show(&mut self.settings, &view_ctx, ui);
         if self.settings.panels.generate {
-            panels::generate::show(self, ui);
+            let s = &mut self.settings;
+            let can_save = self.saving.is_none();
+            actions.extend(panels::generate::show(
+                &mut s.generator,
+                &mut s.save,
+                &view_ctx,
+                can_save,
+                ui,
+            ));
         }
-        egui::CentralPanel::default().show(ui, |ui| crate::dashboard::show(self, ui));
-        panels::open_dialog::show(self, &ctx);
+        let s = &mut self.settings;
+        let views = &mut self.views;
+        let dash = egui::CentralPanel::default().show(ui, |ui| {
+            crate::dashboard::show(&mut s.layout, &s.panels, views, &view_ctx, ui)
+        });
+        actions.extend(dash.inner);
+        for a in actions {
+            self.apply(a, &ctx);
+        }
+        // After the actions: a dialog opened from the menu is drawn in the same frame.
+        if let Some(d) = &mut self.open_dialog {
+            let (open, action) = d.show(&self.settings.recent, &ctx);
+            if !open {
+                self.open_dialog = None;
+            }
+            if let Some(a) = action {
+                self.apply(a, &ctx);
+            }
+        }
+        if let Some(f) = &mut self.frames {
+            f.frame(t.elapsed());
+        }
+    }
+
+    /// Applies one action of a view or panel.
+    fn apply(&mut self, action: Action, ctx: &egui::Context) {
+        match action {
+            Action::Request(slot, kind) => self.slots[slot].jobs.request(kind, &Wake::of(ctx)),
+            Action::WantLive(w) => self.live.want(w),
+            Action::SetPlane(p) => self.plane = p,
+            Action::SetLiveView(v) => self.settings.live_view = v,
+            Action::ShowChannel(c) => self.show_channel(c),
+            Action::ShowPane(p) => self.show_pane(p),
+            Action::Open(A, p) => self.open(&p),
+            Action::Open(_, p) => self.open_b(&p),
+            Action::OpenDialog(slot) => self.open_dialog = Some(OpenDialog::new(slot)),
+            Action::CloseB => self.close_b(),
+            Action::StartGeneration => self.start_generation(ctx),
+            Action::CancelGeneration => {
+                if let Some(g) = &mut self.generation {
+                    g.cancel();
+                }
+            }
+            Action::Save(format, dir) => match &self.slots[A].shown {
+                Some(s) => self.saving = Some(panels::generate::save(s, format, dir)),
+                None => self.error = Some("nothing to save: open or generate a mask".into()),
+            },
+            Action::Error(e) => self.error = Some(e),
+            Action::DismissError => self.error = None,
+        }
+    }
+
+    /// Shows channel `c` of the vector mask open (the views analyse it from now on).
+    fn show_channel(&mut self, c: usize) {
+        let Some(v) = self.vectors.as_mut() else {
+            return;
+        };
+        v.channel = c;
+        let mask = v.mask.channel(c);
+        let name = self.slots[A]
+            .shown
+            .as_ref()
+            .map(|s| s.name.clone())
+            .unwrap_or_default();
+        self.show_mask(name, mask, None);
+    }
+
+    /// Records eframe's measure of the last frame (its whole CPU time: the app's work,
+    /// tessellation and painting).
+    pub fn frame_cpu(&mut self, seconds: Option<f32>) {
+        if let (Some(f), Some(s)) = (&mut self.frames, seconds) {
+            f.worst = f.worst.max(Duration::from_secs_f32(s.max(0.0)));
+        }
     }
 }
 
-/// A loaded mask: the scalar the views analyse (channel 0 of a vector mask) and the
-/// vectors, if it has several components.
-pub(crate) type Loaded = (ScalarMask, Option<VectorMask>);
-
-/// Loads `path` on a worker thread (every format stbn-io reads, vectors included).
-fn load(path: &Path) -> Receiver<Result<Loaded, String>> {
-    let (tx, rx) = bounded(1);
-    let p = path.to_path_buf();
-    std::thread::spawn(move || {
-        let r = stbn_io::load_all(&p, &stbn_io::LoadOptions::default())
-            .map_err(|e| e.to_string())
-            .and_then(|m| {
-                if m.channels > 1 {
-                    let v = m.to_vectors().map_err(|e| e.to_string())?;
-                    Ok((v.channel(0), Some(v)))
-                } else {
-                    Ok((m.to_scalar(), None))
-                }
-            });
-        let _ = tx.send(r);
-    });
-    rx
-}
-
 impl eframe::App for Inspector {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.frame_cpu(frame.info().cpu_usage);
         self.show(ui);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+        eframe::set_value(storage, eframe::APP_KEY, &self.stored());
     }
 }
+
+pub(crate) mod queries;

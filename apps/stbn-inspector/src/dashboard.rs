@@ -5,8 +5,9 @@ use eframe::egui;
 use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 use serde::{Deserialize, Serialize};
 
-use crate::Inspector;
-use crate::panels;
+use crate::ctx::{Action, ViewCtx};
+use crate::settings::Panels;
+use crate::views::Views;
 
 /// A view of the dashboard.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -90,49 +91,62 @@ pub fn is_visible(tree: &Tree<Pane>, pane: Pane) -> bool {
         .is_some_and(|id| tree.tiles.is_visible(id))
 }
 
-/// Draws the tree with every pane drawing from the app.
-pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
-    let mut tree = std::mem::replace(
-        &mut app.settings.layout,
-        Tree::empty(egui::Id::unique("stbn-dashboard-taken")),
-    );
+/// Draws the tree, every pane by its view; returns what the views ask for.
+pub fn show(
+    layout: &mut Tree<Pane>,
+    panels: &Panels,
+    views: &mut Views,
+    ctx: &ViewCtx,
+    ui: &mut egui::Ui,
+) -> Vec<Action> {
     // A layout saved by an older version may lack a pane: start again from the default.
-    if Pane::ALL.iter().any(|p| tree.tiles.find_pane(p).is_none()) {
-        tree = default_layout();
+    if Pane::ALL
+        .iter()
+        .any(|p| layout.tiles.find_pane(p).is_none())
+    {
+        *layout = default_layout();
     }
-    let p = &app.settings.panels;
     for (pane, on) in [
-        (Pane::Dft, p.dft),
-        (Pane::Spectrum, p.spectrum),
-        (Pane::Histogram, p.histogram),
-        (Pane::Convergence, p.convergence),
+        (Pane::Dft, panels.dft),
+        (Pane::Spectrum, panels.spectrum),
+        (Pane::Histogram, panels.histogram),
+        (Pane::Convergence, panels.convergence),
     ] {
-        set_visible(&mut tree, pane, on);
+        set_visible(layout, pane, on);
     }
-    tree.ui(&mut Dash { app }, ui);
-    app.settings.layout = tree;
+    let mut dash = Dash {
+        views,
+        ctx,
+        actions: Vec::new(),
+    };
+    layout.ui(&mut dash, ui);
+    dash.actions
 }
 
-struct Dash<'a> {
-    app: &'a mut Inspector,
+struct Dash<'a, 'c> {
+    views: &'a mut Views,
+    ctx: &'a ViewCtx<'c>,
+    actions: Vec<Action>,
 }
 
-impl egui_tiles::Behavior<Pane> for Dash<'_> {
+impl egui_tiles::Behavior<Pane> for Dash<'_, '_> {
     fn pane_ui(&mut self, ui: &mut egui::Ui, _tile: TileId, pane: &mut Pane) -> UiResponse {
-        egui::Frame::new()
+        let (v, ctx) = (&mut *self.views, self.ctx);
+        let actions = egui::Frame::new()
             .inner_margin(4.0)
             .show(ui, |ui| match pane {
-                Pane::Slice => panels::slice::ui(self.app, ui),
-                Pane::Dft => panels::dft::ui(self.app, ui),
-                Pane::Spectrum => panels::spectrum::ui(self.app, ui),
-                Pane::Histogram => panels::histogram::ui(self.app, ui),
-                Pane::Convergence => panels::convergence::ui(self.app, ui),
-                Pane::Vectors => panels::vectors::ui(self.app, ui),
-                Pane::Scenes => panels::scenes::ui(self.app, ui),
-            });
+                Pane::Slice => v.slice.ui(ctx, ui),
+                Pane::Dft => v.dft.ui(ctx, ui),
+                Pane::Spectrum => v.spectrum.ui(ctx, ui),
+                Pane::Histogram => v.histogram.ui(ctx, ui),
+                Pane::Convergence => v.convergence.ui(ctx, ui),
+                Pane::Vectors => v.vectors.ui(ctx, ui),
+                Pane::Scenes => v.scenes.ui(ctx, ui),
+            })
+            .inner;
+        self.actions.extend(actions);
         UiResponse::None
     }
-
     fn tab_title_for_pane(&mut self, pane: &Pane) -> egui::WidgetText {
         pane.title().into()
     }

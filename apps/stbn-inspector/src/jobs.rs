@@ -1,6 +1,7 @@
-//! Analyses computed off the UI thread, one per open view, for the current mask. A view
-//! asks with [`Jobs::request`] every frame it is shown; the first ask starts a thread, later
-//! ones are free; results are polled without blocking.
+//! Analyses computed off the UI thread on the analysis pool ([`crate::priority`]), one per
+//! open view, for the mask of a slot. A view reads [`Jobs::get`] and, while there is no
+//! result, asks for it by returning an action; the app's [`Jobs::request`] starts it once;
+//! results are polled without blocking.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -12,6 +13,8 @@ use stbn_analysis::{
 };
 use stbn_core::baselines::BaselineKind;
 use stbn_core::{BaselineBuilder, Silent};
+
+use crate::budget::Wake;
 
 /// What a view needs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -68,8 +71,6 @@ pub struct Jobs {
     mask: Option<Arc<ScalarMask>>,
     pending: HashMap<JobKind, Receiver<JobResult>>,
     done: HashMap<JobKind, JobResult>,
-    /// Results for an earlier mask, shown until this mask's arrive (live views).
-    previous: HashMap<JobKind, JobResult>,
 }
 
 impl Jobs {
@@ -78,34 +79,28 @@ impl Jobs {
         self.mask = mask;
         self.pending.clear();
         self.done.clear();
-        self.previous.clear();
     }
 
-    /// Works on `mask` from now on, answering with the results of the mask before until
-    /// its own are done (a view following a generation does not flicker).
-    pub fn replace_mask_keeping_results(&mut self, mask: Arc<ScalarMask>) {
-        self.mask = Some(mask);
-        self.pending.clear();
-        let done = std::mem::take(&mut self.done);
-        self.previous.extend(done);
+    /// The result of `kind`, if it is done.
+    pub fn get(&self, kind: JobKind) -> Option<&JobResult> {
+        self.done.get(&kind)
     }
 
-    /// The result of `kind`, starting it if needed; `None` while it runs.
-    pub fn request(
-        &mut self,
-        kind: JobKind,
-        repaint: Arc<dyn Fn() + Send + Sync>,
-    ) -> Option<&JobResult> {
-        if !self.done.contains_key(&kind) && !self.pending.contains_key(&kind) {
-            let mask = self.mask.clone()?;
-            let (tx, rx) = bounded(1);
-            std::thread::spawn(move || {
-                let _ = tx.send(compute(kind, &mask));
-                repaint();
-            });
-            self.pending.insert(kind, rx);
+    /// Starts `kind` unless it is done or running; `wake` wakes the UI when it ends.
+    pub fn request(&mut self, kind: JobKind, wake: &Wake) {
+        if self.done.contains_key(&kind) || self.pending.contains_key(&kind) {
+            return;
         }
-        self.done.get(&kind).or_else(|| self.previous.get(&kind))
+        let Some(mask) = self.mask.clone() else {
+            return;
+        };
+        let (tx, rx) = bounded(1);
+        let wake = wake.clone();
+        crate::priority::analyses().spawn(move || {
+            let _ = tx.send(compute(kind, &mask));
+            wake.now();
+        });
+        self.pending.insert(kind, rx);
     }
 
     /// Moves finished results in; never blocks.

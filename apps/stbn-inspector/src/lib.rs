@@ -1,22 +1,34 @@
 //! The stbn inspector: an eframe app that streams generation progress over a bounded
 //! channel, and shows slices, DFT projections, spectra, autocorrelation, histograms and
-//! convergence of a mask. Only the views that are open are computed, always off the UI thread.
+//! convergence of a mask. Only the views that are open are computed, always off the UI
+//! thread, and below the generator's priority ([`priority`]), so watching a generation
+//! costs it little.
 //!
-//! [`Settings`] is what persists between runs; [`Inspector`] holds it apart from the runtime
-//! state (the mask, jobs, the running generation).
+//! [`Stored`] is what persists between runs; [`Inspector`] holds it apart from the runtime
+//! state (the slots A and B, jobs, the running generation). Each tile is a view in
+//! `views/` that owns its caches and settings, reads a read-only `ViewCtx` and returns
+//! actions.
 
 mod app;
+pub mod budget;
+mod ctx;
 mod dashboard;
 mod generation;
+mod generator;
 mod jobs;
 mod live;
+mod named;
 mod panels;
+pub mod plane;
+pub mod priority;
 mod scene_player;
 mod settings;
+mod slot;
 mod vectors;
-pub mod view;
+mod views;
 
 pub use app::Inspector;
+pub use app::queries::WatchReport;
 
 use eframe::egui;
 
@@ -39,6 +51,8 @@ pub fn install_fonts(ctx: &egui::Context) {
     ctx.set_fonts(fonts);
 }
 pub use dashboard::{Pane, default_layout, is_visible};
-pub use generation::{GenKind, LiveStatus};
-pub use live::{LIVE_EVERY, LiveView};
-pub use settings::{GeneratorSettings, Panels, PlayerSettings, Settings};
+pub use generation::LiveStatus;
+pub use generator::GenKind;
+pub use live::{LIVE_CELLS, LiveView};
+pub use settings::{GeneratorSettings, Panels, SaveSettings, Settings, Stored};
+pub use views::{PlayerSettings, SliceSettings, playable_scenes};

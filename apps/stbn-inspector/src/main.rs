@@ -1,8 +1,13 @@
-//! `stbn-inspector [PATH] [--compare PATH] [--plane zw] [--generate SIZE] [--scene ao]`.
+//! `stbn-inspector [PATH] [--compare PATH] [--plane zw] [--generate SIZE [--groups G]
+//! [--exit-when-done]] [--scene ao [--noises white,stbn]]`.
 
 use std::path::PathBuf;
 
+use std::io::Write;
+
 use clap::Parser;
+use stbn_inspector::{Inspector, LiveStatus, Stored};
+use stbn_scenes::{NoiseKind, SceneName};
 
 /// The stbn inspector: generate masks live and look at them from every side.
 #[derive(Debug, Parser)]
@@ -20,34 +25,47 @@ struct Args {
     /// Start generating an STBN mask of this size at once, e.g. 256x256x64.
     #[arg(long, value_name = "SIZE")]
     generate: Option<stbn_core::Shape>,
+    /// Axis groups of the generated mask, e.g. 2Dx2D (default: the generator's).
+    #[arg(long, value_name = "GROUPS", requires = "generate", value_parser = groups)]
+    groups: Option<String>,
+    /// Close the window when the generation ends and print its time (the generator's own
+    /// clock, as `stbn generate` prints it), the UI thread's CPU share and the worst frame.
+    #[arg(long, requires = "generate")]
+    exit_when_done: bool,
+    /// How far below the generator the window's own work runs (it cannot be raised again
+    /// while the inspector runs).
+    #[arg(long, value_enum, default_value = "lowest")]
+    ui_priority: stbn_inspector::priority::UiPriority,
     /// Play a scene in the scenes player at once, e.g. transparency, ao, volume.
     #[arg(long, value_parser = scene)]
-    scene: Option<stbn_scenes::SceneName>,
+    scene: Option<SceneName>,
     /// The two noises the player compares, e.g. white,stbn.
     #[arg(long, value_parser = noises, requires = "scene")]
-    noises: Option<[String; 2]>,
+    noises: Option<[NoiseKind; 2]>,
 }
 
-/// "white,stbn": two noise names the scenes know.
-fn noises(text: &str) -> Result<[String; 2], String> {
+/// "white,stbn": two noises the scenes know.
+fn noises(text: &str) -> Result<[NoiseKind; 2], String> {
     let names: Vec<&str> = text.split(',').map(str::trim).collect();
     let [a, b] = names[..] else {
         return Err(format!("'{text}': expected two noises, e.g. white,stbn"));
     };
-    for n in [a, b] {
-        n.parse::<stbn_scenes::NoiseKind>()
-            .map_err(|e| e.to_string())?;
-    }
-    Ok([a.to_string(), b.to_string()])
+    let parse = |n: &str| n.parse::<NoiseKind>().map_err(|e| e.to_string());
+    Ok([parse(a)?, parse(b)?])
 }
 
 /// A scene the player renders frame by frame.
-fn scene(text: &str) -> Result<stbn_scenes::SceneName, String> {
-    stbn_scenes::SceneName::ALL
-        .into_iter()
-        .filter(|s| *s != stbn_scenes::SceneName::HeitzBelcour)
+fn scene(text: &str) -> Result<SceneName, String> {
+    stbn_inspector::playable_scenes()
         .find(|s| s.name() == text)
         .ok_or_else(|| format!("'{text}' is not a scene the player renders frame by frame"))
+}
+
+/// "2Dx2D": checked now, kept as text for the generation panel.
+fn groups(text: &str) -> Result<String, String> {
+    stbn_core::AxisGroups::parse(text)
+        .map(|_| text.to_string())
+        .map_err(|e| e.to_string())
 }
 
 /// "zw" → [2, 3].
@@ -65,8 +83,50 @@ fn plane(text: &str) -> Result<[usize; 2], String> {
     }
 }
 
+/// The inspector, closing itself and printing its report once the generation ends when
+/// asked to.
+struct Bin {
+    app: Inspector,
+    exit_when_done: bool,
+}
+
+impl eframe::App for Bin {
+    fn ui(&mut self, ui: &mut eframe::egui::Ui, frame: &mut eframe::Frame) {
+        self.app.ui(ui, frame);
+        if !self.exit_when_done {
+            return;
+        }
+        match self.app.live_status() {
+            Some(LiveStatus::Failed(e)) => {
+                eprintln!("error: the generation failed: {e}");
+                std::process::exit(1);
+            }
+            Some(LiveStatus::Cancelled) => {
+                eprintln!("error: the generation was cancelled");
+                std::process::exit(1);
+            }
+            _ => {}
+        }
+        if let Some(report) = self.app.watch_report() {
+            // A closed pipe (`| head`) loses the report, nothing else.
+            let _ = writeln!(std::io::stdout(), "{report}");
+            self.exit_when_done = false;
+            ui.ctx()
+                .send_viewport_cmd(eframe::egui::ViewportCommand::Close);
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.app.save(storage);
+    }
+}
+
 fn main() -> eframe::Result {
     let args = Args::parse();
+    // The generator's thread first, at the process's priority; then the UI thread (and the
+    // GL threads it will start) below it.
+    stbn_inspector::priority::start_generator_host();
+    let lowered = stbn_inspector::priority::lower_ui_thread(args.ui_priority);
     let options = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_inner_size([1280.0, 800.0])
@@ -80,11 +140,21 @@ fn main() -> eframe::Result {
         options,
         Box::new(move |cc| {
             stbn_inspector::install_fonts(&cc.egui_ctx);
-            let settings = cc
+            let raw = cc.storage.and_then(|s| s.get_string(eframe::APP_KEY));
+            let stored: Option<Stored> = cc
                 .storage
-                .and_then(|s| eframe::get_value(s, eframe::APP_KEY))
-                .unwrap_or_default();
-            let mut app = stbn_inspector::Inspector::new(settings);
+                .and_then(|s| eframe::get_value(s, eframe::APP_KEY));
+            let unreadable = raw.is_some() && stored.is_none();
+            let mut app = Inspector::restore(stored.unwrap_or_default());
+            if unreadable {
+                app.show_error(
+                    "the stored settings could not be read (an unknown name?); defaults used"
+                        .into(),
+                );
+            }
+            if let Err(e) = lowered {
+                app.show_error(e);
+            }
             if let Some(p) = &args.path {
                 app.open(p);
             }
@@ -95,17 +165,27 @@ fn main() -> eframe::Result {
                 app.set_plane_axes(axes);
             }
             if let Some(scene) = args.scene {
-                app.settings.player.scene = scene.name().to_string();
-                if let Some(n) = &args.noises {
-                    app.settings.player.noises = n.clone();
+                let mut stored = app.stored();
+                stored.player.scene = scene;
+                if let Some(n) = args.noises {
+                    stored.player.noises = n;
                 }
+                app = Inspector::restore(stored);
                 app.play_scene_soon();
             }
             if let Some(size) = &args.generate {
-                app.settings.generator.size = size.size_string();
+                let g = &mut app.settings.generator;
+                g.kind = stbn_inspector::GenKind::Stbn;
+                g.size = size.size_string();
+                if let Some(groups) = &args.groups {
+                    g.groups = groups.clone();
+                }
                 app.start_generation_soon();
             }
-            Ok(Box::new(app))
+            Ok(Box::new(Bin {
+                app,
+                exit_when_done: args.exit_when_done,
+            }))
         }),
     )
 }

@@ -2,10 +2,10 @@
 //! and the scene's truth made on the worker), advances them when asked, and sends back the
 //! images and curves; the UI never waits for it.
 
-use std::sync::Arc;
-
 use crossbeam_channel::{Receiver, Sender, bounded};
 use stbn_scenes::{Image, Noise, NoiseCache, Player, SceneConfig, SceneName, to_srgb8};
+
+use crate::budget::Wake;
 
 /// What the worker sends after every request.
 pub struct Update {
@@ -38,8 +38,8 @@ impl Picture {
     }
 }
 
-/// A running player.
-pub struct ScenePlayer {
+/// The worker of a running player.
+pub struct PlayerWorker {
     tx: Sender<u32>,
     rx: Receiver<Result<Update, String>>,
     /// Requests sent and not answered.
@@ -48,20 +48,13 @@ pub struct ScenePlayer {
     queued: u32,
     /// The latest answer.
     pub latest: Option<Result<Update, String>>,
-    /// Textures of the latest answer (truth, then three per noise), made once per answer.
-    pub textures: Vec<eframe::egui::TextureHandle>,
-    /// Whether `textures` are for `latest`.
-    pub textures_fresh: bool,
+    /// Whether the latest answer is not drawn yet.
+    pub fresh: bool,
 }
 
-impl ScenePlayer {
+impl PlayerWorker {
     /// Starts a worker for `scene` with `noises` at `size`×`size`.
-    pub fn start(
-        scene: SceneName,
-        noises: Vec<Noise>,
-        size: usize,
-        repaint: Arc<dyn Fn() + Send + Sync>,
-    ) -> Self {
+    pub fn start(scene: SceneName, noises: Vec<Noise>, size: usize, wake: Wake) -> Self {
         let (tx, cmd) = bounded::<u32>(4);
         let (out, rx) = bounded(4);
         std::thread::spawn(move || {
@@ -79,12 +72,12 @@ impl ScenePlayer {
                 Ok(p) => p,
                 Err(e) => {
                     let _ = out.send(Err(e));
-                    repaint();
+                    wake.now();
                     return;
                 }
             };
             let _ = out.send(Ok(update(&players)));
-            repaint();
+            wake.now();
             // Advance by what each request asks; stop when the UI drops its end.
             while let Ok(n) = cmd.recv() {
                 for _ in 0..n {
@@ -95,7 +88,7 @@ impl ScenePlayer {
                 if out.send(Ok(update(&players))).is_err() {
                     return;
                 }
-                repaint();
+                wake.now();
             }
         });
         Self {
@@ -104,8 +97,7 @@ impl ScenePlayer {
             pending: 1,
             queued: 0,
             latest: None,
-            textures: Vec::new(),
-            textures_fresh: false,
+            fresh: false,
         }
     }
 
@@ -128,7 +120,7 @@ impl ScenePlayer {
         while let Ok(u) = self.rx.try_recv() {
             self.pending = self.pending.saturating_sub(1);
             self.latest = Some(u);
-            self.textures_fresh = false;
+            self.fresh = true;
         }
         if self.pending == 0 && self.queued > 0 && self.tx.try_send(self.queued).is_ok() {
             self.pending += 1;

@@ -1,5 +1,7 @@
-//! What the inspector remembers between runs (eframe storage): recent files, open panels,
-//! generator and view settings. Runtime state lives in [`crate::Inspector`].
+//! What the inspector remembers between runs (eframe storage): [`Stored`] holds the app's
+//! [`Settings`] (recent files, open panels, the generator, the layout) and what the views own
+//! (the slice's drawing, the scenes player's choices). Runtime state lives in
+//! [`crate::Inspector`].
 
 use std::path::PathBuf;
 
@@ -8,8 +10,40 @@ use serde::{Deserialize, Serialize};
 use crate::GenKind;
 use crate::dashboard::Pane;
 use crate::live::LiveView;
+use crate::views::{PlayerSettings, SliceSettings};
 
-/// Persisted settings.
+/// Everything that persists: the app's settings and the views' own.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Stored {
+    /// The app's settings.
+    pub settings: Settings,
+    /// How the slice tile draws.
+    pub slice: SliceSettings,
+    /// The scenes player's scene, noises and size.
+    pub player: PlayerSettings,
+}
+
+/// Where and how "Save" writes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SaveSettings {
+    /// Output format.
+    pub format: stbn_io::Format,
+    /// Output folder.
+    pub dir: String,
+}
+
+impl Default for SaveSettings {
+    fn default() -> Self {
+        Self {
+            format: stbn_io::Format::PNG8,
+            dir: "stbn-out".into(),
+        }
+    }
+}
+
+/// The app's persisted settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Settings {
@@ -21,24 +55,10 @@ pub struct Settings {
     pub generator: GeneratorSettings,
     /// The dashboard's tiles and their arrangement.
     pub layout: egui_tiles::Tree<Pane>,
-    /// Fit the slice to its tile (else `zoom`).
-    pub fit: bool,
-    /// Nearest-neighbour zoom of the slice view when not fitted.
-    pub zoom: f32,
     /// What the live views analyse during a generation.
     pub live_view: LiveView,
-    /// The scenes player's scene, noises and size.
-    pub player: PlayerSettings,
-    /// Show the slice 2×2 tiled (seams).
-    pub tile: bool,
-    /// Show the point set below the threshold instead of the values.
-    pub show_points: bool,
-    /// Threshold of the point set.
-    pub threshold: f32,
-    /// Output format for "Save".
-    pub save_format: String,
-    /// Output folder for "Save".
-    pub save_dir: String,
+    /// Where and how "Save" writes.
+    pub save: SaveSettings,
 }
 
 impl Default for Settings {
@@ -48,15 +68,8 @@ impl Default for Settings {
             panels: Panels::default(),
             generator: GeneratorSettings::default(),
             layout: crate::dashboard::default_layout(),
-            fit: true,
-            zoom: 3.0,
             live_view: LiveView::Pattern,
-            player: PlayerSettings::default(),
-            tile: false,
-            show_points: false,
-            threshold: 0.1,
-            save_format: "png8".into(),
-            save_dir: "stbn-out".into(),
+            save: SaveSettings::default(),
         }
     }
 }
@@ -137,28 +150,6 @@ impl Default for GeneratorSettings {
             filter_xy: "gauss:1.3435".into(),
             filter_z: "ema:0.1".into(),
             combine: "product".into(),
-        }
-    }
-}
-
-/// The scenes player's choices.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct PlayerSettings {
-    /// Scene name, as the command line names it.
-    pub scene: String,
-    /// The two noises compared.
-    pub noises: [String; 2],
-    /// Image width and height.
-    pub size: usize,
-}
-
-impl Default for PlayerSettings {
-    fn default() -> Self {
-        Self {
-            scene: "transparency".into(),
-            noises: ["white".into(), "stbn".into()],
-            size: 64,
         }
     }
 }

@@ -8,6 +8,8 @@ use crossbeam_channel::{Receiver, bounded};
 use stbn_analysis::{TemporalParams, halfspace_low_frequency_ratios, halfspace_temporal_metric};
 use stbn_core::VectorMask;
 
+use crate::budget::Wake;
+
 /// Half-space scores of a vector mask.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HalfSpaceScores {
@@ -30,14 +32,14 @@ pub struct Vectors {
 }
 
 impl Vectors {
-    /// Starts computing the scores of `mask` on a thread.
-    pub fn new(mask: VectorMask, repaint: Arc<dyn Fn() + Send + Sync>) -> Self {
+    /// Starts computing the scores of `mask` on the analysis pool.
+    pub fn new(mask: VectorMask, wake: &Wake) -> Self {
         let mask = Arc::new(mask);
         let (tx, rx) = bounded(1);
-        let m = mask.clone();
-        std::thread::spawn(move || {
+        let (m, wake) = (mask.clone(), wake.clone());
+        crate::priority::analyses().spawn(move || {
             let _ = tx.send(scores(&m));
-            repaint();
+            wake.now();
         });
         Self {
             mask,
@@ -47,12 +49,16 @@ impl Vectors {
         }
     }
 
-    /// The scores once computed; never blocks.
-    pub fn scores(&mut self) -> Option<&Result<HalfSpaceScores, String>> {
+    /// Takes the scores once computed; never blocks.
+    pub fn poll(&mut self) {
         if let Some(r) = self.pending.as_ref().and_then(|rx| rx.try_recv().ok()) {
             self.scores = Some(r);
             self.pending = None;
         }
+    }
+
+    /// The scores, once computed.
+    pub fn scores(&self) -> Option<&Result<HalfSpaceScores, String>> {
         self.scores.as_ref()
     }
 }

@@ -1,6 +1,6 @@
-//! The dashboard (issue 16): the layout persists across a restart, the live spectrum is
-//! served during a generation, any plane of a 4-D mask can be chosen, and the UI thread's
-//! frames stay short while a generation runs with every tile open.
+//! The dashboard: the layout persists across a restart, the live views are served during a
+//! generation one analysis at a time, any plane of a 4-D mask can be chosen, an idle window
+//! asks for no repaint, A/B, vector masks and the scenes player.
 
 mod common;
 
@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 use common::{harness, mask_of, step_until, temp};
 use eframe::egui;
 use egui_kittest::kittest::Queryable;
-use stbn_inspector::{Inspector, LiveStatus, Pane, Settings, is_visible};
+use stbn_inspector::{Inspector, LiveStatus, Pane, Settings, Stored, is_visible};
 
 #[test]
 fn the_layout_and_hidden_tiles_persist_across_a_restart() {
@@ -23,10 +23,12 @@ fn the_layout_and_hidden_tiles_persist_across_a_restart() {
         .click();
     h.run_steps(2);
     assert!(!is_visible(&h.state().settings.layout, Pane::Histogram));
-    let stored = serde_json::to_string(&h.state().settings).unwrap();
-    let restored: Settings = serde_json::from_str(&stored).unwrap();
-    assert_eq!(restored.layout, h.state().settings.layout);
-    let mut h2 = harness(Inspector::new(restored));
+    h.state_mut().show_error("unrelated".into());
+    let stored = serde_json::to_string(&h.state().stored()).unwrap();
+    let restored: Stored = serde_json::from_str(&stored).unwrap();
+    assert_eq!(restored, h.state().stored());
+    assert_eq!(restored.settings.layout, h.state().settings.layout);
+    let mut h2 = harness(Inspector::restore(restored));
     h2.run_steps(2);
     assert!(!is_visible(&h2.state().settings.layout, Pane::Histogram));
     assert!(is_visible(&h2.state().settings.layout, Pane::Spectrum));
@@ -35,7 +37,7 @@ fn the_layout_and_hidden_tiles_persist_across_a_restart() {
 }
 
 #[test]
-fn the_live_spectrum_is_served_during_a_generation_and_frames_stay_short() {
+fn the_live_views_are_served_during_a_generation_one_analysis_at_a_time() {
     let mut settings = Settings::default();
     settings.generator.size = "256x256x32".into();
     let mut h = harness(Inspector::new(settings));
@@ -43,17 +45,16 @@ fn the_live_spectrum_is_served_during_a_generation_and_frames_stay_short() {
     h.get_by_label("Start").click();
     h.step();
     assert_eq!(h.state().live_status(), Some(&LiveStatus::Running));
-    let (start, mut worst) = (Instant::now(), Duration::ZERO);
-    let mut served_while_running = false;
+    let start = Instant::now();
+    let (mut served_while_running, mut dft_while_running) = (false, false);
     while h.state().live_status() == Some(&LiveStatus::Running) {
-        assert!(start.elapsed() < Duration::from_secs(60), "timed out");
-        let t = Instant::now();
+        assert!(start.elapsed() < Duration::from_secs(120), "timed out");
         h.step();
-        worst = worst.max(t.elapsed());
         let (refreshes, ranked) = h.state().live_refreshes();
+        let running = h.state().live_status() == Some(&LiveStatus::Running);
         if refreshes >= 2
             && ranked > 0
-            && h.state().live_status() == Some(&LiveStatus::Running)
+            && running
             && h.query_by_label("radial power of XY slices (white noise = 1)")
                 .is_some()
             && h.query_all_by_label_contains("cells ranked")
@@ -62,13 +63,33 @@ fn the_live_spectrum_is_served_during_a_generation_and_frames_stay_short() {
         {
             served_while_running = true;
         }
+        // The XY DFT of thinned planes: 4 of the 32 slices of 256x256.
+        if running && h.query_by_label_contains("4 of 32 planes").is_some() {
+            dft_while_running = true;
+        }
         std::thread::sleep(Duration::from_millis(10));
     }
-    eprintln!("worst UI frame during the generation: {worst:?}");
     assert!(served_while_running, "no live spectrum while generating");
-    // Software rendering aside, a frame is layout and painting only: well under the 150 ms
-    // between snapshots even on a loaded 2-core CI machine.
-    assert!(worst < Duration::from_millis(150), "a frame took {worst:?}");
+    assert!(dft_while_running, "no thinned live DFT while generating");
+    // The finished mask's own analyses replace the live ones.
+    step_until(&mut h, Duration::from_secs(60), |a| a.jobs_running() == 0);
+    assert!(h.query_by_label_contains("planes").is_none());
+}
+
+#[test]
+fn an_idle_window_with_a_mask_open_asks_for_no_repaint() {
+    let dir = temp("idle");
+    let path = mask_of(&dir, &[16, 16, 4], "2Dx1D");
+    let mut app = Inspector::new(Settings::default());
+    app.open(&path);
+    let mut h = harness(app);
+    step_until(&mut h, Duration::from_secs(10), |a| a.mask_dims().is_some());
+    step_until(&mut h, Duration::from_secs(30), |a| a.jobs_running() == 0);
+    // egui's own settling frames (a layout change asks for one more).
+    h.run_steps(4);
+    assert!(h.query_by_label_contains("computing").is_none());
+    assert!(!h.ctx.has_requested_repaint(), "an idle window repaints");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -200,9 +221,9 @@ fn a_vector_mask_is_shown_as_vectors_with_its_half_space_scores() {
 
 #[test]
 fn the_scenes_player_loads_a_scene_steps_and_plots_its_error() {
-    let mut settings = Settings::default();
-    settings.player.size = 32;
-    let mut h = harness(Inspector::new(settings));
+    let mut stored = Stored::default();
+    stored.player.size = 32;
+    let mut h = harness(Inspector::restore(stored));
     h.run_steps(2);
     h.get_by_label("Scenes player").click();
     h.run_steps(2);

@@ -54,7 +54,7 @@ fn the_dft_view_computes_off_the_ui_thread_and_shows_its_images() {
 }
 
 #[test]
-fn a_live_generation_starts_streams_and_cancels_within_100_ms() {
+fn a_live_generation_starts_streams_and_stops_within_a_few_reports_of_cancel() {
     let mut settings = Settings::default();
     settings.generator.kind = GenKind::Stbn;
     settings.generator.size = "128x128x64".into();
@@ -63,21 +63,28 @@ fn a_live_generation_starts_streams_and_cancels_within_100_ms() {
     h.get_by_label("Start").click();
     h.step();
     assert_eq!(h.state().live_status(), Some(&LiveStatus::Running));
-    // Let it run a little and stream progress.
-    std::thread::sleep(Duration::from_millis(300));
-    h.run_steps(3);
+    // Until progress has streamed in (ranks, not seconds).
+    step_until(&mut h, Duration::from_secs(60), |a| {
+        a.generation_done().is_some_and(|d| d > 0) || a.live_status() != Some(&LiveStatus::Running)
+    });
+    assert_eq!(
+        h.state().live_status(),
+        Some(&LiveStatus::Running),
+        "finished before Cancel"
+    );
     h.get_by_label("status: running");
     h.get_by_label("Cancel").click();
-    step_until(&mut h, Duration::from_secs(5), |a| {
+    step_until(&mut h, Duration::from_secs(60), |a| {
         a.live_status() != Some(&LiveStatus::Running)
     });
     assert_eq!(h.state().live_status(), Some(&LiveStatus::Cancelled));
-    let latency = h.state().cancel_latency().expect("measured");
-    assert!(
-        latency < Duration::from_millis(100),
-        "cancel took {latency:?}"
-    );
+    // The observer sees the flag at its next event: the generator reports every 1024 ranks,
+    // and phase 1 removes cells beside it on the other core (counted too), so it stops
+    // within a few reports; ignoring Cancel would rank the other ~1 M cells.
+    let after = h.state().units_after_cancel().expect("counted");
+    assert!(after <= 8 * 1024, "{after} cells ranked after Cancel");
     h.get_by_label("status: cancelled");
+    h.get_by_label_contains("cells after Cancel");
 }
 
 #[test]

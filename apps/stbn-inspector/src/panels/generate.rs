@@ -1,41 +1,49 @@
 //! Left panel: set up a generator, start and cancel it, watch its progress and rate, and
 //! save the result in any stbn-io format.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use crossbeam_channel::bounded;
+use crossbeam_channel::{Receiver, bounded};
 use eframe::egui;
 use egui_plot::{Line, Plot};
 
+use crate::ctx::{Action, ViewCtx};
 use crate::generation::LiveStatus;
-use crate::{GenKind, Inspector};
+use crate::settings::SaveSettings;
+use crate::slot::Shown;
+use crate::{GenKind, GeneratorSettings};
 
-/// Formats offered by "Save".
-const FORMATS: [&str; 10] = [
-    "png8", "png16", "strip", "strip16", "npy", "npy-f32", "npy-u8", "npy-u16", "dds", "ktx2",
-];
-
-pub fn show(app: &mut Inspector, ui: &mut egui::Ui) {
+/// Draws the panel.
+pub fn show(
+    g: &mut GeneratorSettings,
+    save: &mut SaveSettings,
+    ctx: &ViewCtx,
+    can_save: bool,
+    ui: &mut egui::Ui,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
     egui::Panel::left("generate")
         .default_size(300.0)
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 ui.heading("Generate");
-                settings(app, ui);
+                settings(g, ctx, ui, &mut actions);
                 ui.separator();
-                status(app, ui);
+                status(ctx, ui);
                 ui.separator();
-                save(app, ui);
+                save_ui(save, ctx, can_save, ui, &mut actions);
             });
         });
+    actions
 }
 
-fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
-    let running = app
-        .generation
-        .as_ref()
-        .is_some_and(|g| g.status == LiveStatus::Running);
-    let g = &mut app.settings.generator;
+fn settings(
+    g: &mut GeneratorSettings,
+    ctx: &ViewCtx,
+    ui: &mut egui::Ui,
+    actions: &mut Vec<Action>,
+) {
+    let running = ctx.generation.is_some_and(|g| g.running());
     egui::Grid::new("gen-settings")
         .num_columns(2)
         .show(ui, |ui| {
@@ -107,20 +115,19 @@ fn settings(app: &mut Inspector, ui: &mut egui::Ui) {
             .add_enabled(!running, egui::Button::new("Start"))
             .clicked()
         {
-            app.start_generation(ui.ctx());
+            actions.push(Action::StartGeneration);
         }
         if ui
             .add_enabled(running, egui::Button::new("Cancel"))
             .clicked()
-            && let Some(g) = &mut app.generation
         {
-            g.cancel();
+            actions.push(Action::CancelGeneration);
         }
     });
 }
 
-fn status(app: &mut Inspector, ui: &mut egui::Ui) {
-    let Some(g) = &app.generation else {
+fn status(ctx: &ViewCtx, ui: &mut egui::Ui) {
+    let Some(g) = ctx.generation else {
         ui.label("not started");
         return;
     };
@@ -143,11 +150,11 @@ fn status(app: &mut Inspector, ui: &mut egui::Ui) {
         g.remaining()
             .map_or(String::new(), |r| format!(" · remaining {r:.1} s"))
     ));
-    if let Some(l) = g.cancel_latency {
-        ui.label(format!(
-            "stopped {:.0} ms after Cancel",
-            l.as_secs_f64() * 1e3
-        ));
+    if let Some(t) = g.generator_time {
+        ui.label(format!("generator's own time {:.3} s", t.as_secs_f64()));
+    }
+    if let Some(u) = g.units_after_cancel {
+        ui.label(format!("stopped {u} cells after Cancel"));
     }
     if !g.energy.is_empty() {
         ui.label("energy against seconds (error against run time)");
@@ -174,15 +181,21 @@ fn status(app: &mut Inspector, ui: &mut egui::Ui) {
         });
 }
 
-fn save(app: &mut Inspector, ui: &mut egui::Ui) {
+fn save_ui(
+    save: &mut SaveSettings,
+    ctx: &ViewCtx,
+    can_save: bool,
+    ui: &mut egui::Ui,
+    actions: &mut Vec<Action>,
+) {
     ui.label("Save the mask shown");
     ui.horizontal(|ui| {
         let l = ui.label("format");
         egui::ComboBox::from_id_salt("save-format")
-            .selected_text(app.settings.save_format.clone())
+            .selected_text(save.format.name())
             .show_ui(ui, |ui| {
-                for f in FORMATS {
-                    ui.selectable_value(&mut app.settings.save_format, f.to_string(), f);
+                for f in stbn_io::Format::all() {
+                    ui.selectable_value(&mut save.format, f, f.name());
                 }
             })
             .response
@@ -190,34 +203,33 @@ fn save(app: &mut Inspector, ui: &mut egui::Ui) {
     });
     ui.horizontal(|ui| {
         let l = ui.label("folder");
-        ui.text_edit_singleline(&mut app.settings.save_dir)
-            .labelled_by(l.id);
+        ui.text_edit_singleline(&mut save.dir).labelled_by(l.id);
     });
-    let can = app.shown.is_some() && app.saving.is_none();
+    let can = ctx.a().is_some() && can_save;
     if ui.add_enabled(can, egui::Button::new("Save")).clicked() {
-        let Some(s) = &app.shown else { return };
-        let format: stbn_io::Format = match app.settings.save_format.parse() {
-            Ok(f) => f,
-            Err(e) => {
-                app.error = Some(e);
-                return;
-            }
-        };
-        let dir = PathBuf::from(app.settings.save_dir.trim());
-        let (mask, ranks) = (s.mask.clone(), s.ranks.clone());
-        let (tx, rx) = bounded(1);
-        std::thread::spawn(move || {
-            let _ = tx.send(write(&dir, format, &mask, ranks.as_ref()));
-        });
-        app.saving = Some(rx);
+        actions.push(Action::Save(save.format, PathBuf::from(save.dir.trim())));
     }
-    if app.saving.is_some() {
+    if !can_save {
         ui.spinner();
     }
 }
 
+/// Writes `s` in `format` into `dir` on a worker thread.
+pub(crate) fn save(
+    s: &Shown,
+    format: stbn_io::Format,
+    dir: PathBuf,
+) -> Receiver<Result<String, String>> {
+    let (mask, ranks) = (s.mask.clone(), s.ranks.clone());
+    let (tx, rx) = bounded(1);
+    std::thread::spawn(move || {
+        let _ = tx.send(write(&dir, format, &mask, ranks.as_ref()));
+    });
+    rx
+}
+
 fn write(
-    dir: &std::path::Path,
+    dir: &Path,
     format: stbn_io::Format,
     mask: &stbn_core::ScalarMask,
     ranks: Option<&stbn_core::Ranks>,

@@ -4,46 +4,59 @@ use std::path::PathBuf;
 
 use eframe::egui;
 
-use crate::Inspector;
+use crate::ctx::Action;
+use crate::slot::B;
 
-pub fn show(app: &mut Inspector, ctx: &egui::Context) {
-    let Some(mut text) = app.open_dialog.take() else {
-        return;
-    };
-    let mut open = true;
-    let mut chosen: Option<PathBuf> = None;
-    let title = if app.open_as_b {
-        "Open mask B (compare)"
-    } else {
-        "Open mask"
-    };
-    egui::Window::new(title).open(&mut open).show(ctx, |ui| {
-        let l = ui.label("A folder of slices, a strip PNG, a .npy file or a manifest.json:");
-        let r = ui
-            .add(
-                egui::TextEdit::singleline(&mut text)
-                    .hint_text("path")
-                    .desired_width(400.0),
-            )
-            .labelled_by(l.id);
-        let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-        if ui.button("Open").clicked() || enter {
-            chosen = Some(PathBuf::from(text.trim()));
+/// The open dialog, for one slot.
+pub struct OpenDialog {
+    text: String,
+    slot: usize,
+}
+
+impl OpenDialog {
+    /// An empty dialog opening into `slot`.
+    pub fn new(slot: usize) -> Self {
+        Self {
+            text: String::new(),
+            slot,
         }
-        if !app.settings.recent.is_empty() {
-            ui.separator();
-            ui.label("Recent:");
-            for p in &app.settings.recent {
-                if ui.link(p.display().to_string()).clicked() {
-                    chosen = Some(p.clone());
+    }
+
+    /// Draws it; returns whether it stays open and the file chosen.
+    pub fn show(&mut self, recent: &[PathBuf], ctx: &egui::Context) -> (bool, Option<Action>) {
+        let mut open = true;
+        let mut chosen: Option<PathBuf> = None;
+        let title = if self.slot == B {
+            "Open mask B (compare)"
+        } else {
+            "Open mask"
+        };
+        egui::Window::new(title).open(&mut open).show(ctx, |ui| {
+            let l = ui.label("A folder of slices, a strip PNG, a .npy file or a manifest.json:");
+            let r = ui
+                .add(
+                    egui::TextEdit::singleline(&mut self.text)
+                        .hint_text("path")
+                        .desired_width(400.0),
+                )
+                .labelled_by(l.id);
+            let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("Open").clicked() || enter {
+                chosen = Some(PathBuf::from(self.text.trim()));
+            }
+            if !recent.is_empty() {
+                ui.separator();
+                ui.label("Recent:");
+                for p in recent {
+                    if ui.link(p.display().to_string()).clicked() {
+                        chosen = Some(p.clone());
+                    }
                 }
             }
+        });
+        match chosen {
+            Some(p) => (false, Some(Action::Open(self.slot, p))),
+            None => (open, None),
         }
-    });
-    match chosen {
-        Some(p) if app.open_as_b => app.open_b(&p),
-        Some(p) => app.open(&p),
-        None if open => app.open_dialog = Some(text),
-        None => {}
     }
 }

@@ -106,17 +106,25 @@ pub fn tile_2x2<T: Copy>(w: usize, h: usize, px: &[T]) -> (usize, usize, Vec<T>)
     (2 * w, 2 * h, out)
 }
 
-/// Ranks so far (u32::MAX = not yet ranked) for the live image: ranked cells from 0.3 (rank
-/// 0) to 1.0 (the last rank), so the pattern stands out; NaN where unranked.
-pub fn ranks_to_values(ranks: &[u32]) -> Vec<f32> {
-    let n = ranks.len() as f32;
-    ranks
+/// Pixels of the live plane `cells` of the ranks so far (u32::MAX = not yet ranked), dark
+/// blue where unranked: the pattern (ranked cells white), or the ranks as grey levels
+/// from near black (rank 0) to white (the highest rank of the plane so far).
+pub fn live_pixels(ranks: &[u32], cells: &[usize], grey: bool) -> Vec<[u8; 4]> {
+    const UNRANKED: [u8; 4] = [20, 24, 60, 255];
+    let top = cells
         .iter()
-        .map(|&r| {
-            if r == u32::MAX {
-                f32::NAN
-            } else {
-                0.3 + 0.7 * (r as f32 + 0.5) / n
+        .map(|&c| ranks[c])
+        .filter(|&r| r != u32::MAX)
+        .max()
+        .unwrap_or(0) as f64;
+    cells
+        .iter()
+        .map(|&c| match ranks[c] {
+            u32::MAX => UNRANKED,
+            _ if !grey => [255, 255, 255, 255],
+            r => {
+                let g = ((r as f64 + 0.5) / (top + 1.0) * 255.0).round() as u8;
+                [g, g, g, 255]
             }
         })
         .collect()
@@ -194,7 +202,16 @@ mod tests {
         );
         let (w, h, t) = tile_2x2(2, 1, &[1, 2]);
         assert_eq!((w, h, t), (4, 2, vec![1, 2, 1, 2, 1, 2, 1, 2]));
-        let v = ranks_to_values(&[1, u32::MAX, 0, 3]);
-        assert!(v[1].is_nan() && (v[0] - (0.3 + 0.7 * 0.375)).abs() < 1e-6);
+        let ranks = [1, u32::MAX, 0, 3];
+        let cells = [0, 1, 2, 3];
+        let pattern = live_pixels(&ranks, &cells, false);
+        assert_eq!(pattern[1], [20, 24, 60, 255]);
+        assert_eq!((pattern[0], pattern[2]), ([255; 4], [255; 4]));
+        // Grey: rank 0 dark, the plane's highest rank white, rank 1 between.
+        let grey = live_pixels(&ranks, &cells, true);
+        assert_eq!(
+            grey.iter().map(|p| p[0]).collect::<Vec<_>>(),
+            [96, 20, 32, 223]
+        );
     }
 }
