@@ -3,7 +3,7 @@
 //! lowest-priority live pool; the next starts only when its cost allows
 //! ([`next_live_start`]: at most [`crate::budget::LIVE_SHARE`] of a core). What is
 //! analysed is thinned, not the generator's work: each DFT averages at most
-//! [`LIVE_CELLS`] cells of evenly spaced planes (4 of the 64 XY slices of 256×256×64). The last results stay shown until new
+//! [`LIVE_CELLS`] cells of evenly spaced planes (2 of the 64 XY slices of 256×256×64). The last results stay shown until new
 //! ones arrive.
 
 use std::collections::BTreeSet;
@@ -14,14 +14,17 @@ use serde::{Deserialize, Serialize};
 use stbn_analysis::{Profile, plane_spectrum};
 use stbn_core::ScalarMask;
 
-use crate::budget::{CpuTotal, LIVE_MIN_INTERVAL, WakeSoon, next_live_start, thread_cpu};
+use crate::budget::{CpuTotal, WakeSoon, next_live_start, thread_cpu};
 use crate::generation::Generation;
+
+/// How old the live slice's snapshot may get (the analyses' snapshots refresh it too).
+const SLICE_EVERY: Duration = Duration::from_millis(500);
 
 /// How long before the next analysis is due its snapshot is asked for.
 const SNAPSHOT_AHEAD: Duration = Duration::from_millis(150);
 
 /// Cells of the planes one live DFT averages, at most.
-pub const LIVE_CELLS: usize = 1 << 18;
+pub const LIVE_CELLS: usize = 1 << 17;
 
 /// What the live views analyse.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -150,7 +153,7 @@ impl Live {
             self.pending.is_none() && self.next_start.is_none_or(|t| now + SNAPSHOT_AHEAD >= t);
         let stale_slice = wants.contains(&LiveWant::Slice)
             && g.snapshot_at
-                .is_none_or(|t| now.duration_since(t) >= LIVE_MIN_INTERVAL);
+                .is_none_or(|t| now.duration_since(t) >= SLICE_EVERY);
         let fresh = g.snapshot.is_some() && self.taken != Some((g.snapshot_version, view));
         // The first snapshot makes the views live; later ones are asked for when needed.
         let first = g.snapshot.is_none();
@@ -314,22 +317,21 @@ mod tests {
         // 12 cells a plane, 10 planes: all fit.
         assert_eq!((t.dims.as_slice(), t.planes), (&dims[..], (10, 10)));
         assert_eq!(t.values[119], 119.0);
-        // Planes of 2^16 cells: 4 of 64 kept, z = 0, 16, 32, 48.
+        // Planes of 2^16 cells: 2 of 64 kept, z = 0 and 32.
         let dims = [256usize, 256, 64];
         let ranks: Vec<u32> = (0..256 * 256 * 64).collect();
         let t = thinned(&dims, &ranks, [0, 1], |r| r as f32);
-        assert_eq!((t.dims, t.planes), (vec![256, 256, 4], (4, 64)));
-        assert_eq!(t.values[256 * 256], (16 * 256 * 256) as f32);
-        assert_eq!(t.values[3 * 256 * 256 + 7], (48 * 256 * 256 + 7) as f32);
-        // XZ keeps x and z whole, 16 of the 256 rows, evenly spaced.
+        assert_eq!((t.dims, t.planes), (vec![256, 256, 2], (2, 64)));
+        assert_eq!(t.values[256 * 256 + 7], (32 * 256 * 256 + 7) as f32);
+        // XZ keeps x and z whole, 8 of the 256 rows, evenly spaced.
         let t = thinned(&dims, &ranks, [0, 2], |r| r as f32);
-        assert_eq!((t.dims.clone(), t.planes.0), (vec![256, 16, 64], 16));
-        assert_eq!(t.values[256], (16 * 256) as f32);
-        // YZ keeps y and z whole and a run of 16 neighbouring columns (cache lines).
+        assert_eq!((t.dims.clone(), t.planes.0), (vec![256, 8, 64], 8));
+        assert_eq!(t.values[256], (32 * 256) as f32);
+        // YZ keeps y and z whole and a run of 8 neighbouring columns (cache lines).
         let t = thinned(&dims, &ranks, [1, 2], |r| r as f32);
-        assert_eq!((t.dims.clone(), t.planes.0), (vec![16, 256, 64], 16));
-        assert_eq!(t.values[15 + 16 * 3], (15 + 3 * 256) as f32);
-        assert_eq!(t.values[16 * 256], (256 * 256) as f32);
+        assert_eq!((t.dims.clone(), t.planes.0), (vec![8, 256, 64], 8));
+        assert_eq!(t.values[7 + 8 * 3], (7 + 3 * 256) as f32);
+        assert_eq!(t.values[8 * 256], (256 * 256) as f32);
     }
 
     #[test]
@@ -347,7 +349,7 @@ mod tests {
             .flat_map(|_| (0..65536u32).map(|i| i * 31 % 65536))
             .collect();
         let t2 = thinned(&small, &big, [0, 1], |r| r as f32 / 65536.0);
-        assert_eq!(t2.planes.0, 4);
+        assert_eq!(t2.planes.0, 2);
         let a = plane_spectrum(&ScalarMask::new(&t2.dims, t2.values).unwrap(), [0, 1]).unwrap();
         let whole: Vec<f32> = big.iter().map(|&r| r as f32 / 65536.0).collect();
         let b = plane_spectrum(&ScalarMask::new(&small, whole).unwrap(), [0, 1]).unwrap();

@@ -63,8 +63,8 @@ fn the_live_views_are_served_during_a_generation_one_analysis_at_a_time() {
         {
             served_while_running = true;
         }
-        // The XY DFT of thinned planes: 4 of the 32 slices of 256x256.
-        if running && h.query_by_label_contains("4 of 32 planes").is_some() {
+        // The XY DFT of thinned planes: 2 of the 32 slices of 256x256.
+        if running && h.query_by_label_contains("2 of 32 planes").is_some() {
             dft_while_running = true;
         }
         std::thread::sleep(Duration::from_millis(10));

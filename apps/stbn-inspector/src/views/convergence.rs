@@ -1,9 +1,10 @@
 //! RMSE against frames (log-log), Monte Carlo and EMA, of the mask against white noise,
-//! independent 2D and golden-ratio masks of the same shape. The legend sits at the lower
-//! left, which the curves leave empty: they start high and fall to the right.
+//! independent 2D and golden-ratio masks of the same shape. One legend row above both
+//! plots, in the curves' colours: in a tile-sized plot an overlaid legend of five names
+//! covers the curves.
 
 use eframe::egui;
-use egui_plot::{Corner, Legend, Line, Plot};
+use egui_plot::{Line, Plot};
 
 use crate::ctx::{Action, ViewCtx};
 use crate::jobs::{JobKind, JobResult};
@@ -21,6 +22,16 @@ pub struct ConvergenceView {
     /// Curves drawn, and what they were made from.
     cache: Option<(Sources, Vec<Curve>)>,
 }
+
+/// Curve colours, in legend order.
+const COLOURS: [egui::Color32; 6] = [
+    egui::Color32::from_rgb(230, 90, 80),
+    egui::Color32::from_rgb(110, 150, 240),
+    egui::Color32::from_rgb(200, 200, 90),
+    egui::Color32::from_rgb(200, 110, 220),
+    egui::Color32::from_rgb(90, 200, 180),
+    egui::Color32::from_rgb(240, 160, 60),
+];
 
 fn points(frames: &[f64], ys: &[f64]) -> Vec<[f64; 2]> {
     frames
@@ -81,24 +92,24 @@ impl ConvergenceView {
         let Some((_, all)) = &self.cache else {
             return actions;
         };
+        ui.horizontal_wrapped(|ui| {
+            for (i, (name, _, _)) in all.iter().enumerate() {
+                ui.colored_label(COLOURS[i % COLOURS.len()], format!("■ {name}"));
+            }
+        });
         let h = ((ui.available_height() - 3.0 * ui.spacing().interact_size.y) / 2.0).max(60.0);
-        for (title, ema) in [("Monte Carlo mean", false), ("EMA (α 0.1)", true)] {
-            ui.label(format!(
-                "{title}: log10 blurred RMSE of [mask < t] against log2 frames"
-            ));
+        for (title, ema) in [("Monte Carlo mean", false), ("EMA α 0.1", true)] {
+            ui.label(format!("{title}: log10 blurred RMSE"))
+                .on_hover_text("RMSE of [mask < t] against its truth, blurred (σ 1), log10, mean over thresholds t");
             Plot::new(title)
                 .height(h)
                 .custom_x_axes(super::x_axis("log2 frames"))
-                .legend(
-                    Legend::default()
-                        .position(Corner::LeftBottom)
-                        .background_alpha(0.6)
-                        .text_style(egui::TextStyle::Small),
-                )
                 .show(ui, |p| {
-                    for (name, mc, e) in all {
+                    for (i, (name, mc, e)) in all.iter().enumerate() {
                         let pts = if ema { e } else { mc };
-                        p.line(Line::new(name.clone(), pts.clone()));
+                        p.line(
+                            Line::new(name.clone(), pts.clone()).color(COLOURS[i % COLOURS.len()]),
+                        );
                     }
                 });
         }
