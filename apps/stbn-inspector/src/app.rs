@@ -9,7 +9,7 @@ use crossbeam_channel::Receiver;
 use eframe::egui;
 use stbn_core::{Ranks, ScalarMask};
 
-use crate::budget::{FrameStats, Share, Wake, WakeSoon, thread_cpu};
+use crate::budget::{FrameStats, Share, Wake, thread_cpu};
 use crate::ctx::{Action, ViewCtx};
 use crate::generation::Generation;
 use crate::live::Live;
@@ -132,7 +132,7 @@ impl Inspector {
                 self.live.reset();
                 self.live_cost = Share::default();
                 self.frames = Some(FrameStats::start());
-                self.generation = Some(Generation::start(job, WakeSoon::of(ctx)));
+                self.generation = Some(Generation::start(job, Wake::of(ctx)));
             }
             Err(e) => self.error = Some(e),
         }
@@ -198,8 +198,7 @@ impl Inspector {
         if let Some(g) = &mut self.generation {
             g.drain(DRAIN_BUDGET);
             if g.running() {
-                self.live
-                    .update(g, self.settings.live_view, &WakeSoon::of(ctx));
+                self.live.update(g, self.settings.live_view, &Wake::of(ctx));
                 self.live_cost
                     .sample(Instant::now(), thread_cpu() + self.live.cpu.get());
             } else if let Some(f) = &mut self.frames {

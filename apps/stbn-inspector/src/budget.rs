@@ -17,53 +17,32 @@ pub const LIVE_SHARE: f64 = 0.15;
 /// Shortest time between two live analyses, however cheap they are (≤ 4 Hz).
 pub const LIVE_MIN_INTERVAL: Duration = Duration::from_millis(250);
 
-/// The delay of a worker's wake-up.
+/// The delay of a wake-up that asks for a frame now.
 const WAKE_DELAY: Duration = Duration::from_millis(1);
 
-/// Wakes the UI from a worker thread: at once, or paced.
+/// Wakes the UI from a worker thread.
 #[derive(Clone)]
-pub struct Wake(Arc<dyn Fn() + Send + Sync>);
+pub struct Wake(Arc<dyn Fn(Duration) + Send + Sync>);
 
 impl Wake {
-    /// Wakes `ctx`'s window. A delay, however short: egui answers an immediate request
+    /// Wakes `ctx`'s window.
+    pub fn of(ctx: &eframe::egui::Context) -> Self {
+        let ctx = ctx.clone();
+        Self(Arc::new(move |d| ctx.request_repaint_after(d)))
+    }
+
+    /// Asks for a frame now. A delay, however short: egui answers an immediate request
     /// with two frames, a delayed one with one.
-    pub fn of(ctx: &eframe::egui::Context) -> Self {
-        let ctx = ctx.clone();
-        Self(Arc::new(move || ctx.request_repaint_after(WAKE_DELAY)))
-    }
-
-    /// Calls `f` instead (tests).
-    pub fn with(f: impl Fn() + Send + Sync + 'static) -> Self {
-        Self(Arc::new(f))
-    }
-
-    /// Asks for a repaint now.
     pub fn now(&self) {
-        (self.0)();
-    }
-}
-
-/// Wakes the UI for the next frame slot: every request within one [`FRAME_INTERVAL`] after
-/// a frame becomes the same one repaint (egui keeps the shortest delay asked for since the
-/// last frame), so workers reporting often cost at most ~10 frames a second.
-#[derive(Clone)]
-pub struct WakeSoon(Arc<dyn Fn() + Send + Sync>);
-
-impl WakeSoon {
-    /// Wakes `ctx`'s window at the next frame slot.
-    pub fn of(ctx: &eframe::egui::Context) -> Self {
-        let ctx = ctx.clone();
-        Self(Arc::new(move || ctx.request_repaint_after(FRAME_INTERVAL)))
+        (self.0)(WAKE_DELAY);
     }
 
-    /// Calls `f` instead (tests).
-    pub fn with(f: impl Fn() + Send + Sync + 'static) -> Self {
-        Self(Arc::new(f))
-    }
-
-    /// Asks for a repaint at the next frame slot.
+    /// Asks for a frame at the next frame slot: every request within one
+    /// [`FRAME_INTERVAL`] after a frame becomes the same one repaint (egui keeps the
+    /// shortest delay asked for since the last frame), so workers reporting often cost at
+    /// most one frame per interval.
     pub fn soon(&self) {
-        (self.0)();
+        (self.0)(FRAME_INTERVAL);
     }
 }
 
@@ -206,7 +185,7 @@ mod tests {
         let asked = Arc::new(Mutex::new(Vec::<Duration>::new()));
         let a = asked.clone();
         ctx.set_request_repaint_callback(move |info| a.lock().unwrap().push(info.delay));
-        let wake = WakeSoon::of(&ctx);
+        let wake = Wake::of(&ctx);
         // Three simulated seconds of progress every 0.7 ms (a 256x256x64 run reports ~1400
         // times a second); a frame is drawn when the shortest delay egui asked for has passed.
         let step = Duration::from_micros(700);

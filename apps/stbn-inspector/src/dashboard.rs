@@ -55,8 +55,8 @@ impl Pane {
 }
 
 /// The default layout, for 1280×800 and up: the slice on the left half (the vectors view and
-/// the scenes player tabs beside it); on the right the DFT planes above the spectrum, the histogram and
-/// convergence side by side below.
+/// the scenes player tabs beside it); on the right the DFT planes above the spectrum, the
+/// histogram and convergence side by side below.
 pub fn default_layout() -> Tree<Pane> {
     let mut tiles = Tiles::default();
     let [

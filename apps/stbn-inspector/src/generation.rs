@@ -1,8 +1,9 @@
-//! A generation on the generator host thread ([`crate::priority`]): the generator's observer
-//! pushes events into a bounded crossbeam channel, sends the ranks so far only when the UI
-//! asked for them (into a recycled buffer), and wakes the UI for the next frame slot
-//! ([`WakeSoon`]: at most one frame per [`crate::budget::FRAME_INTERVAL`]); the UI drains the channel with `try_recv` under a small time budget
-//! and cancels through an atomic flag the observer checks at every event.
+//! A generation on a thread of the generator host ([`crate::priority`]): the generator's
+//! observer pushes events into a bounded crossbeam channel, sends the ranks so far only when
+//! the UI asked for them (into a recycled buffer), and wakes the UI for the next frame slot
+//! ([`Wake::soon`]: at most one frame per [`crate::budget::FRAME_INTERVAL`]); the UI drains
+//! the channel with `try_recv` under a small time budget and cancels through an atomic flag
+//! the observer checks at every event.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -11,7 +12,7 @@ use std::time::{Duration, Instant};
 use crossbeam_channel::{Receiver, Sender, TrySendError, bounded};
 use stbn_core::{CoreError, Event, Flow, Observer, Phase, Ranks, ScalarMask};
 
-use crate::budget::WakeSoon;
+use crate::budget::Wake;
 use crate::generator::Job;
 
 /// What the worker reports.
@@ -100,7 +101,7 @@ struct ChannelObserver {
     tx: Sender<Msg>,
     shared: Arc<Shared>,
     spare: Receiver<Vec<u32>>,
-    wake: WakeSoon,
+    wake: Wake,
 }
 
 impl ChannelObserver {
@@ -149,7 +150,7 @@ impl Observer for ChannelObserver {
 
 impl Generation {
     /// Starts `job` on the generator host; `wake` wakes the UI.
-    pub fn start(job: Job, wake: WakeSoon) -> Self {
+    pub fn start(job: Job, wake: Wake) -> Self {
         let (tx, rx) = bounded(CHANNEL);
         let (spare, spares) = bounded(2);
         let shared = Arc::new(Shared::default());

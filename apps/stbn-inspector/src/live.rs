@@ -1,10 +1,9 @@
 //! Live analysis during a generation: the DFT planes and the radial spectrum of the pattern
 //! (or the ranks) so far, for the views that are open. One analysis runs at a time, on the
-//! lowest-priority live pool; the next starts only when its cost allows
-//! ([`next_live_start`]: at most [`crate::budget::LIVE_SHARE`] of a core). What is
-//! analysed is thinned, not the generator's work: each DFT averages at most
-//! [`LIVE_CELLS`] cells of evenly spaced planes (2 of the 64 XY slices of 256×256×64). The last results stay shown until new
-//! ones arrive.
+//! live pool; the next starts only when its cost allows ([`next_live_start`]: at most
+//! [`crate::budget::LIVE_SHARE`] of a core). What is analysed is thinned, not the
+//! generator's work: each DFT averages at most [`LIVE_CELLS`] cells of evenly spaced planes
+//! (2 of the 64 XY slices of 256×256×64). The last results stay shown until new ones arrive.
 
 use std::collections::BTreeSet;
 use std::time::{Duration, Instant};
@@ -14,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use stbn_analysis::{Profile, plane_spectrum};
 use stbn_core::ScalarMask;
 
-use crate::budget::{CpuTotal, WakeSoon, next_live_start, thread_cpu};
+use crate::budget::{CpuTotal, Wake, next_live_start, thread_cpu};
 use crate::generation::Generation;
 
 /// How old the live slice's snapshot may get (the analyses' snapshots refresh it too).
@@ -126,7 +125,7 @@ impl Live {
 
     /// Takes finished results, asks `g` for a snapshot when one will be needed, and starts
     /// the next analysis when it is due; never blocks.
-    pub fn update(&mut self, g: &Generation, view: LiveView, wake: &WakeSoon) {
+    pub fn update(&mut self, g: &Generation, view: LiveView, wake: &Wake) {
         let now = Instant::now();
         if let Some(done) = self.pending.as_ref().and_then(|rx| rx.try_recv().ok()) {
             self.pending = None;

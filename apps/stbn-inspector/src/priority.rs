@@ -34,8 +34,9 @@ pub enum UiPriority {
     Normal,
 }
 
-/// Starts the thread that starts generations, at the caller's priority, and builds rayon's global
-/// pool from it; call once before [`lower_ui_thread`]. Later calls do nothing.
+/// Starts the thread that starts generations, at the caller's priority, and builds rayon's
+/// global pool and the analysis pools from it; call once before [`lower_ui_thread`]. Later
+/// calls do nothing.
 pub fn start_generator_host() {
     HOST.get_or_init(|| {
         let (tx, rx) = channel::<Task>();
