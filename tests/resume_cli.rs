@@ -1,4 +1,4 @@
-//! `generate --checkpoint` and `stbn resume` (issue 15): a run killed with SIGKILL while it
+//! `generate --checkpoint` and `stbn resume`: a run killed with SIGKILL while it
 //! works continues from its last checkpoint to the bytes of a run that was never stopped,
 //! for void and cluster and for swap optimization; bad checkpoints are refused in one line.
 

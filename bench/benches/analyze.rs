@@ -1,4 +1,4 @@
-//! Speed of every analysis of a 128×128×64 mask (issue 3: all of them ≤ 3 s on the 2-core
+//! Speed of every analysis of a 128×128×64 mask (target: all of them ≤ 3 s on the 2-core
 //! machine): `cargo bench --manifest-path bench/Cargo.toml --bench analyze`.
 
 use stbn_analysis::plot::{self, LinePlot, Series};

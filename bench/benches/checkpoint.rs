@@ -1,4 +1,4 @@
-//! What writing checkpoints costs a run (issue 15: at most 5 %): each run without
+//! What writing checkpoints costs a run (target: at most 5 %): each run without
 //! checkpoints and with a state saved to a file every `--every` (default 1 s; the CLI's
 //! default is 30 s), alternating, median of three, in one process. As in `stbn generate
 //! --checkpoint`, the state is encoded and written on a writer thread, and no state is asked

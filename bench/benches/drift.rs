@@ -1,4 +1,4 @@
-//! Drift of the swap optimizer's running energy over long runs (issue 15): after each swap
+//! Drift of the swap optimizer's running energy over long runs: after each swap
 //! count, |running − exact| / exact, where exact recomputes every cell's energy. Re-syncs
 //! are turned off, so this is the bare drift of the incremental updates (the default re-syncs
 //! every 16·N proposals and can only do better).

@@ -1,4 +1,4 @@
-//! Filter-adapted masks (issue 13) at 128×128×64: time and quality of void and cluster with
+//! Filter-adapted masks at 128×128×64: time and quality of void and cluster with
 //! each filter's self-correlation, against our eq. 1 STBN and NVIDIA's published mask
 //! measured in the same run, and FAST's published product texture (0.00383, design notes §7):
 //! `cargo bench --manifest-path bench/Cargo.toml --bench fast`.

@@ -1,8 +1,8 @@
 //! `stbn experiment all` at its defaults (256×256, 64 frames; golden-strobe 128) scene by
 //! scene, as the CLI runs it (one mask cache for the run), then again with every mask made
 //! (render and measurement alone): `cargo bench --manifest-path bench/Cargo.toml --bench
-//! scenes`. Targets: the whole run ≤ 60 s on the 2-core machine (issue 11); `ao` ≤ 60 s with
-//! its default bakes 0.5 + 2 + 10 s (issue 12). Quality columns:
+//! scenes`. Targets: the whole run ≤ 60 s on the 2-core machine; `ao` ≤ 60 s with
+//! its default bakes 0.5 + 2 + 10 s. Quality columns:
 //! blurred RMSE of STBN and of the best other noise at MC 4 and EMA K — what the time buys.
 
 use std::time::Instant;

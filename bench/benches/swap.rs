@@ -1,4 +1,4 @@
-//! Error against run time of the vec2 swap optimizer (issue 4): for each time budget, the
+//! Error against run time of the vec2 swap optimizer: for each time budget, the
 //! swaps done, the energy, and the half-space and per-channel quality scores, run over 64
 //! frames. `cargo bench --manifest-path bench/Cargo.toml --bench swap [64x64x16|128x128x64]`
 //! Writes the plot to docs/swap-quality-vs-time.png (not with `STBN_BENCH_NO_PLOT` set).
@@ -53,7 +53,7 @@ fn main() {
                     xy = xy.max(xy_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
                     z = z.max(z_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
                 }
-                // NVIDIA's vec2 64x64x16 result (issue 17): 0.0103, 0.0099, 0.059, 0.20.
+                // NVIDIA's vec2 64x64x16 result: 0.0103, 0.0099, 0.059, 0.20.
                 let met = hs <= 0.0103 && cf <= 0.0099 && xy <= 0.059 && z <= 0.20;
                 println!(
                     "| {size} | {lambda} | {b} | {} | {} | {:.5e} | {hs:.5} | {cf:.5} | {xy:.4} | {z:.4} | {} |",

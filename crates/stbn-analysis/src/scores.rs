@@ -6,7 +6,7 @@ use crate::{
     xy_low_frequency_ratio, z_low_frequency_ratio,
 };
 
-/// Published scores of NVIDIA's 128×128×64 STBN mask (design notes §7, issue 3).
+/// Published scores of NVIDIA's 128×128×64 STBN mask (design notes §7).
 pub mod nvidia {
     /// FAST's temporal metric.
     pub const TEMPORAL: f64 = 0.00510;

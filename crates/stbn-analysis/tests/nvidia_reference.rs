@@ -62,7 +62,7 @@ fn reproduces_fast_temporal_curve_for_nvidia_stbn() {
     assert!((0.010..0.020).contains(&xy), "XY ratio {xy}");
     assert!((0.035..0.045).contains(&z), "Z ratio {z}");
 
-    // The published Monte Carlo figures (issue 3): blurred RMSE of [mask < 0.5] after 4 and
+    // The published Monte Carlo figures: blurred RMSE of [mask < 0.5] after 4 and
     // 16 frames, 0.0212 and 0.0090.
     let mc = monte_carlo(
         &mask,

@@ -1,5 +1,5 @@
 //! Our default 128×128×64 2Dx1D mask (σ 1.9, 8-bit) must beat NVIDIA's published one
-//! (design notes §7 and issue 3: FAST metric 0.00510, MC blurred RMSE 0.0212 / 0.0090 at 4 /
+//! (design notes §7; FAST metric 0.00510, MC blurred RMSE 0.0212 / 0.0090 at 4 /
 //! 16 frames, XY ratio 0.0155, Z ratio 0.040).
 
 use stbn_analysis::{

@@ -1,5 +1,5 @@
 //! Stopping a run at a saved state and continuing it gives the bytes of the run that never
-//! stopped (issue 15), for void and cluster (toroidal and not, 2-D to 4-D) and the swap
+//! stopped, for void and cluster (toroidal and not, 2-D to 4-D) and the swap
 //! optimizer; a state from another configuration is refused, not followed.
 
 use stbn_core::swap::{Annealing, SampleSpace, SwapOptimizerBuilder};

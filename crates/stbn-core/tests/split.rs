@@ -1,4 +1,4 @@
-//! A void-and-cluster search split between two threads (issue 17) ranks every cell as the
+//! A void-and-cluster search split between two threads ranks every cell as the
 //! single-threaded one does, on every grouping, on non-toroidal axes (phase 3's shift), from
 //! any saved state (in either mode), and stops cleanly when cancelled.
 

@@ -17,7 +17,7 @@ use crate::checkpoint::{Saver, Start, mismatched};
 use crate::error::{CliError, input, output};
 use crate::quality::{fmt, fmt_temporal};
 
-/// NVIDIA's vec2 2Dx1D 64×64×16 result, run over 64 frames (issue 4).
+/// NVIDIA's vec2 2Dx1D 64×64×16 result, run over 64 frames.
 mod nvidia_vec2 {
     pub const HALFSPACE_TEMPORAL: f64 = 0.0103;
 }

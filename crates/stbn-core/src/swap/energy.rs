@@ -406,85 +406,6 @@ impl Energy {
         (self.distance == Distance::L2).then_some((p, self.channel_weight > 0.0))
     }
 
-    /// Total energy of fixed-size values.
-    pub fn total_of<const D: usize>(&self, values: &[[f32; D]]) -> f64 {
-        self.local_energies(values).iter().sum()
-    }
-
-    /// Energy change if cells `p` and `q` exchanged their (fixed-size) values.
-    #[inline]
-    pub fn delta_of<const D: usize>(
-        &self,
-        values: &[[f32; D]],
-        p: usize,
-        q: usize,
-        coords: &mut [usize],
-    ) -> f64 {
-        let (vp, vq) = (values[p], values[q]);
-        let mut delta = 0f64;
-        self.for_window(p, coords, |r, w| {
-            if r != q {
-                let vr = &values[r];
-                delta += (w * self.term(&vq, vr)) as f64 - (w * self.term(&vp, vr)) as f64;
-            }
-        });
-        self.for_window(q, coords, |r, w| {
-            if r != p {
-                let vr = &values[r];
-                delta += (w * self.term(&vp, vr)) as f64 - (w * self.term(&vq, vr)) as f64;
-            }
-        });
-        2.0 * delta
-    }
-
-    /// Σ w·f(v, v_r) over the window of `cell` without `skip`, in f64; each (cell, w, w·f) is
-    /// pushed to `buf`. Returns the sum and the weight of `skip` if it is in the window.
-    #[inline]
-    pub fn window_sum<const D: usize>(
-        &self,
-        values: &[[f32; D]],
-        cell: usize,
-        v: &[f32; D],
-        skip: usize,
-        coords: &mut [usize],
-        buf: &mut Vec<(usize, f32, f32)>,
-    ) -> (f64, f32) {
-        buf.clear();
-        let mut sum = 0f64;
-        let mut w_skip = 0f32;
-        self.for_window(cell, coords, |r, w| {
-            if r == skip {
-                w_skip = w;
-            } else {
-                let t = w * self.term(v, &values[r]);
-                sum += t as f64;
-                buf.push((r, w, t));
-            }
-        });
-        (sum, w_skip)
-    }
-
-    /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum).
-    pub fn local_energies<const D: usize>(&self, values: &[[f32; D]]) -> Vec<f64> {
-        use rayon::prelude::*;
-        // Each cell's sum is computed alone, in the same order: the same bytes on any number
-        // of threads.
-        values
-            .par_iter()
-            .enumerate()
-            .map_init(
-                || vec![0usize; self.dims.len()],
-                |coords, (p, vp)| {
-                    let mut s = 0f64;
-                    self.for_window(p, coords, |r, w| {
-                        s += (w * self.term(vp, &values[r])) as f64
-                    });
-                    s
-                },
-            )
-            .collect()
-    }
-
     /// Axis sizes, per axis the reach of the windows, and whether every axis wraps.
     pub(super) fn layout(&self) -> (&[usize], &[usize], bool) {
         (&self.dims, &self.reach, self.toroidal.iter().all(|&t| t))
@@ -524,64 +445,8 @@ impl Energy {
             .sum();
         joint + self.channel_weight as f64 * channels
     }
-
-    /// Calls `f(neighbour, weight)` for every cell in the window of `cell`.
-    #[inline]
-    fn for_window(&self, cell: usize, coords: &mut [usize], mut f: impl FnMut(usize, f32)) {
-        let mut rest = cell;
-        let mut inside = true;
-        for ((c, &n), &r) in coords.iter_mut().zip(&self.dims).zip(&self.reach) {
-            *c = rest % n;
-            rest /= n;
-            inside &= *c >= r && *c + r < n;
-        }
-        if inside {
-            for (o, &d) in self.offsets.iter().zip(&self.flat) {
-                f((cell as isize + d) as usize, o.w);
-            }
-            return;
-        }
-        'next: for o in &self.offsets {
-            let mut idx = cell as isize;
-            for (k, &a) in self.groups[o.group as usize].iter().enumerate() {
-                let r = self.reach[a] as isize;
-                let w =
-                    self.wrap[a][(coords[a] as isize * (2 * r + 1) + o.d[k] as isize + r) as usize];
-                if w == isize::MIN {
-                    continue 'next;
-                }
-                idx += w;
-            }
-            f(idx as usize, o.w);
-        }
-    }
-
-    /// Total energy of `values` (cells × dim, channel fastest), in f64.
-    pub fn total(&self, values: &[f32]) -> f64 {
-        match self.dim {
-            1 => self.total_of(&as_arrays::<1>(values)),
-            2 => self.total_of(&as_arrays::<2>(values)),
-            3 => self.total_of(&as_arrays::<3>(values)),
-            _ => self.total_of(&as_arrays::<4>(values)),
-        }
-    }
-
-    /// Energy change if the values of cells `p` and `q` were exchanged (copies the values:
-    /// for tests and one-off use; the optimizer keeps fixed-size values).
-    pub fn swap_delta(&self, values: &[f32], p: usize, q: usize, coords: &mut [usize]) -> f64 {
-        match self.dim {
-            1 => self.delta_of(&as_arrays::<1>(values), p, q, coords),
-            2 => self.delta_of(&as_arrays::<2>(values), p, q, coords),
-            3 => self.delta_of(&as_arrays::<3>(values), p, q, coords),
-            _ => self.delta_of(&as_arrays::<4>(values), p, q, coords),
-        }
-    }
 }
 
-/// Values of `D` components, channel fastest, as arrays.
-pub fn as_arrays<const D: usize>(values: &[f32]) -> Vec<[f32; D]> {
-    values
-        .chunks_exact(D)
-        .map(|c| std::array::from_fn(|k| c[k]))
-        .collect()
-}
+mod totals;
+
+pub use totals::as_arrays;

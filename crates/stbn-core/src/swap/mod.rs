@@ -3,6 +3,7 @@
 //! Quality grows with the swaps spent, so the optimizer reports (elapsed, swaps, energy)
 //! checkpoints and stops on a swap count, a time budget or an energy target.
 
+mod builder;
 mod energy;
 mod form;
 mod init;
@@ -18,8 +19,9 @@ mod screen_simd;
 mod space;
 mod strata;
 
+pub use builder::{DEFAULT_CHANNEL_WEIGHT, SwapOptimizerBuilder};
 pub use energy::{Distance, Energy};
-pub use optimizer::{DEFAULT_CHANNEL_WEIGHT, SwapOptimizer, SwapOptimizerBuilder};
+pub use optimizer::SwapOptimizer;
 pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope, swap_bytes};
 pub use reference::reference_total;
 pub use space::{ImportanceMap, SampleSpace};

@@ -10,6 +10,7 @@
 //! [`SLACK`] spare cells at their end.
 
 mod reach;
+mod runs;
 mod wrapping;
 
 pub(crate) use reach::Coords;
@@ -19,6 +20,7 @@ use super::simd::{Isa, LANES};
 use super::wrap::{Combos, WrapTable};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};
+use runs::{add_run, op};
 
 /// Spare cells every energy array needs after its last cell.
 pub(crate) const SLACK: usize = LANES;
@@ -481,21 +483,5 @@ impl Window {
             let (lo, len) = self.span[a];
             c[a] + lo >= 0 && c[a] + lo + len as isize <= self.dims[a] as isize
         })
-    }
-}
-
-#[inline(always)]
-fn op<const ADD: bool>(v: u32, w: u32) -> u32 {
-    if ADD {
-        v.wrapping_add(w)
-    } else {
-        v.wrapping_sub(w)
-    }
-}
-
-#[inline(always)]
-fn add_run<const ADD: bool>(dst: &mut [u32], w: &[u32]) {
-    for (d, &k) in dst.iter_mut().zip(w) {
-        *d = op::<ADD>(*d, k);
     }
 }
