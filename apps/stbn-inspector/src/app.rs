@@ -198,7 +198,7 @@ impl Inspector {
         if let Some(g) = &mut self.generation {
             g.drain(DRAIN_BUDGET);
             if g.running() {
-                self.live.update(g, self.settings.live_view, &Wake::of(ctx));
+                self.live.update(g, self.settings.live_view, &wake);
                 self.live_cost
                     .sample(Instant::now(), thread_cpu() + self.live.cpu.get());
             } else if let Some(f) = &mut self.frames {
