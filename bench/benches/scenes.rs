@@ -8,12 +8,12 @@
 use std::time::Instant;
 
 use stbn_bench::{CountingAlloc, measure};
-use stbn_scenes::{Noise, NoiseCache, SceneConfig, SceneName, SceneReport, run_scene};
+use stbn_scenes::{Noise, NoiseCache, SCENES, Scene, SceneConfig, SceneReport, run_scene};
 
 #[global_allocator]
 static ALLOC: CountingAlloc = CountingAlloc;
 
-fn noises(scene: SceneName, config: &SceneConfig) -> Vec<Noise> {
+fn noises(scene: &dyn Scene, config: &SceneConfig) -> Vec<Noise> {
     scene
         .default_noise_kinds(config)
         .into_iter()
@@ -58,7 +58,7 @@ fn main() {
     let total = Instant::now();
     let mut cold_sum = 0.0;
     let mut warm_sum = 0.0;
-    for scene in SceneName::ALL {
+    for &scene in SCENES {
         let n = noises(scene, &config);
         let t = Instant::now();
         let report = run_scene(scene, &config, &n, &mut cache).unwrap();

@@ -305,7 +305,6 @@ impl Inspector {
                 Some(s) => self.saving = Some(panels::generate::save(s, format, dir)),
                 None => self.error = Some("nothing to save: open or generate a mask".into()),
             },
-            Action::Error(e) => self.error = Some(e),
             Action::DismissError => self.error = None,
         }
     }

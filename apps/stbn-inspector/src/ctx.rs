@@ -83,8 +83,6 @@ pub enum Action {
     CancelGeneration,
     /// Save A's mask in a format, into a folder.
     Save(stbn_io::Format, PathBuf),
-    /// Show an error.
-    Error(String),
     /// Hide the error shown.
     DismissError,
 }

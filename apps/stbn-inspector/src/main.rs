@@ -7,7 +7,7 @@ use std::io::Write;
 
 use clap::Parser;
 use stbn_inspector::{Inspector, LiveStatus, Stored};
-use stbn_scenes::{NoiseKind, SceneName};
+use stbn_scenes::{NoiseKind, Scene};
 
 /// The stbn inspector: generate masks live and look at them from every side.
 #[derive(Debug, Parser)]
@@ -38,7 +38,7 @@ struct Args {
     ui_priority: stbn_inspector::priority::UiPriority,
     /// Play a scene in the scenes player at once, e.g. transparency, ao, volume.
     #[arg(long, value_parser = scene)]
-    scene: Option<SceneName>,
+    scene: Option<&'static dyn Scene>,
     /// The two noises the player compares, e.g. white,stbn.
     #[arg(long, value_parser = noises, requires = "scene")]
     noises: Option<[NoiseKind; 2]>,
@@ -55,7 +55,7 @@ fn noises(text: &str) -> Result<[NoiseKind; 2], String> {
 }
 
 /// A scene the player renders frame by frame.
-fn scene(text: &str) -> Result<SceneName, String> {
+fn scene(text: &str) -> Result<&'static dyn Scene, String> {
     stbn_inspector::playable_scenes()
         .find(|s| s.name() == text)
         .ok_or_else(|| format!("'{text}' is not a scene the player renders frame by frame"))

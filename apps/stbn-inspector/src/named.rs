@@ -1,28 +1,25 @@
 //! Scenes and noises persisted by the names the command line uses: typed in memory, and a
 //! stored name the scenes crate does not know fails to load (the app then says so).
 
-/// A [`stbn_scenes::SceneName`] by name.
+/// A registered [`stbn_scenes::Scene`] by name.
 pub mod scene {
     use serde::{Deserialize, Deserializer, Serializer, de::Error};
-    use stbn_scenes::SceneName;
+    use stbn_scenes::Scene;
 
     /// Writes the name.
-    pub fn serialize<S: Serializer>(s: &SceneName, out: S) -> Result<S::Ok, S::Error> {
+    pub fn serialize<S: Serializer>(s: &&'static dyn Scene, out: S) -> Result<S::Ok, S::Error> {
         out.serialize_str(s.name())
     }
 
-    /// Reads a name of [`SceneName::ALL`].
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<SceneName, D::Error> {
+    /// Reads a name of [`stbn_scenes::SCENES`].
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<&'static dyn Scene, D::Error> {
         let name = String::deserialize(d)?;
         parse(&name).map_err(D::Error::custom)
     }
 
     /// The scene named `name`.
-    pub fn parse(name: &str) -> Result<SceneName, String> {
-        SceneName::ALL
-            .into_iter()
-            .find(|s| s.name() == name)
-            .ok_or_else(|| format!("'{name}' is not a scene"))
+    pub fn parse(name: &str) -> Result<&'static dyn Scene, String> {
+        stbn_scenes::find_scene(name).map_err(|_| format!("'{name}' is not a scene"))
     }
 }
 

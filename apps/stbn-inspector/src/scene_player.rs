@@ -3,7 +3,7 @@
 //! images and curves; the UI never waits for it.
 
 use crossbeam_channel::{Receiver, Sender, bounded};
-use stbn_scenes::{Image, Noise, NoiseCache, Player, SceneConfig, SceneName, to_srgb8};
+use stbn_scenes::{Image, Noise, NoiseCache, Player, Scene, SceneConfig, to_srgb8};
 
 use crate::budget::Wake;
 
@@ -54,7 +54,7 @@ pub struct PlayerWorker {
 
 impl PlayerWorker {
     /// Starts a worker for `scene` with `noises` at `size`×`size`.
-    pub fn start(scene: SceneName, noises: Vec<Noise>, size: usize, wake: Wake) -> Self {
+    pub fn start(scene: &'static dyn Scene, noises: Vec<Noise>, size: usize, wake: Wake) -> Self {
         let (tx, cmd) = bounded::<u32>(4);
         let (out, rx) = bounded(4);
         std::thread::spawn(move || {

@@ -1,7 +1,8 @@
 //! The supplement's rendering experiments (§3, §4.3, §4.4): scenes that turn per-pixel
 //! random values into images, and how their error converges over frames.
 //!
-//! A scene declares what it reads ([`Reads`]: how many scalars per pixel per frame, and
+//! Every scene implements [`Scene`] in its own file of [`scenes`], listed once in
+//! [`SCENES`]. A scene declares what it reads ([`Reads`]: how many scalars per pixel per frame, and
 //! whether they come from advancing z or from R2 offsets); [`NoiseCache`] makes only the
 //! masks the requested scenes and noises need, each once per (kind, shape, seed);
 //! [`run_scene`] renders the frames and measures, for every noise, the single frame, the
@@ -10,10 +11,11 @@
 //! f32 values, axes (channel, y, x). No I/O and no GUI: callers write files.
 //!
 //! ```
-//! use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, run_scene};
+//! use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, find_scene, run_scene};
 //! let config = SceneConfig::builder(32, 32).frames(8).build()?;
 //! let noises = [Noise::Kind(NoiseKind::White), Noise::Kind(NoiseKind::Stbn)];
-//! let report = run_scene(SceneName::Transparency, &config, &noises, &mut NoiseCache::default())?;
+//! let scene = find_scene("transparency")?;
+//! let report = run_scene(scene, &config, &noises, &mut NoiseCache::default())?;
 //! assert_eq!(report.noises[0].mc.rmse.len(), 8);
 //! # Ok::<(), stbn_scenes::SceneError>(())
 //! ```
@@ -28,24 +30,29 @@ mod noise;
 mod player;
 mod render;
 mod report;
-mod scenes;
+mod run;
+mod scene;
+pub mod scenes;
 mod source;
 
 pub use config::{Opacity, SceneConfig, SceneConfigBuilder};
 pub use error::SceneError;
-pub use extras::{
-    AoReport, BakePoint, Extra, HeitzBelcourReport, PairCorrelation, PointSets, PointsReport,
-    Sparse, StrobeNoise, StrobeReport,
-};
+pub use extras::{Extras, PairCorrelation, Section, SectionData};
 pub use geometry::{cosine_hemisphere, cosine_hemisphere_inverse};
 pub use image::{Image, atrous3x3, to_srgb8};
 pub use measure::{Columns, Curve, column_frames, log_log_slope};
 pub use noise::{Noise, NoiseKind, Reads};
 pub use player::Player;
-pub use render::{Renderer, render_frames};
+pub use render::{
+    Measured, Rendered, Renderer, Rendering, Run, file_stem, measure_each, render_frames,
+};
 pub use report::{Chart, NoiseReport, Picture, SceneReport, SpectrumProfile};
-pub use scenes::heitz_belcour::{retarget, rings};
-pub use scenes::points::radial_importance;
-pub use scenes::volume::Volume;
-pub use scenes::{SceneName, check_noises, file_stem, run_scene, scene_renderer};
+pub use run::{check_noises, run_scene};
+pub use scene::Scene;
+pub use scenes::ao::{AoReport, BakePoint};
+pub use scenes::golden_strobe::{StrobeNoise, StrobeReport};
+pub use scenes::heitz_belcour::{HeitzBelcourReport, retarget, rings};
+pub use scenes::points::{PointSets, PointsReport, Sparse, radial_importance};
+pub use scenes::volume::Cloud;
+pub use scenes::{SCENES, find_scene};
 pub use source::{NoiseCache, Source};

@@ -6,13 +6,14 @@ use ndarray::Array3;
 
 use crate::render::fill_values;
 use crate::{
-    Image, Noise, NoiseCache, Renderer, SceneConfig, SceneError, SceneName, Source, check_noises,
-    scene_renderer,
+    Image, Noise, NoiseCache, Reads, Rendering, Scene, SceneConfig, SceneError, Source,
+    check_noises,
 };
 
 /// One scene and one noise, advanced a frame at a time.
 pub struct Player {
-    renderer: Box<dyn Renderer>,
+    rendering: Rendering,
+    reads: Reads,
     source: Source,
     first_frame: u64,
     alpha: f64,
@@ -32,28 +33,27 @@ impl Player {
     /// A player of `scene` with `noise` (its mask made or taken from `cache`). Heitz and
     /// Belcour's scene sorts seeds over whole runs and has no frame-by-frame form.
     pub fn new(
-        scene: SceneName,
+        scene: &dyn Scene,
         config: &SceneConfig,
         noise: &Noise,
         cache: &mut NoiseCache,
     ) -> Result<Self, SceneError> {
-        if scene == SceneName::HeitzBelcour {
+        if !scene.frame_by_frame() {
             return Err(SceneError::Parameter {
                 name: "scene",
                 value: scene.name().into(),
-                expected: "a scene rendered frame by frame (not heitz-belcour)".into(),
+                expected: "a scene rendered frame by frame".into(),
             });
         }
         check_noises(scene, config, std::slice::from_ref(noise))?;
         let source = cache.source(noise, config)?;
-        let renderer = scene_renderer(scene, config);
-        let dim = renderer.truth().dim();
-        let crate::Reads::Scalars { per_pixel, .. } = renderer.reads() else {
-            unreachable!("renderers read scalars")
-        };
+        let rendering = scene.rendering(config);
+        let dim = rendering.truth.dim();
+        let (per_pixel, spread) = scene.scalars();
         Ok(Self {
             values: Array3::zeros((per_pixel, dim.1, dim.2)),
-            renderer,
+            rendering,
+            reads: Reads::Scalars { per_pixel, spread },
             source,
             first_frame: config.first_frame,
             alpha: config.ema_alpha,
@@ -70,14 +70,9 @@ impl Player {
     /// Renders the next frame and updates the accumulations and the curves.
     pub fn step(&mut self) {
         let f = self.first_frame.wrapping_add(self.frames);
-        fill_values(
-            &self.source,
-            self.renderer.reads(),
-            f,
-            &mut self.values,
-            &mut self.buf,
-        );
-        self.renderer
+        fill_values(&self.source, self.reads, f, &mut self.values, &mut self.buf);
+        self.rendering
+            .renderer
             .render(self.values.view(), self.frame.view_mut());
         self.frames += 1;
         let a = self.alpha;
@@ -90,7 +85,7 @@ impl Player {
             }
         });
         self.sum.zip_mut_with(&self.frame, |s, &x| *s += x as f64);
-        let truth = self.renderer.truth();
+        let truth = &self.rendering.truth;
         let k = self.frames as f64;
         let rmse = |img: &Array3<f64>, scale: f64| {
             let n = truth.len() as f64;
@@ -133,14 +128,14 @@ impl Player {
 
     /// The converged image.
     pub fn truth(&self) -> &Image {
-        self.renderer.truth()
+        &self.rendering.truth
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{NoiseKind, run_scene};
+    use crate::{NoiseKind, find_scene, run_scene};
 
     /// Stepping reproduces run_scene's Monte Carlo and EMA errors (raw RMSE), frame by frame.
     #[test]
@@ -148,14 +143,15 @@ mod tests {
         let config = SceneConfig::builder(32, 32).frames(16).build().unwrap();
         let noise = Noise::Kind(NoiseKind::Stbn);
         let mut cache = NoiseCache::default();
+        let transparency = find_scene("transparency").unwrap();
         let report = run_scene(
-            SceneName::Transparency,
+            transparency,
             &config,
             std::slice::from_ref(&noise),
             &mut cache,
         )
         .unwrap();
-        let mut p = Player::new(SceneName::Transparency, &config, &noise, &mut cache).unwrap();
+        let mut p = Player::new(transparency, &config, &noise, &mut cache).unwrap();
         for _ in 0..16 {
             p.step();
         }
@@ -172,6 +168,14 @@ mod tests {
                 "EMA frame {k}"
             );
         }
-        assert!(Player::new(SceneName::HeitzBelcour, &config, &noise, &mut cache).is_err());
+        assert!(
+            Player::new(
+                find_scene("heitz-belcour").unwrap(),
+                &config,
+                &noise,
+                &mut cache
+            )
+            .is_err()
+        );
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use crate::extras::Extra;
+use crate::extras::Section;
 use crate::{Columns, Curve, Image};
 
 /// One noise through one scene.
@@ -101,7 +101,7 @@ pub struct SceneReport {
     pub noises: Vec<NoiseReport>,
     /// Scene-specific measurements (per-frame spectra, point sets, sparse sampling).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub extra: Option<Extra>,
+    pub extra: Option<Section>,
     /// Scene-specific charts.
     pub charts: Vec<Chart>,
     /// Scene-specific figures, and the truth.
@@ -116,5 +116,10 @@ impl SceneReport {
     /// The report of the noise named `name`.
     pub fn noise(&self, name: &str) -> Option<&NoiseReport> {
         self.noises.iter().find(|n| n.name == name)
+    }
+
+    /// The scene's own section, if it is a `T` (e.g. [`crate::StrobeReport`]).
+    pub fn section<T: std::any::Any>(&self) -> Option<&T> {
+        self.extra.as_ref()?.get()
     }
 }

@@ -4,11 +4,17 @@
 use std::time::Duration;
 
 use stbn_scenes::{
-    Extra, Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, SceneReport, run_scene,
+    Noise, NoiseCache, NoiseKind, PointsReport, Scene, SceneConfig, SceneReport, StrobeReport,
+    find_scene, run_scene,
 };
 
+/// The registered scene named `name`.
+fn scene(name: &str) -> &'static dyn Scene {
+    find_scene(name).unwrap()
+}
+
 fn run(
-    scene: SceneName,
+    scene: &dyn Scene,
     frames: usize,
     kinds: &[NoiseKind],
     cache: &mut NoiseCache,
@@ -33,7 +39,7 @@ use NoiseKind::{Golden, GoldenMod, Independent2d, Stbn, Stratified, White};
 #[test]
 fn transparency_and_dithering_stbn_beats_2d_blue_noise_and_competes_with_golden_ratio() {
     let mut cache = NoiseCache::default();
-    for scene in [SceneName::Transparency, SceneName::Dither] {
+    for scene in [scene("transparency"), scene("dither")] {
         let r = run(scene, 32, &[White, Independent2d, Golden, Stbn], &mut cache);
         let (stbn4, ind4, gold4) = (mc(&r, "stbn", 4), mc(&r, "indep2d", 4), mc(&r, "golden", 4));
         // §3.1/§3.2: at 4 frames of MC, better than independent 2D blue noise, competitive
@@ -63,7 +69,7 @@ fn transparency_and_dithering_stbn_beats_2d_blue_noise_and_competes_with_golden_
 #[test]
 fn albedo_stbn_is_more_converged_after_the_denoiser_than_2d_blue_noise() {
     let r = run(
-        SceneName::Albedo,
+        scene("albedo"),
         32,
         &[White, Independent2d, Stbn],
         &mut NoiseCache::default(),
@@ -81,12 +87,12 @@ fn albedo_stbn_is_more_converged_after_the_denoiser_than_2d_blue_noise() {
 #[test]
 fn golden_ratio_strobes_and_its_modulo_restart_spikes_while_stbn_stays_even() {
     let r = run(
-        SceneName::GoldenStrobe,
+        scene("golden-strobe"),
         96,
         &[Golden, GoldenMod(None), Stbn],
         &mut NoiseCache::default(),
     );
-    let Some(Extra::Strobe(s)) = &r.extra else {
+    let Some(s) = r.section::<StrobeReport>() else {
         panic!("strobe results")
     };
     let by = |n: &str| s.noises.iter().find(|x| x.name == n).unwrap();
@@ -109,7 +115,7 @@ fn golden_ratio_strobes_and_its_modulo_restart_spikes_while_stbn_stays_even() {
 #[test]
 fn stratified_converges_best_only_once_every_slice_is_used() {
     let r = run(
-        SceneName::Stratified,
+        scene("stratified"),
         32,
         &[Stratified, Stbn],
         &mut NoiseCache::default(),
@@ -129,12 +135,12 @@ fn stratified_converges_best_only_once_every_slice_is_used() {
 #[test]
 fn thresholded_stbn_keeps_blue_spectra_and_sparse_sampling_covers_more() {
     let r = run(
-        SceneName::Points,
+        scene("points"),
         32,
         &[White, Stbn],
         &mut NoiseCache::default(),
     );
-    let Some(Extra::Points(p)) = &r.extra else {
+    let Some(p) = r.section::<PointsReport>() else {
         panic!("points results")
     };
     let (w, s) = (&p.point_sets[0], &p.point_sets[1]);
@@ -175,7 +181,7 @@ fn low_power(r: &SceneReport, name: &str) -> f64 {
 #[test]
 fn ao_stbn_converges_faster_than_2d_blue_noise_and_both_render_blue_error() {
     let r = run(
-        SceneName::Ao,
+        scene("ao"),
         32,
         &[White, Independent2d, Stbn],
         &mut NoiseCache::default(),

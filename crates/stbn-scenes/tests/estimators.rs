@@ -4,9 +4,14 @@
 use ndarray::Array3;
 use stbn_core::rng::SplitMix64;
 use stbn_scenes::{
-    Noise, NoiseCache, NoiseKind, Opacity, Reads, SceneConfig, SceneName, log_log_slope, run_scene,
-    scene_renderer,
+    Noise, NoiseCache, NoiseKind, Opacity, SCENES, Scene, SceneConfig, find_scene, log_log_slope,
+    run_scene,
 };
+
+/// The registered scene named `name`.
+fn scene(name: &str) -> &'static dyn Scene {
+    find_scene(name).unwrap()
+}
 
 #[test]
 fn white_noise_mc_error_on_transparency_falls_like_inverse_sqrt_k() {
@@ -16,7 +21,7 @@ fn white_noise_mc_error_on_transparency_falls_like_inverse_sqrt_k() {
         .build()
         .unwrap();
     let r = run_scene(
-        SceneName::Transparency,
+        scene("transparency"),
         &config,
         &[Noise::Kind(NoiseKind::White)],
         &mut NoiseCache::default(),
@@ -33,18 +38,16 @@ fn white_noise_mc_error_on_transparency_falls_like_inverse_sqrt_k() {
 /// Mean of many frames rendered from i.i.d. uniform values, against the truth: the bias over
 /// the whole image within 5 standard errors (+ `image_tol`), every pixel within 5.5 (+
 /// `pixel_tol`, for truths that are themselves estimates: AO's 1024 stratified directions).
-fn assert_unbiased(scene: SceneName, opacity: Opacity) {
+fn assert_unbiased(scene: &dyn Scene, opacity: Opacity) {
     assert_unbiased_within(scene, opacity, 0.0, 0.0);
 }
 
-fn assert_unbiased_within(scene: SceneName, opacity: Opacity, pixel_tol: f64, image_tol: f64) {
+fn assert_unbiased_within(scene: &dyn Scene, opacity: Opacity, pixel_tol: f64, image_tol: f64) {
     let (w, h) = (24, 20);
     let config = SceneConfig::builder(w, h).opacity(opacity).build().unwrap();
-    let r = scene_renderer(scene, &config);
-    let Reads::Scalars { per_pixel, .. } = r.reads() else {
-        panic!("{scene:?} reads scalars")
-    };
-    let truth = r.truth();
+    let r = scene.rendering(&config);
+    let (per_pixel, _) = scene.scalars();
+    let truth = &r.truth;
     let frames = 4096;
     let mut rng = SplitMix64::new(11, 0);
     let mut sum = Array3::<f64>::zeros(truth.dim());
@@ -52,7 +55,7 @@ fn assert_unbiased_within(scene: SceneName, opacity: Opacity, pixel_tol: f64, im
     let mut out = Array3::<f32>::zeros(truth.dim());
     for _ in 0..frames {
         let values = Array3::from_shape_simple_fn((per_pixel, h, w), || rng.next_f64() as f32);
-        r.render(values.view(), out.view_mut());
+        r.renderer.render(values.view(), out.view_mut());
         sum.zip_mut_with(&out, |s, &o| *s += o as f64);
         sq.zip_mut_with(&out, |s, &o| *s += (o as f64).powi(2));
     }
@@ -81,19 +84,19 @@ fn assert_unbiased_within(scene: SceneName, opacity: Opacity, pixel_tol: f64, im
 
 #[test]
 fn every_scene_estimate_is_unbiased() {
-    for scene in SceneName::ALL {
-        match scene {
+    for &scene in SCENES {
+        match scene.name() {
             // The truth is 32×32 stratified directions per pixel: an estimate itself, off by
             // at most a few of its 1024 directions.
-            SceneName::Ao => assert_unbiased_within(scene, Opacity::Constant(0.9), 0.01, 1e-3),
+            "ao" => assert_unbiased_within(scene, Opacity::Constant(0.9), 0.01, 1e-3),
             // The truth averages 256 stratified starts: exact up to that quadrature.
-            SceneName::Volume => assert_unbiased_within(scene, Opacity::Constant(0.9), 1e-3, 1e-4),
+            "volume" => assert_unbiased_within(scene, Opacity::Constant(0.9), 1e-3, 1e-4),
             _ => assert_unbiased(scene, Opacity::Constant(0.9)),
         }
     }
-    assert_unbiased(SceneName::Transparency, Opacity::Gradient);
-    assert_unbiased(SceneName::Transparency, Opacity::Constant(0.0));
-    assert_unbiased(SceneName::Transparency, Opacity::Constant(1.0));
+    assert_unbiased(scene("transparency"), Opacity::Gradient);
+    assert_unbiased(scene("transparency"), Opacity::Constant(0.0));
+    assert_unbiased(scene("transparency"), Opacity::Constant(1.0));
 }
 
 #[test]
@@ -114,7 +117,7 @@ fn stiff_settings_stay_finite() {
             Noise::Kind(NoiseKind::Ign),
         ];
         let r = run_scene(
-            SceneName::Dither,
+            scene("dither"),
             &config,
             &noises,
             &mut NoiseCache::default(),
@@ -146,7 +149,7 @@ fn file_masks_that_do_not_fit_are_refused() {
         mask: std::sync::Arc::new(flat),
     };
     let e = run_scene(
-        SceneName::Transparency,
+        scene("transparency"),
         &config,
         &[noise],
         &mut NoiseCache::default(),
@@ -162,7 +165,7 @@ fn file_masks_that_do_not_fit_are_refused() {
     // Tiled renders accept any tile; the point-set analyses need the image size.
     assert!(
         run_scene(
-            SceneName::Transparency,
+            scene("transparency"),
             &config,
             std::slice::from_ref(&noise),
             &mut NoiseCache::default()
@@ -170,7 +173,7 @@ fn file_masks_that_do_not_fit_are_refused() {
         .is_ok()
     );
     let e = run_scene(
-        SceneName::Points,
+        scene("points"),
         &config,
         &[noise],
         &mut NoiseCache::default(),

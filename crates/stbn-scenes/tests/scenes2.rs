@@ -2,9 +2,14 @@
 
 use stbn_core::rng::SplitMix64;
 use stbn_scenes::{
-    Extra, Noise, NoiseCache, NoiseKind, SceneConfig, SceneName, cosine_hemisphere,
-    cosine_hemisphere_inverse, run_scene,
+    AoReport, HeitzBelcourReport, Noise, NoiseCache, NoiseKind, Scene, SceneConfig,
+    cosine_hemisphere, cosine_hemisphere_inverse, find_scene, run_scene,
 };
+
+/// The registered scene named `name`.
+fn scene(name: &str) -> &'static dyn Scene {
+    find_scene(name).unwrap()
+}
 
 #[test]
 fn the_cosine_map_has_the_cosine_pdf() {
@@ -64,13 +69,13 @@ fn ao_run(noises: &[&str], frames: usize) -> stbn_scenes::SceneReport {
         .iter()
         .map(|n| Noise::Kind(n.parse().unwrap()))
         .collect();
-    run_scene(SceneName::Ao, &config, &noises, &mut NoiseCache::default()).unwrap()
+    run_scene(scene("ao"), &config, &noises, &mut NoiseCache::default()).unwrap()
 }
 
 #[test]
 fn r2_offset_values_are_uncorrelated_and_advance_z_values_anticorrelated() {
     let r = ao_run(&["white", "stbn", "stbn-z", "golden", "hilbert"], 16);
-    let Some(Extra::Ao(ao)) = &r.extra else {
+    let Some(ao) = r.section::<AoReport>() else {
         panic!("ao reports its extras")
     };
     let corr = |name: &str| {
@@ -97,7 +102,7 @@ fn r2_offset_values_are_uncorrelated_and_advance_z_values_anticorrelated() {
 #[test]
 fn vector_masks_feed_ao_and_the_bake_chart_plots_error_against_mask_seconds() {
     let r = ao_run(&["stbn", "hemisphere:100ms", "hemisphere:400ms"], 8);
-    let Some(Extra::Ao(ao)) = &r.extra else {
+    let Some(ao) = r.section::<AoReport>() else {
         panic!("ao extras")
     };
     assert_eq!(ao.bake.len(), 3);
@@ -115,7 +120,7 @@ fn vector_masks_feed_ao_and_the_bake_chart_plots_error_against_mask_seconds() {
     // A vector noise on a scene reading one value per pixel is refused by name.
     let config = SceneConfig::builder(32, 32).frames(2).build().unwrap();
     let e = run_scene(
-        SceneName::Transparency,
+        scene("transparency"),
         &config,
         &[Noise::Kind(NoiseKind::Hemisphere(Some(10)))],
         &mut NoiseCache::default(),
@@ -131,9 +136,8 @@ fn vector_masks_feed_ao_and_the_bake_chart_plots_error_against_mask_seconds() {
 #[test]
 fn the_volume_estimator_is_a_small_step_bias_away_from_a_fine_march() {
     let (w, h) = (32, 24);
-    let v = stbn_scenes::Volume::new(w, h);
-    use stbn_scenes::Renderer;
-    let truth = v.truth();
+    let v = stbn_scenes::Cloud::new();
+    let truth = v.truth(w, h);
     let (mut worst, mut mean_abs) = (0f64, 0f64);
     for y in 0..h {
         for x in 0..w {
@@ -202,7 +206,7 @@ fn heitz_belcour_puts_the_target_in_the_error_and_stbn_helps_it_converge() {
         Noise::Kind(NoiseKind::Stbn),
     ];
     let r = run_scene(
-        SceneName::HeitzBelcour,
+        scene("heitz-belcour"),
         &config,
         &noises,
         &mut NoiseCache::default(),
@@ -220,7 +224,7 @@ fn heitz_belcour_puts_the_target_in_the_error_and_stbn_helps_it_converge() {
             "retarget:stbn"
         ]
     );
-    let Some(Extra::HeitzBelcour(hb)) = &r.extra else {
+    let Some(hb) = r.section::<HeitzBelcourReport>() else {
         panic!("heitz-belcour extras")
     };
     let corr = |n: &str| {

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use stbn_scenes::{Noise, NoiseKind, Opacity, SceneName};
+use stbn_scenes::{Noise, NoiseKind, Opacity, Scene};
 
 use crate::error::{CliError, input};
 
@@ -168,7 +168,7 @@ pub fn load_noises(args: &[NoiseArg]) -> Result<Vec<(PathBuf, Noise)>, CliError>
 
 /// The noises of `scene`: those asked for, else the scene's defaults.
 pub fn noises_for(
-    scene: SceneName,
+    scene: &dyn Scene,
     config: &stbn_scenes::SceneConfig,
     args: &[NoiseArg],
     files: &[(PathBuf, Noise)],

@@ -7,62 +7,59 @@ mod output;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use clap::{Args, ValueEnum};
-use stbn_scenes::{NoiseCache, Opacity, SceneConfig, SceneName, SceneReport, run_scene};
+use clap::Args;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use stbn_scenes::{
+    NoiseCache, Opacity, SCENES, Scene, SceneConfig, SceneReport, find_scene, run_scene,
+};
 
 use crate::error::CliError;
 use inputs::{ImageSize, ImportanceArg, NoiseArg};
 
-/// Which scene to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+/// Which scene to run: `list`, `all`, or one of the registry's scenes.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SceneArg {
     /// Print every scene with what it reads and its default noises.
     List,
     /// Run every scene (each in its own folder under --out).
     All,
-    /// Stochastic transparency (§3.1, figs 3-4).
-    Transparency,
-    /// RGB dithering to 1 bit per channel (§2.2, §3.2).
-    Dither,
-    /// G-buffer albedo at 2 bits through a denoiser (§3.5 fig. 8).
-    Albedo,
-    /// Golden ratio against STBN over time (§3.5 fig. 9).
-    GoldenStrobe,
-    /// Stratified over time against STBN (§4.3 fig. 12).
-    Stratified,
-    /// Point sets and sparse sampling (§4.4 figs 14, 16).
-    #[value(alias = "sparse")]
-    Points,
-    /// Ambient occlusion with two values per pixel (§3.4 fig. 7).
-    Ao,
-    /// Volumetric single scattering (§3.3 fig. 6).
-    Volume,
-    /// Heitz-Belcour seed sorting and retargeting toward STBN (appendix A, figs 17-18).
-    HeitzBelcour,
+    /// One scene.
+    One(&'static dyn Scene),
 }
 
 impl SceneArg {
-    fn scenes(self) -> Vec<SceneName> {
+    fn scenes(self) -> Vec<&'static dyn Scene> {
         match self {
-            SceneArg::List | SceneArg::All => SceneName::ALL.to_vec(),
-            SceneArg::Transparency => vec![SceneName::Transparency],
-            SceneArg::Dither => vec![SceneName::Dither],
-            SceneArg::Albedo => vec![SceneName::Albedo],
-            SceneArg::GoldenStrobe => vec![SceneName::GoldenStrobe],
-            SceneArg::Stratified => vec![SceneName::Stratified],
-            SceneArg::Points => vec![SceneName::Points],
-            SceneArg::Ao => vec![SceneName::Ao],
-            SceneArg::Volume => vec![SceneName::Volume],
-            SceneArg::HeitzBelcour => vec![SceneName::HeitzBelcour],
+            SceneArg::List | SceneArg::All => SCENES.to_vec(),
+            SceneArg::One(s) => vec![s],
         }
     }
 }
 
+/// `list`, `all` and every scene's name and aliases, with its description as help.
+fn scene_parser() -> impl TypedValueParser<Value = SceneArg> {
+    let values = [
+        PossibleValue::new("list")
+            .help("print every scene with what it reads and its default noises"),
+        PossibleValue::new("all").help("run every scene (each in its own folder under --out)"),
+    ]
+    .into_iter()
+    .chain(SCENES.iter().map(|s| {
+        PossibleValue::new(s.name())
+            .aliases(s.aliases().iter().copied())
+            .help(s.description())
+    }));
+    PossibleValuesParser::new(values).map(|name| match name.as_str() {
+        "list" => SceneArg::List,
+        "all" => SceneArg::All,
+        n => SceneArg::One(find_scene(n).expect("clap accepts only the registry's names")),
+    })
+}
+
 #[derive(Debug, Args)]
 pub struct ExperimentArgs {
-    /// The scene: list, all, transparency, dither, albedo, golden-strobe, stratified, points,
-    /// ao, volume, heitz-belcour.
-    #[arg(value_enum)]
+    /// The scene, `list` to print them, or `all`.
+    #[arg(value_parser = scene_parser())]
     pub scene: SceneArg,
     /// Noises to compare, comma separated: white, indep2d, golden, golden-naive,
     /// golden-mod or golden-mod:N, ign, bayer-offset, stbn, stbn-per-slice, stratified, stbn-z

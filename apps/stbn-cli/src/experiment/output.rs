@@ -3,14 +3,14 @@
 use std::path::Path;
 
 use stbn_analysis::plot::{self, LinePlot, Series};
-use stbn_scenes::{Chart, Curve, NoiseReport, Picture, SceneName, SceneReport};
+use stbn_scenes::{Chart, Curve, NoiseKind, NoiseReport, Picture, SCENES, SceneReport, find_scene};
 
 use crate::error::{CliError, output};
 
 pub fn print_list() {
     outln!("| scene | reads | default noises | what it shows |");
     outln!("|---|---|---|---|");
-    for s in SceneName::ALL {
+    for s in SCENES {
         let reads: Vec<String> = s.reads().iter().map(ToString::to_string).collect();
         outln!(
             "| {} | {} | {} | {} |",
@@ -18,10 +18,9 @@ pub fn print_list() {
             reads.join("; "),
             s.default_noises()
                 .iter()
-                .map(|n| if *n == "hemisphere" {
-                    "hemisphere (one per --bake-times)"
-                } else {
-                    n
+                .map(|n| match n {
+                    NoiseKind::Hemisphere(None) => "hemisphere (one per --bake-times)".into(),
+                    n => n.name(),
                 })
                 .collect::<Vec<_>>()
                 .join(","),
@@ -84,63 +83,9 @@ pub fn print_table(r: &SceneReport) {
         }
         outln!("{row}");
     }
-    if let Some(stbn_scenes::Extra::Strobe(s)) = &r.extra {
-        outln!(
-            "XY low-frequency ratio at frames {:?} | min / mean / max over all frames | EMA spike after the noise repeats:",
-            s.shown_frames
-        );
-        for n in &s.noises {
-            let at: Vec<String> = n
-                .at_shown_frames
-                .iter()
-                .map(|v| format!("{v:.4}"))
-                .collect();
-            let spike = n
-                .ema_spike
-                .map_or("run too short".into(), |s| format!("×{s:.3}"));
-            outln!(
-                "  {}: {} | {:.4} / {:.4} / {:.4} | {spike} after frame {}",
-                n.name,
-                at.join(" "),
-                n.min,
-                n.mean,
-                n.max,
-                n.seam
-            );
-        }
-    }
-    if let Some(stbn_scenes::Extra::Points(p)) = &r.extra {
-        outln!(
-            "point sets [mask < t], t = {:?}: XY / Z low-frequency ratios; sparse coverage after 1, 5, K frames:",
-            p.thresholds
-        );
-        for (ps, sp) in p
-            .point_sets
-            .iter()
-            .zip(p.sparse.iter().map(Some).chain(std::iter::repeat(None)))
-        {
-            let f = |v: &Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
-            let lf: Vec<String> = ps
-                .xy_low_frequency
-                .iter()
-                .zip(&ps.z_low_frequency)
-                .map(|(a, b)| format!("{} / {}", f(a), f(b)))
-                .collect();
-            let cov = sp.map_or(String::new(), |s| {
-                let at = |k: usize| {
-                    s.coverage
-                        .get(k.min(s.coverage.len()) - 1)
-                        .copied()
-                        .unwrap_or(0.0)
-                };
-                format!(
-                    " | coverage {:.3} {:.3} {:.3}",
-                    at(1),
-                    at(5),
-                    at(s.coverage.len())
-                )
-            });
-            outln!("  {}: {}{cov}", ps.name, lf.join(", "));
+    if let Ok(scene) = find_scene(&r.scene) {
+        for line in scene.summary(r) {
+            outln!("{line}");
         }
     }
 }

@@ -5,7 +5,7 @@
 use eframe::egui;
 use egui_plot::{Corner, Legend, Line, Plot};
 use serde::{Deserialize, Serialize};
-use stbn_scenes::{Noise, NoiseKind, SceneName};
+use stbn_scenes::{Noise, NoiseKind, SCENES, Scene};
 
 use crate::budget::Wake;
 use crate::ctx::{Action, ViewCtx};
@@ -18,7 +18,7 @@ use crate::scene_player::{Picture, PlayerWorker};
 pub struct PlayerSettings {
     /// The scene.
     #[serde(with = "crate::named::scene")]
-    pub scene: SceneName,
+    pub scene: &'static dyn Scene,
     /// The two noises compared.
     #[serde(with = "crate::named::noises")]
     pub noises: [NoiseKind; 2],
@@ -29,7 +29,7 @@ pub struct PlayerSettings {
 impl Default for PlayerSettings {
     fn default() -> Self {
         Self {
-            scene: SceneName::Transparency,
+            scene: SCENES[0],
             noises: [NoiseKind::White, NoiseKind::Stbn],
             size: 64,
         }
@@ -37,19 +37,8 @@ impl Default for PlayerSettings {
 }
 
 /// Scenes that play frame by frame.
-pub fn playable() -> impl Iterator<Item = SceneName> {
-    SceneName::ALL
-        .into_iter()
-        .filter(|s| *s != SceneName::HeitzBelcour)
-}
-
-/// The noises `scene` compares, typed (a name the scenes crate does not know is an error).
-fn noises_of(scene: SceneName) -> Result<Vec<NoiseKind>, String> {
-    scene
-        .default_noises()
-        .iter()
-        .map(|n| n.parse::<NoiseKind>().map_err(|e| e.to_string()))
-        .collect()
+pub fn playable() -> impl Iterator<Item = &'static dyn Scene> {
+    SCENES.iter().copied().filter(|s| s.frame_by_frame())
 }
 
 /// The scenes player tile.
@@ -90,14 +79,7 @@ impl ScenesPlayer {
             self.load(ui, true);
             actions.push(Action::ShowPane(Pane::Scenes));
         }
-        let choices = match noises_of(self.settings.scene) {
-            Ok(n) => n,
-            Err(e) => {
-                ui.label(format!("cannot list the scene's noises: {e}"));
-                actions.push(Action::Error(e));
-                return actions;
-            }
-        };
+        let choices = self.settings.scene.default_noises();
         self.pickers(ui, &choices);
         ui.add(egui::Label::new(self.settings.scene.description()).wrap());
         ui.horizontal(|ui| {

@@ -5,11 +5,16 @@
 
 use ndarray::{Array3, ArrayView3, ArrayViewMut3};
 use rayon::prelude::*;
+use serde::Serialize;
 
 use crate::geometry::{
     Solid, V3, add, camera_ray, cosine_hemisphere, occluded, scale, tangent_frame, trace, world,
 };
-use crate::{Image, Reads, Renderer};
+use crate::render::Run;
+use crate::{
+    Chart, Extras, Image, NoiseKind, NoiseReport, PairCorrelation, Reads, Renderer, Rendering,
+    Scene, SceneConfig, SceneError, Source,
+};
 
 /// Distance within which a hit occludes.
 pub const AO_RADIUS: f32 = 0.8;
@@ -23,15 +28,83 @@ struct Surface {
     frame: [V3; 3],
 }
 
+/// Two scalars per pixel per frame at R2 offsets: a direction's (u1, u2).
+pub(crate) const TWO_SCALARS: Reads = Reads::Scalars {
+    per_pixel: 2,
+    spread: stbn_core::Spread::R2,
+};
+
+/// Ambient occlusion, one cosine-weighted direction per pixel per frame (§3.4 fig. 7).
+pub struct Ao;
+
+impl Scene for Ao {
+    fn name(&self) -> &'static str {
+        "ao"
+    }
+
+    fn description(&self) -> &'static str {
+        "ambient occlusion of spheres and boxes, one cosine-weighted direction per pixel per frame from two values; truth 1024 stratified (§3.4 fig. 7)"
+    }
+
+    fn reads(&self) -> &'static [Reads] {
+        &[TWO_SCALARS]
+    }
+
+    fn default_noises(&self) -> Vec<NoiseKind> {
+        vec![
+            NoiseKind::White,
+            NoiseKind::Independent2d,
+            NoiseKind::Golden,
+            NoiseKind::Stbn,
+            NoiseKind::StbnAdvanceZ,
+            NoiseKind::Hilbert,
+            NoiseKind::Hemisphere(None),
+        ]
+    }
+
+    fn rendering(&self, config: &SceneConfig) -> Rendering {
+        let (w, h) = config.size;
+        let ao = Occlusion::new(w, h);
+        Rendering::new(ao.truth(w, h), ao)
+    }
+
+    fn extras(&self, run: &Run<'_>, noises: &[NoiseReport]) -> Result<Extras, SceneError> {
+        Ok(extras(run, noises))
+    }
+}
+
+/// The ao scene's own results.
+#[derive(Debug, Clone, Serialize)]
+pub struct AoReport {
+    /// Correlation of the two values each pixel gets in a frame, per noise (near 0 for R2
+    /// offsets of a blue-noise mask; the lag-one correlation along time for advance-z).
+    pub pair_correlation: Vec<PairCorrelation>,
+    /// Render error against the seconds the noise's mask took (the bake-time trade-off).
+    pub bake: Vec<BakePoint>,
+}
+
+/// One noise's error for its mask time.
+#[derive(Debug, Clone, Serialize)]
+pub struct BakePoint {
+    /// The noise.
+    pub name: String,
+    /// Seconds its mask took.
+    pub mask_seconds: f64,
+    /// Blurred RMSE of the MC mean of 16 frames.
+    pub mc16_blurred: f64,
+    /// Blurred RMSE of the EMA after every frame.
+    pub ema_blurred: f64,
+}
+
 /// The AO renderer.
-pub(crate) struct Ao {
+pub(crate) struct Occlusion {
     solids: Vec<Solid>,
     /// Row by row; `None` where the camera sees the sky (AO 1, no noise).
     gbuffer: Vec<Option<Surface>>,
-    truth: Image,
 }
 
-impl Ao {
+impl Occlusion {
+    /// The scene's G-buffer at `w`×`h`.
     pub fn new(w: usize, h: usize) -> Self {
         let solids = world();
         let gbuffer: Vec<Option<Surface>> = (0..w * h)
@@ -46,28 +119,27 @@ impl Ao {
                 })
             })
             .collect();
-        let mut ao = Ao {
-            solids,
-            gbuffer,
-            truth: Array3::zeros((1, h, w)),
-        };
+        Occlusion { solids, gbuffer }
+    }
+
+    /// The AO of every pixel over `TRUTH_STRATA`² stratified directions.
+    pub fn truth(&self, w: usize, h: usize) -> Image {
         let n = TRUTH_STRATA;
         let truth: Vec<f32> = (0..w * h)
             .into_par_iter()
             .map(|i| {
-                let Some(s) = ao.gbuffer[i] else { return 1.0 };
+                let Some(s) = self.gbuffer[i] else { return 1.0 };
                 let mut sum = 0.0f64;
                 for a in 0..n {
                     for b in 0..n {
                         let (u1, u2) = ((a as f32 + 0.5) / n as f32, (b as f32 + 0.5) / n as f32);
-                        sum += f64::from(ao.visibility(&s, u1, u2));
+                        sum += f64::from(self.visibility(&s, u1, u2));
                     }
                 }
                 (sum / (n * n) as f64) as f32
             })
             .collect();
-        ao.truth = Array3::from_shape_vec((1, h, w), truth).expect("one value per pixel");
-        ao
+        Array3::from_shape_vec((1, h, w), truth).expect("one value per pixel")
     }
 
     /// 1 if the cosine direction of (u1, u2) escapes, 0 if it hits within the radius.
@@ -83,18 +155,7 @@ impl Ao {
     }
 }
 
-impl Renderer for Ao {
-    fn reads(&self) -> Reads {
-        Reads::Scalars {
-            per_pixel: 2,
-            spread: stbn_core::Spread::R2,
-        }
-    }
-
-    fn truth(&self) -> &Image {
-        &self.truth
-    }
-
+impl Renderer for Occlusion {
     fn render(&self, values: ArrayView3<f32>, mut out: ArrayViewMut3<f32>) {
         let (_, h, w) = values.dim();
         for y in 0..h {
@@ -110,7 +171,7 @@ impl Renderer for Ao {
 
 /// Pearson correlation of the two values each pixel gets, over `frames` frames.
 pub(crate) fn pair_correlation(
-    source: &crate::Source,
+    source: &Source,
     reads: Reads,
     first: u64,
     frames: usize,
@@ -145,23 +206,16 @@ pub(crate) fn pair_correlation(
 const CORRELATION_FRAMES: usize = 16;
 
 /// The pair correlations and the error-against-bake-time charts.
-pub(crate) fn extras(
-    sources: &[crate::Source],
-    reports: &[crate::NoiseReport],
-    config: &crate::SceneConfig,
-    frames: usize,
-) -> (crate::AoReport, Vec<crate::Chart>) {
-    let reads = Reads::Scalars {
-        per_pixel: 2,
-        spread: stbn_core::Spread::R2,
-    };
-    let pair_correlation = sources
+fn extras(run: &Run<'_>, reports: &[NoiseReport]) -> Extras {
+    let (config, frames) = (run.config, run.frames);
+    let pair_correlation = run
+        .sources
         .iter()
-        .map(|s| crate::PairCorrelation {
+        .map(|s| PairCorrelation {
             name: s.name().to_string(),
             r: pair_correlation(
                 s,
-                reads,
+                TWO_SCALARS,
                 config.first_frame,
                 CORRELATION_FRAMES.min(frames),
                 config.size,
@@ -169,22 +223,22 @@ pub(crate) fn extras(
         })
         .collect();
     let k16 = 16.min(frames);
-    let bake: Vec<crate::BakePoint> = reports
+    let bake: Vec<BakePoint> = reports
         .iter()
-        .map(|r| crate::BakePoint {
+        .map(|r| BakePoint {
             name: r.name.clone(),
             mask_seconds: r.mask_seconds,
             mc16_blurred: r.mc.at(k16).1,
             ema_blurred: r.ema.at(frames).1,
         })
         .collect();
-    let chart = |name: &str, what: &str, pick: fn(&crate::BakePoint) -> f64| {
-        let (vec, other): (Vec<&crate::BakePoint>, Vec<&crate::BakePoint>) =
+    let chart = |name: &str, what: &str, pick: fn(&BakePoint) -> f64| {
+        let (vec, other): (Vec<&BakePoint>, Vec<&BakePoint>) =
             bake.iter().partition(|b| b.name.starts_with("hemisphere"));
         let mut vec = vec;
         vec.sort_by(|a, b| a.mask_seconds.total_cmp(&b.mask_seconds));
         // Masks made in no measurable time sit at 1 ms on the log axis.
-        let x = |b: &crate::BakePoint| b.mask_seconds.max(1e-3);
+        let x = |b: &BakePoint| b.mask_seconds.max(1e-3);
         let mut series = vec![(
             "hemisphere vector masks (swap optimizer)".to_string(),
             vec.iter().map(|b| x(b)).collect(),
@@ -195,7 +249,7 @@ pub(crate) fn extras(
                 .iter()
                 .map(|b| (b.name.clone(), vec![x(b)], vec![pick(b)])),
         );
-        crate::Chart {
+        Chart {
             name: name.into(),
             title: format!("AO: {what} against mask seconds"),
             x_label: "seconds to make the mask (log)".into(),
@@ -209,11 +263,12 @@ pub(crate) fn extras(
         chart("bake_mc16", &format!("MC {k16}"), |b| b.mc16_blurred),
         chart("bake_ema", &format!("EMA {frames}"), |b| b.ema_blurred),
     ];
-    (
-        crate::AoReport {
+    Extras::new(
+        AoReport {
             pair_correlation,
             bake,
         },
         charts,
+        Vec::new(),
     )
 }

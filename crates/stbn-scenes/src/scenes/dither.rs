@@ -6,65 +6,86 @@ use ndarray::{ArrayView3, ArrayViewMut3, Axis, Zip};
 use stbn_analysis::GaussianBlur;
 
 use crate::image::{albedo, hstack, picture, to_srgb8, vstack};
-use crate::render::fill_values;
-use crate::{Image, Picture, Reads, Renderer, SceneConfig, SceneError, Source};
+use crate::render::{Run, fill_values};
+use crate::{
+    Extras, Image, NoiseKind, NoiseReport, Picture, Reads, Renderer, Rendering, Scene,
+    SceneConfig, SceneError, Source,
+};
+
+/// Three scalars per pixel per frame, one per channel, at R2 offsets.
+pub(crate) const THREE_SCALARS: Reads = Reads::Scalars {
+    per_pixel: 3,
+    spread: stbn_core::Spread::R2,
+};
+
+/// RGB dithering to 1 bit per channel (§2.2 fig. 2, §3.2 fig. 5).
+pub struct Dither;
+
+impl Scene for Dither {
+    fn name(&self) -> &'static str {
+        "dither"
+    }
+
+    fn description(&self) -> &'static str {
+        "a colour picture dithered to 1 bit per channel; truth the picture (§2.2 fig. 2, §3.2 fig. 5)"
+    }
+
+    fn reads(&self) -> &'static [Reads] {
+        &[THREE_SCALARS]
+    }
+
+    fn default_noises(&self) -> Vec<NoiseKind> {
+        super::transparency::Transparency.default_noises()
+    }
+
+    fn rendering(&self, config: &SceneConfig) -> Rendering {
+        let (w, h) = config.size;
+        Quantize::rendering(picture(w, h), 1.0)
+    }
+
+    fn extras(&self, run: &Run<'_>, _: &[NoiseReport]) -> Result<Extras, SceneError> {
+        Ok(Extras {
+            pictures: blurred_comparison(run.sources, run.config, run.blur)?
+                .into_iter()
+                .collect(),
+            ..Extras::default()
+        })
+    }
+}
 
 /// The quantizing renderer.
 pub(crate) struct Quantize {
-    truth: Image,
+    /// The unquantized colours.
+    colour: Image,
     /// Steps above 0: 1 for 1 bit, 3 for 2 bits.
     levels: f32,
-    denoise: bool,
 }
 
 impl Quantize {
-    /// The picture at 1 bit per channel (8 colours).
-    pub fn dither(w: usize, h: usize) -> Self {
-        Self {
-            truth: picture(w, h),
-            levels: 1.0,
-            denoise: false,
-        }
+    /// `colour` quantized to `levels` steps above 0 per channel; its truth is `colour`.
+    pub fn rendering(colour: Image, levels: f32) -> Rendering {
+        Rendering::new(colour.clone(), Self { colour, levels })
     }
 
-    /// The G-buffer albedo at 2 bits per channel, measured after the denoiser too.
-    pub fn albedo(w: usize, h: usize) -> Self {
-        Self {
-            truth: albedo(w, h),
-            levels: 3.0,
-            denoise: true,
-        }
+    /// The G-buffer albedo at 2 bits per channel.
+    pub fn albedo(w: usize, h: usize) -> Rendering {
+        Self::rendering(albedo(w, h), 3.0)
     }
 }
 
 impl Renderer for Quantize {
-    fn reads(&self) -> Reads {
-        Reads::Scalars {
-            per_pixel: 3,
-            spread: stbn_core::Spread::R2,
-        }
-    }
-
-    fn truth(&self) -> &Image {
-        &self.truth
-    }
-
     fn render(&self, values: ArrayView3<f32>, mut out: ArrayViewMut3<f32>) {
         let l = self.levels;
         for ((mut o, v), c) in out
             .axis_iter_mut(Axis(0))
             .zip(values.axis_iter(Axis(0)))
-            .zip(self.truth.axis_iter(Axis(0)))
+            .zip(self.colour.axis_iter(Axis(0)))
         {
             Zip::from(&mut o)
                 .and(&v)
                 .and(&c)
                 .for_each(|o, &v, &c| *o = ((c * l + v).floor() / l).min(1.0));
         }
-    }
-
-    fn denoised(&self) -> bool {
-        self.denoise
     }
 }
 
@@ -76,7 +97,7 @@ pub(crate) fn blurred_comparison(
     blur: &GaussianBlur,
 ) -> Result<Option<Picture>, SceneError> {
     let (w, h) = config.size;
-    let scene = Quantize::dither(w, h);
+    let scene = Quantize::rendering(picture(w, h), 1.0);
     let mut raw = Vec::new();
     let mut blurred = Vec::new();
     let mut values = ndarray::Array3::zeros((3, h, w));
@@ -86,9 +107,9 @@ pub(crate) fn blurred_comparison(
         .iter()
         .filter(|s| matches!(s.name(), "white" | "stbn"))
     {
-        fill_values(s, scene.reads(), config.first_frame, &mut values, &mut buf);
+        fill_values(s, THREE_SCALARS, config.first_frame, &mut values, &mut buf);
         let mut img = Image::zeros((3, h, w));
-        scene.render(values.view(), img.view_mut());
+        scene.renderer.render(values.view(), img.view_mut());
         let mut b = Image::zeros((3, h, w));
         for (src, mut dst) in img.axis_iter(Axis(0)).zip(b.axis_iter_mut(Axis(0))) {
             let src = src.as_standard_layout().to_owned();

@@ -12,11 +12,79 @@
 //! - `none`: the white seeds as they are.
 
 use ndarray::{Array3, ArrayView3};
+use serde::Serialize;
 use stbn_core::rng::SplitMix64;
 
+use super::ao::{Ao, TWO_SCALARS};
 use crate::measure::Measure;
-use crate::render::Rendered;
-use crate::{Image, Renderer, SceneConfig, SceneError, Source};
+use crate::render::{Measured, Rendered, Run, noise_report};
+use crate::{
+    Extras, Image, NoiseKind, PairCorrelation, Reads, Rendering, Scene, SceneConfig, SceneError,
+    Source,
+};
+
+/// Heitz & Belcour's seed sorting and retargeting on ao at 1 spp (appendix A, figs 17-18).
+pub struct HeitzBelcour;
+
+impl Scene for HeitzBelcour {
+    fn name(&self) -> &'static str {
+        "heitz-belcour"
+    }
+
+    fn description(&self) -> &'static str {
+        "ao at 1 spp with white seeds permuted in 8x8 tiles toward a target (each noise's slice, or rings): sort and retarget (appendix A, figs 17-18)"
+    }
+
+    fn reads(&self) -> &'static [Reads] {
+        &[TWO_SCALARS]
+    }
+
+    fn default_noises(&self) -> Vec<NoiseKind> {
+        vec![NoiseKind::Independent2d, NoiseKind::Stbn]
+    }
+
+    fn frame_by_frame(&self) -> bool {
+        false
+    }
+
+    fn rendering(&self, config: &SceneConfig) -> Rendering {
+        Ao.rendering(config)
+    }
+
+    fn measure(&self, run: &Run<'_>) -> Result<Measured, SceneError> {
+        let entries = entries(run)?;
+        let stylized_correlation = entries
+            .iter()
+            .map(|e| PairCorrelation {
+                name: e.name.clone(),
+                r: e.stylized_correlation,
+            })
+            .collect();
+        Ok(Measured {
+            noises: entries
+                .into_iter()
+                .map(|e| noise_report(&e.name, e.mask_seconds, e.rendered))
+                .collect(),
+            extras: Extras {
+                section: Some(crate::Section::new(HeitzBelcourReport {
+                    tile: TILE,
+                    stylized_correlation,
+                })),
+                ..Extras::default()
+            },
+        })
+    }
+}
+
+/// The heitz-belcour scene's own results.
+#[derive(Debug, Clone, Serialize)]
+pub struct HeitzBelcourReport {
+    /// Side of the tiles seeds are permuted within.
+    pub tile: usize,
+    /// Correlation of each entry's frame error with the stylized rings pattern, averaged over
+    /// frames: high for `sort:stylized` (the target shows in the error), near 0 otherwise.
+    pub stylized_correlation: Vec<PairCorrelation>,
+}
 
 /// Side of the tiles seeds are permuted within.
 pub const TILE: usize = 8;
@@ -90,21 +158,16 @@ impl Target<'_> {
 
 /// One entry of the run: its name, frames measured, and how its error follows the stylized
 /// pattern.
-pub(crate) struct Entry<'a> {
-    pub name: String,
-    pub rendered: Rendered<'a>,
-    pub mask_seconds: f64,
-    pub stylized_correlation: f64,
+struct Entry<'a> {
+    name: String,
+    rendered: Rendered<'a>,
+    mask_seconds: f64,
+    stylized_correlation: f64,
 }
 
 /// Every entry: `none`, `sort:stylized`, and sort / retarget toward each noise of the run.
-pub(crate) fn run<'a>(
-    ao: &'a dyn Renderer,
-    sources: &'a [Source],
-    config: &'a SceneConfig,
-    blur: &'a stbn_analysis::GaussianBlur,
-    frames: usize,
-) -> Result<Vec<Entry<'a>>, SceneError> {
+fn entries<'a>(run: &Run<'a>) -> Result<Vec<Entry<'a>>, SceneError> {
+    let (sources, config, frames) = (run.sources, run.config, run.frames);
     let (w, h) = config.size;
     let style = rings(w, h);
     let mut plan: Vec<(String, Mode, Target, f64)> = vec![
@@ -135,7 +198,7 @@ pub(crate) fn run<'a>(
     plan.into_par_iter()
         .map(|(name, mode, target, mask_seconds)| {
             let start = std::time::Instant::now();
-            let (measure, corr) = frames_of(ao, mode, &target, config, blur, frames, &style)?;
+            let (measure, corr) = frames_of(run, mode, &target, &style)?;
             Ok(Entry {
                 name,
                 rendered: Rendered {
@@ -166,17 +229,16 @@ fn white_seeds(rng: &mut SplitMix64, n: usize) -> Vec<[f64; 2]> {
 }
 
 fn frames_of<'a>(
-    ao: &'a dyn Renderer,
+    run: &Run<'a>,
     mode: Mode,
     target: &Target<'_>,
-    config: &SceneConfig,
-    blur: &'a stbn_analysis::GaussianBlur,
-    frames: usize,
     style: &[f32],
 ) -> Result<(Measure<'a>, f64), SceneError> {
+    let (config, frames) = (run.config, run.frames);
     let (w, h) = config.size;
-    let truth = ao.truth();
-    let mut measure = Measure::new(truth.view(), blur, config.ema_alpha, false, frames);
+    let truth = &run.rendering.truth;
+    let ao = run.rendering.renderer.as_ref();
+    let mut measure = Measure::new(truth.view(), run.blur, config.ema_alpha, false, frames);
     let mut rng = SplitMix64::new(config.seed, 0x4B3E_1700);
     let mut seeds = white_seeds(&mut rng, w * h);
     let mut out = Image::zeros((1, h, w));

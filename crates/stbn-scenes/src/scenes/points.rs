@@ -4,46 +4,156 @@
 //! whose MC mean is each pixel's sampling rate.
 
 use ndarray::{Array3, ArrayView3, ArrayViewMut3, Axis, Zip};
+use serde::Serialize;
 use stbn_analysis::{ScalarMask, plane_spectrum, xy_low_frequency_ratio, z_low_frequency_ratio};
 use stbn_core::sampling::sparse_sampling;
 
-use crate::extras::{PointSets, PointsReport, Sparse};
 use crate::image::{gray_to_rgb, hstack, vstack};
-use crate::render::plane;
-use crate::{Chart, Image, Picture, Reads, Renderer, SceneConfig, SceneError, Source};
+use crate::render::{Run, plane};
+use crate::scene::ONE_SCALAR;
+use crate::{
+    Chart, Extras, NoiseKind, NoiseReport, Picture, Reads, Renderer, Rendering, Scene,
+    SceneError, SceneReport,
+};
 
 /// Densities of fig. 14.
 pub const THRESHOLDS: [f64; 3] = [1.0 / 8.0, 1.0 / 16.0, 1.0 / 32.0];
 /// Frames after which fig. 16 shows the pixels sampled.
 pub const SPARSE_SHOWN_AFTER: usize = 5;
 
-/// Renders `[value < t]`.
-pub(crate) struct Threshold {
-    t: f32,
-    truth: Image,
+/// Thresholded point sets and sparse sampling (§4.4 figs 14, 16).
+pub struct Points;
+
+impl Scene for Points {
+    fn name(&self) -> &'static str {
+        "points"
+    }
+
+    fn aliases(&self) -> &'static [&'static str] {
+        &["sparse"]
+    }
+
+    fn description(&self) -> &'static str {
+        "thresholded masks t = 1/8, 1/16, 1/32 as point sets (XY, YZ spectra) and sparse sampling (§4.4 figs 14, 16)"
+    }
+
+    fn reads(&self) -> &'static [Reads] {
+        &[ONE_SCALAR, Reads::Volume]
+    }
+
+    fn default_noises(&self) -> Vec<NoiseKind> {
+        vec![
+            NoiseKind::White,
+            NoiseKind::Independent2d,
+            NoiseKind::Golden,
+            NoiseKind::Stbn,
+        ]
+    }
+
+    fn rendering(&self, config: &crate::SceneConfig) -> Rendering {
+        threshold(config.size, THRESHOLDS[0])
+    }
+
+    fn extras(&self, run: &Run<'_>, _: &[NoiseReport]) -> Result<Extras, SceneError> {
+        extras(run)
+    }
+
+    fn summary(&self, report: &SceneReport) -> Vec<String> {
+        report
+            .section::<PointsReport>()
+            .map(PointsReport::summary)
+            .unwrap_or_default()
+    }
 }
 
-impl Threshold {
-    pub fn new(w: usize, h: usize, t: f64) -> Self {
-        Self {
-            t: t as f32,
-            truth: Array3::from_elem((1, h, w), t as f32),
+/// Point-set spectra of one noise.
+#[derive(Debug, Clone, Serialize)]
+pub struct PointSets {
+    /// The noise.
+    pub name: String,
+    /// XY low-frequency ratio of `[mask < t]` per threshold (1 = white).
+    pub xy_low_frequency: Vec<Option<f64>>,
+    /// Z low-frequency ratio of `[mask < t]` per threshold.
+    pub z_low_frequency: Vec<Option<f64>>,
+}
+
+/// Sparse sampling of one noise.
+#[derive(Debug, Clone, Serialize)]
+pub struct Sparse {
+    /// The noise.
+    pub name: String,
+    /// Fraction of pixels sampled at least once after 1, 2, … frames.
+    pub coverage: Vec<f64>,
+    /// Pixels sampled in each frame.
+    pub per_frame: Vec<u64>,
+}
+
+/// The points scene's own results.
+#[derive(Debug, Clone, Serialize)]
+pub struct PointsReport {
+    /// Thresholds t of the point sets.
+    pub thresholds: Vec<f64>,
+    /// Spectra of the point sets, per noise.
+    pub point_sets: Vec<PointSets>,
+    /// Mean of the importance map.
+    pub importance_mean: f64,
+    /// Sparse sampling, per noise.
+    pub sparse: Vec<Sparse>,
+}
+
+impl PointsReport {
+    /// The point sets' ratios and the sparse coverage, a line per noise.
+    pub fn summary(&self) -> Vec<String> {
+        let mut lines = vec![format!(
+            "point sets [mask < t], t = {:?}: XY / Z low-frequency ratios; sparse coverage after 1, 5, K frames:",
+            self.thresholds
+        )];
+        for (ps, sp) in self
+            .point_sets
+            .iter()
+            .zip(self.sparse.iter().map(Some).chain(std::iter::repeat(None)))
+        {
+            let f = |v: &Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
+            let lf: Vec<String> = ps
+                .xy_low_frequency
+                .iter()
+                .zip(&ps.z_low_frequency)
+                .map(|(a, b)| format!("{} / {}", f(a), f(b)))
+                .collect();
+            let cov = sp.map_or(String::new(), |s| {
+                let at = |k: usize| {
+                    s.coverage
+                        .get(k.min(s.coverage.len()) - 1)
+                        .copied()
+                        .unwrap_or(0.0)
+                };
+                format!(
+                    " | coverage {:.3} {:.3} {:.3}",
+                    at(1),
+                    at(5),
+                    at(s.coverage.len())
+                )
+            });
+            lines.push(format!("  {}: {}{cov}", ps.name, lf.join(", ")));
         }
+        lines
     }
+}
+
+/// Renders `[value < t]`.
+struct Threshold {
+    t: f32,
+}
+
+/// The point set `[value < t]` at `w`×`h`: its MC mean converges to `t` everywhere.
+pub(crate) fn threshold((w, h): (usize, usize), t: f64) -> Rendering {
+    Rendering::new(
+        Array3::from_elem((1, h, w), t as f32),
+        Threshold { t: t as f32 },
+    )
 }
 
 impl Renderer for Threshold {
-    fn reads(&self) -> Reads {
-        Reads::Scalars {
-            per_pixel: 1,
-            spread: stbn_core::Spread::R2,
-        }
-    }
-
-    fn truth(&self) -> &Image {
-        &self.truth
-    }
-
     fn render(&self, values: ArrayView3<f32>, mut out: ArrayViewMut3<f32>) {
         let t = self.t;
         Zip::from(out.index_axis_mut(Axis(0), 0))
@@ -64,7 +174,8 @@ pub fn radial_importance(w: usize, h: usize) -> Vec<f32> {
         .collect()
 }
 
-fn binary(mask: &ScalarMask, t: f64) -> ScalarMask {
+/// `[mask < t]` as 0/1 values.
+pub(crate) fn binary(mask: &ScalarMask, t: f64) -> ScalarMask {
     let v = mask
         .values()
         .iter()
@@ -73,7 +184,8 @@ fn binary(mask: &ScalarMask, t: f64) -> ScalarMask {
     ScalarMask::new(mask.dims(), v).expect("same shape")
 }
 
-fn to_rgb(bits: &ScalarMask) -> Vec<u8> {
+/// Points black on white.
+pub(crate) fn to_rgb(bits: &ScalarMask) -> Vec<u8> {
     gray_to_rgb(
         &bits
             .values()
@@ -83,11 +195,8 @@ fn to_rgb(bits: &ScalarMask) -> Vec<u8> {
     )
 }
 
-pub(crate) fn extras(
-    sources: &[Source],
-    config: &SceneConfig,
-    frames: usize,
-) -> Result<(PointsReport, Vec<Chart>, Vec<Picture>), SceneError> {
+fn extras(run: &Run<'_>) -> Result<Extras, SceneError> {
+    let (sources, config, frames) = (run.sources, run.config, run.frames);
     let (w, h) = config.size;
     let importance = config
         .importance
@@ -178,7 +287,7 @@ pub(crate) fn extras(
             rgb: srgb,
         });
     }
-    Ok((
+    Ok(Extras::new(
         PointsReport {
             thresholds: THRESHOLDS.to_vec(),
             point_sets,

@@ -8,7 +8,41 @@
 use ndarray::{Array3, ArrayView3, ArrayViewMut3};
 use rayon::prelude::*;
 
-use crate::{Image, Reads, Renderer};
+use crate::scene::ONE_SCALAR;
+use crate::{Image, NoiseKind, Reads, Renderer, Rendering, Scene, SceneConfig};
+
+/// Volumetric single scattering, a jittered ray-march start per pixel (§3.3 fig. 6).
+pub struct Volume;
+
+impl Scene for Volume {
+    fn name(&self) -> &'static str {
+        "volume"
+    }
+
+    fn description(&self) -> &'static str {
+        "single scattering through a procedural cloud, 12 ray-march steps from a jittered start; truth the march over 256 stratified starts (§3.3 fig. 6)"
+    }
+
+    fn reads(&self) -> &'static [Reads] {
+        &[ONE_SCALAR]
+    }
+
+    fn default_noises(&self) -> Vec<NoiseKind> {
+        vec![
+            NoiseKind::White,
+            NoiseKind::Independent2d,
+            NoiseKind::Golden,
+            NoiseKind::Ign,
+            NoiseKind::Stbn,
+        ]
+    }
+
+    fn rendering(&self, config: &SceneConfig) -> Rendering {
+        let (w, h) = config.size;
+        let cloud = Cloud::new();
+        Rendering::new(cloud.truth(w, h), cloud)
+    }
+}
 
 /// Ray-march steps per pixel per frame.
 pub const STEPS: usize = 12;
@@ -121,18 +155,23 @@ fn density(p: [f32; 3]) -> f32 {
     (blob * 1.6 - 0.45 + 0.9 * (fbm(p) - 0.5)).max(0.0)
 }
 
-/// The single-scattering renderer.
-pub struct Volume {
+/// The single-scattering renderer: the cloud, seen at the size of the values it is given.
+pub struct Cloud {
     /// σ_t · density.
     extinction: Grid,
     /// σ_s · density · transmittance to the light.
     in_scatter: Grid,
-    truth: Image,
 }
 
-impl Volume {
-    /// The cloud seen at `w`×`h`, with its truth (the estimator's expectation).
-    pub fn new(w: usize, h: usize) -> Self {
+impl Default for Cloud {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Cloud {
+    /// The cloud and its light.
+    pub fn new() -> Self {
         let extinction = Grid::from_fn(|p| SIGMA_T * density(p));
         let to_light = [-0.55f32, -0.35, 0.76];
         let in_scatter = Grid::from_fn(|p| {
@@ -149,26 +188,29 @@ impl Volume {
             }
             ALBEDO * SIGMA_T * density(p) * (-tau).exp()
         });
-        let mut v = Volume {
+        Cloud {
             extinction,
             in_scatter,
-            truth: Array3::zeros((3, h, w)),
-        };
+        }
+    }
+
+    /// The estimator's expectation at `w`×`h`: the march over `TRUTH_OFFSETS` stratified
+    /// starts.
+    pub fn truth(&self, w: usize, h: usize) -> Image {
         let truth: Vec<[f32; 3]> = (0..w * h)
             .into_par_iter()
             .map(|i| {
                 let mut sum = [0f64; 3];
                 for k in 0..TRUTH_OFFSETS {
                     let u = (k as f32 + 0.5) / TRUTH_OFFSETS as f32;
-                    for (s, c) in sum.iter_mut().zip(v.march(i % w, i / w, w, h, STEPS, u)) {
+                    for (s, c) in sum.iter_mut().zip(self.march(i % w, i / w, w, h, STEPS, u)) {
                         *s += f64::from(c);
                     }
                 }
                 sum.map(|s| (s / TRUTH_OFFSETS as f64) as f32)
             })
             .collect();
-        v.truth = Array3::from_shape_fn((3, h, w), |(c, y, x)| truth[y * w + x][c]);
-        v
+        Array3::from_shape_fn((3, h, w), |(c, y, x)| truth[y * w + x][c])
     }
 
     /// The colour of pixel (x, y) marched finely: what the estimator's step bias is
@@ -199,18 +241,7 @@ impl Volume {
     }
 }
 
-impl Renderer for Volume {
-    fn reads(&self) -> Reads {
-        Reads::Scalars {
-            per_pixel: 1,
-            spread: stbn_core::Spread::R2,
-        }
-    }
-
-    fn truth(&self) -> &Image {
-        &self.truth
-    }
-
+impl Renderer for Cloud {
     fn render(&self, values: ArrayView3<f32>, mut out: ArrayViewMut3<f32>) {
         let (_, h, w) = values.dim();
         for y in 0..h {
