@@ -31,6 +31,7 @@ fn list_names_every_scene_with_what_it_reads() {
         "golden-strobe",
         "stratified",
         "points",
+        "pointsets",
     ] {
         assert!(text.contains(&format!("| {s} |")), "{text}");
     }
@@ -129,7 +130,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ],
         &dir,
     ));
-    assert!(text.contains("9 scene(s)"), "{text}");
+    assert!(text.contains("10 scene(s)"), "{text}");
     for (scene, extra) in [
         ("transparency", "truth.png"),
         ("dither", "fig2_white_vs_blue.png"),
@@ -137,6 +138,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ("golden-strobe", "dft_over_time.png"),
         ("stratified", "stratified_strip.png"),
         ("points", "sparse_coverage.png"),
+        ("pointsets", "pointset_spectra.png"),
         ("ao", "bake_mc16.png"),
         ("volume", "truth.png"),
         ("heitz-belcour", "sort_stylized_strip.png"),

@@ -20,6 +20,7 @@ registry! {
     golden_strobe::GoldenStrobe,
     stratified::Stratified,
     points::Points,
+    pointsets::Pointsets,
     ao::Ao,
     volume::Volume,
     heitz_belcour::HeitzBelcour,
