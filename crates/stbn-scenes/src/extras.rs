@@ -1,48 +1,10 @@
-//! What a scene adds to its report beyond the per-noise curves: a section of its own type
-//! (serialized as that type, read back typed), charts and pictures.
+//! What a scene adds to its report beyond the per-noise curves: a section of its own type,
+//! charts and pictures.
 
-use std::any::Any;
-use std::fmt;
-use std::sync::Arc;
+use serde::Serialize;
 
-use serde::{Serialize, Serializer};
-
-use crate::{Chart, Picture};
-
-/// Data a scene can put in its report: anything serializable, debuggable and shareable.
-pub trait SectionData: erased_serde::Serialize + Any + fmt::Debug + Send + Sync {}
-
-impl<T: Serialize + Any + fmt::Debug + Send + Sync> SectionData for T {}
-
-/// A scene's own section of the report (report.json's `extra`): serializes as the scene's
-/// type does, and [`Section::get`] reads it back as that type.
-#[derive(Clone)]
-pub struct Section(Arc<dyn SectionData>);
-
-impl Section {
-    /// A section holding `data`.
-    pub fn new<T: SectionData>(data: T) -> Self {
-        Self(Arc::new(data))
-    }
-
-    /// The data, if it is a `T`.
-    pub fn get<T: Any>(&self) -> Option<&T> {
-        let any: &dyn Any = &*self.0;
-        any.downcast_ref()
-    }
-}
-
-impl fmt::Debug for Section {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.0.fmt(f)
-    }
-}
-
-impl Serialize for Section {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        erased_serde::serialize(&*self.0, s)
-    }
-}
+use crate::report::SectionData;
+use crate::{Chart, Picture, Section};
 
 /// A scene's additions to its report.
 #[derive(Debug, Default)]

@@ -37,7 +37,7 @@ mod source;
 
 pub use config::{Opacity, SceneConfig, SceneConfigBuilder};
 pub use error::SceneError;
-pub use extras::{Extras, PairCorrelation, Section, SectionData};
+pub use extras::{Extras, PairCorrelation};
 pub use geometry::{cosine_hemisphere, cosine_hemisphere_inverse};
 pub use image::{Image, atrous3x3, to_srgb8};
 pub use measure::{Columns, Curve, column_frames, log_log_slope};
@@ -46,7 +46,7 @@ pub use player::Player;
 pub use render::{
     Measured, Rendered, Renderer, Rendering, Run, file_stem, measure_each, render_frames,
 };
-pub use report::{Chart, NoiseReport, Picture, SceneReport, SpectrumProfile};
+pub use report::{Chart, NoiseReport, Picture, SceneReport, Section, SectionData, SpectrumProfile};
 pub use run::{check_noises, run_scene};
 pub use scene::Scene;
 pub use scenes::ao::{AoReport, BakePoint};

@@ -1,8 +1,11 @@
 //! What a scene run reports: typed, serializable, with the figures' pixels kept aside.
 
-use serde::Serialize;
+use std::any::Any;
+use std::fmt;
+use std::sync::Arc;
 
-use crate::extras::Section;
+use serde::{Serialize, Serializer};
+
 use crate::{Columns, Curve, Image};
 
 /// One noise through one scene.
@@ -119,7 +122,42 @@ impl SceneReport {
     }
 
     /// The scene's own section, if it is a `T` (e.g. [`crate::StrobeReport`]).
-    pub fn section<T: std::any::Any>(&self) -> Option<&T> {
+    pub fn section<T: Any>(&self) -> Option<&T> {
         self.extra.as_ref()?.get()
+    }
+}
+
+/// Data a scene can put in its report: anything serializable, debuggable and shareable.
+pub trait SectionData: erased_serde::Serialize + Any + fmt::Debug + Send + Sync {}
+
+impl<T: Serialize + Any + fmt::Debug + Send + Sync> SectionData for T {}
+
+/// A scene's own section of the report (report.json's `extra`): serializes as the scene's
+/// type does, and [`Section::get`] reads it back as that type.
+#[derive(Clone)]
+pub struct Section(Arc<dyn SectionData>);
+
+impl Section {
+    /// A section holding `data`.
+    pub fn new<T: SectionData>(data: T) -> Self {
+        Self(Arc::new(data))
+    }
+
+    /// The data, if it is a `T`.
+    pub fn get<T: Any>(&self) -> Option<&T> {
+        let any: &dyn Any = &*self.0;
+        any.downcast_ref()
+    }
+}
+
+impl fmt::Debug for Section {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl Serialize for Section {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        erased_serde::serialize(&*self.0, s)
     }
 }
