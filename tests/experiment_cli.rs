@@ -32,6 +32,7 @@ fn list_names_every_scene_with_what_it_reads() {
         "stratified",
         "points",
         "pointsets",
+        "curves",
     ] {
         assert!(text.contains(&format!("| {s} |")), "{text}");
     }
@@ -130,7 +131,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ],
         &dir,
     ));
-    assert!(text.contains("10 scene(s)"), "{text}");
+    assert!(text.contains("11 scene(s)"), "{text}");
     for (scene, extra) in [
         ("transparency", "truth.png"),
         ("dither", "fig2_white_vs_blue.png"),
@@ -140,6 +141,7 @@ fn all_runs_every_scene_into_its_own_folder() {
         ("points", "sparse_coverage.png"),
         ("pointsets", "pointset_spectra.png"),
         ("ao", "bake_mc16.png"),
+        ("curves", "vector_dfts.png"),
         ("volume", "truth.png"),
         ("heitz-belcour", "sort_stylized_strip.png"),
     ] {

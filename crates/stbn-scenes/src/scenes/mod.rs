@@ -22,6 +22,7 @@ registry! {
     points::Points,
     pointsets::Pointsets,
     ao::Ao,
+    curves::Curves,
     volume::Volume,
     heitz_belcour::HeitzBelcour,
 }
