@@ -22,7 +22,7 @@ ITEM = re.compile(
 MACRO = re.compile(r"^macro_rules!\s*(\w+)", re.M)
 MOD_DECL = re.compile(r"^(?:pub(?:\([^)]*\))?\s+)?mod\s+(\w+)\s*;", re.M)
 USE = re.compile(r"^\s*(?:pub(?:\([^)]*\))?\s+)?use\s+([^;]+);", re.M)
-PATH = re.compile(r"\b((?:crate|super|self|[a-z_][a-z0-9_]*)(?:::[A-Za-z_][A-Za-z0-9_]*)+)")
+PATH = re.compile(r"(?<!\$)\b((?:crate|super|self|[a-z_][a-z0-9_]*)(?:::[A-Za-z_][A-Za-z0-9_]*)+)")
 MACRO_BODY = re.compile(r"^\s*\$\(pub mod \$\w+;\)\*", re.M)
 
 

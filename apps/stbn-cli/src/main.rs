@@ -18,6 +18,7 @@ mod experiment;
 mod generate;
 mod progress;
 mod quality;
+mod resume;
 mod staging;
 
 use std::process::ExitCode;
@@ -62,6 +63,6 @@ fn run(cli: args::Cli) -> Result<(), error::CliError> {
         args::Command::Compare(a) => compare::run(&a),
         args::Command::Convert(a) => convert::run(&a),
         args::Command::Experiment(a) => experiment::run(&a),
-        args::Command::Resume(a) => checkpoint::resume(&a),
+        args::Command::Resume(a) => resume::resume(&a),
     }
 }

@@ -3,9 +3,9 @@
 
 use std::path::PathBuf;
 
-use crate::dashboard::Pane;
 use crate::generation::Generation;
 use crate::jobs::JobKind;
+use crate::layout::Pane;
 use crate::live::{LiveResults, LiveView, LiveWant};
 use crate::plane::Plane;
 use crate::slot::{A, B, Shown, Slot};

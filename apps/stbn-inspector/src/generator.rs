@@ -6,8 +6,6 @@ use serde::{Deserialize, Serialize};
 use stbn_core::baselines::BaselineKind;
 use stbn_core::{AxisGroups, BaselineBuilder, Combine, Filter, FilterSpec, VoidAndClusterBuilder};
 
-use crate::GeneratorSettings;
-
 /// Generators the panel offers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum GenKind {
@@ -138,5 +136,48 @@ pub fn configure(s: &GeneratorSettings) -> Result<Job, String> {
             .build()
             .map(Job::Baseline)
             .map_err(|e| e.to_string()),
+    }
+}
+
+/// Fields of the generation panel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct GeneratorSettings {
+    /// What to generate.
+    pub kind: GenKind,
+    /// Axis sizes, e.g. `64x64x16`.
+    pub size: String,
+    /// Axis groups (STBN), empty for the default.
+    pub groups: String,
+    /// σ of every axis.
+    pub sigma: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Initial pattern density (STBN).
+    pub density: f64,
+    /// Wall-time budget of the swap optimizer, seconds.
+    pub time_budget: f64,
+    /// Filter-adapted masks: the spatial filter, e.g. `gauss:1.3435`.
+    pub filter_xy: String,
+    /// Filter-adapted masks: the temporal filter, e.g. `ema:0.1`.
+    pub filter_z: String,
+    /// Filter-adapted masks: `product` or `separate:W`.
+    pub combine: String,
+}
+
+impl Default for GeneratorSettings {
+    fn default() -> Self {
+        Self {
+            kind: GenKind::Stbn,
+            size: "64x64x16".into(),
+            groups: String::new(),
+            sigma: stbn_core::DEFAULT_SIGMA,
+            seed: 0,
+            density: stbn_core::DEFAULT_DENSITY,
+            time_budget: 2.0,
+            filter_xy: "gauss:1.3435".into(),
+            filter_z: "ema:0.1".into(),
+            combine: "product".into(),
+        }
     }
 }

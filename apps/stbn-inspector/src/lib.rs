@@ -16,6 +16,7 @@ mod dashboard;
 mod generation;
 mod generator;
 mod jobs;
+mod layout;
 mod live;
 mod named;
 mod panels;
@@ -50,9 +51,9 @@ pub fn install_fonts(ctx: &egui::Context) {
     }
     ctx.set_fonts(fonts);
 }
-pub use dashboard::{Pane, default_layout, is_visible};
 pub use generation::LiveStatus;
-pub use generator::GenKind;
+pub use generator::{GenKind, GeneratorSettings};
+pub use layout::{Pane, default_layout, is_visible};
 pub use live::{LIVE_CELLS, LiveView};
-pub use settings::{GeneratorSettings, Panels, SaveSettings, Settings, Stored};
+pub use settings::{Panels, SaveSettings, Settings, Stored};
 pub use views::{PlayerSettings, SliceSettings, playable_scenes};

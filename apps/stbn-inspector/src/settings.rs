@@ -7,8 +7,8 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-use crate::GenKind;
-use crate::dashboard::Pane;
+use crate::generator::GeneratorSettings;
+use crate::layout::Pane;
 use crate::live::LiveView;
 use crate::views::{PlayerSettings, SliceSettings};
 
@@ -67,7 +67,7 @@ impl Default for Settings {
             recent: Vec::new(),
             panels: Panels::default(),
             generator: GeneratorSettings::default(),
-            layout: crate::dashboard::default_layout(),
+            layout: crate::layout::default_layout(),
             live_view: LiveView::Pattern,
             save: SaveSettings::default(),
         }
@@ -107,49 +107,6 @@ impl Default for Panels {
             spectrum: true,
             histogram: true,
             convergence: true,
-        }
-    }
-}
-
-/// Fields of the generation panel.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct GeneratorSettings {
-    /// What to generate.
-    pub kind: GenKind,
-    /// Axis sizes, e.g. `64x64x16`.
-    pub size: String,
-    /// Axis groups (STBN), empty for the default.
-    pub groups: String,
-    /// σ of every axis.
-    pub sigma: f64,
-    /// Seed.
-    pub seed: u64,
-    /// Initial pattern density (STBN).
-    pub density: f64,
-    /// Wall-time budget of the swap optimizer, seconds.
-    pub time_budget: f64,
-    /// Filter-adapted masks: the spatial filter, e.g. `gauss:1.3435`.
-    pub filter_xy: String,
-    /// Filter-adapted masks: the temporal filter, e.g. `ema:0.1`.
-    pub filter_z: String,
-    /// Filter-adapted masks: `product` or `separate:W`.
-    pub combine: String,
-}
-
-impl Default for GeneratorSettings {
-    fn default() -> Self {
-        Self {
-            kind: GenKind::Stbn,
-            size: "64x64x16".into(),
-            groups: String::new(),
-            sigma: stbn_core::DEFAULT_SIGMA,
-            seed: 0,
-            density: stbn_core::DEFAULT_DENSITY,
-            time_budget: 2.0,
-            filter_xy: "gauss:1.3435".into(),
-            filter_z: "ema:0.1".into(),
-            combine: "product".into(),
         }
     }
 }

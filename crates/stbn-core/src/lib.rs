@@ -27,6 +27,7 @@ mod error;
 pub mod filter;
 mod groups;
 pub mod kernel;
+mod limits;
 mod mask;
 mod progress;
 mod ranks;
@@ -48,6 +49,7 @@ pub use error::CoreError;
 pub use filter::{Combine, Filter, FilterSpec};
 pub use groups::AxisGroups;
 pub use kernel::Truncation;
+pub use limits::MAX_AXES;
 pub use mask::ScalarMask;
 pub use progress::{Event, Flow, Observer, Phase, Silent};
 pub use ranks::{F32_DISTINCT_LEVELS, RankDomain, Ranks};
@@ -55,6 +57,3 @@ pub use resume::{ResumeState, STATE_BYTES_PER_CELL, SwapState, VacState};
 pub use sampling::Spread;
 pub use shape::{AXIS_NAMES, MAX_CELLS, Shape, axis_index, axis_name, parse_size};
 pub use vector_mask::VectorMask;
-
-/// Most axes a mask may have.
-pub const MAX_AXES: usize = 8;

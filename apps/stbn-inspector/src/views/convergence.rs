@@ -51,19 +51,18 @@ impl ConvergenceView {
             return actions;
         };
         let b = ctx.b().map(|b| b.id);
-        let b_curve =
-            b.and_then(
-                |_| match super::result(ctx, B, JobKind::Convergence, &mut actions) {
-                    Some(JobResult::Convergence(c)) => c.first().map(|c| {
-                        let name = "B: this mask".to_string();
-                        (name, points(&c.frames, &c.mc), points(&c.frames, &c.ema))
-                    }),
-                    _ => None,
-                },
-            );
-        let curves = match super::result(ctx, A, JobKind::Convergence, &mut actions) {
+        let b_curve = b.and_then(|_| {
+            match super::widgets::result(ctx, B, JobKind::Convergence, &mut actions) {
+                Some(JobResult::Convergence(c)) => c.first().map(|c| {
+                    let name = "B: this mask".to_string();
+                    (name, points(&c.frames, &c.mc), points(&c.frames, &c.ema))
+                }),
+                _ => None,
+            }
+        });
+        let curves = match super::widgets::result(ctx, A, JobKind::Convergence, &mut actions) {
             None => {
-                super::computing(ctx, ui, "convergence against baselines");
+                super::widgets::computing(ctx, ui, "convergence against baselines");
                 return actions;
             }
             Some(JobResult::Failed(e)) => {
@@ -103,7 +102,7 @@ impl ConvergenceView {
                 .on_hover_text("RMSE of [mask < t] against its truth, blurred (σ 1), log10, mean over thresholds t");
             Plot::new(title)
                 .height(h)
-                .custom_x_axes(super::x_axis("log2 frames"))
+                .custom_x_axes(super::widgets::x_axis("log2 frames"))
                 .show(ui, |p| {
                     for (i, (name, mc, e)) in all.iter().enumerate() {
                         let pts = if ema { e } else { mc };

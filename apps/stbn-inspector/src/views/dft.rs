@@ -67,7 +67,7 @@ impl DftView {
                 return actions;
             }
         };
-        super::live_caption(ctx, ui, &mut actions);
+        super::widgets::live_caption(ctx, ui, &mut actions);
         ui.label("log |DFT|, DC at the centre, averaged over the other axes; f from −½ to ½");
         // One row for A (or the live generation), one for B when it is open.
         let mut rows = vec![(0usize, dims_a)];
@@ -102,7 +102,7 @@ impl DftView {
                         }
                     } else {
                         let id = ctx.slots[row].shown.as_ref().map_or(0, |s| s.id);
-                        match super::result(ctx, row, JobKind::Dft(axes), &mut actions) {
+                        match super::widgets::result(ctx, row, JobKind::Dft(axes), &mut actions) {
                             None => Cell::Waiting,
                             Some(JobResult::Dft { size, pixels }) => {
                                 Cell::Image(Source::Slot(row, id), *size, pixels, None)
@@ -136,7 +136,9 @@ impl DftView {
         side: f32,
     ) {
         match cell {
-            Cell::Waiting => super::computing(ctx, ui, &format!("the {} DFT", plane_name(axes))),
+            Cell::Waiting => {
+                super::widgets::computing(ctx, ui, &format!("the {} DFT", plane_name(axes)))
+            }
             Cell::Failed(e) => {
                 ui.label(format!("failed: {e}"));
             }
@@ -145,7 +147,7 @@ impl DftView {
                 if tex.is_none() || *shown != source {
                     let img = egui::ColorImage::from_gray(size, pixels);
                     let name = format!("dft-{row}-{}", plane_name(axes));
-                    super::upload(tex, ui, &name, img);
+                    super::widgets::upload(tex, ui, &name, img);
                     *shown = source;
                 }
                 if let Some(t) = tex {

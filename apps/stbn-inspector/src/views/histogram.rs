@@ -20,24 +20,23 @@ impl HistogramView {
             ui.label("no mask");
             return actions;
         }
-        let b_line: Option<Vec<[f64; 2]>> =
-            ctx.b().and_then(
-                |_| match super::result(ctx, B, JobKind::Histogram, &mut actions) {
-                    Some(JobResult::Histogram(h)) => {
-                        let n = h.volume.len() as f64;
-                        Some(
-                            h.volume
-                                .iter()
-                                .enumerate()
-                                .map(|(i, &c)| [(i as f64 + 0.5) / n, c as f64])
-                                .collect(),
-                        )
-                    }
-                    _ => None,
-                },
-            );
-        match super::result(ctx, A, JobKind::Histogram, &mut actions) {
-            None => super::computing(ctx, ui, "the histogram"),
+        let b_line: Option<Vec<[f64; 2]>> = ctx.b().and_then(|_| {
+            match super::widgets::result(ctx, B, JobKind::Histogram, &mut actions) {
+                Some(JobResult::Histogram(h)) => {
+                    let n = h.volume.len() as f64;
+                    Some(
+                        h.volume
+                            .iter()
+                            .enumerate()
+                            .map(|(i, &c)| [(i as f64 + 0.5) / n, c as f64])
+                            .collect(),
+                    )
+                }
+                _ => None,
+            }
+        });
+        match super::widgets::result(ctx, A, JobKind::Histogram, &mut actions) {
+            None => super::widgets::computing(ctx, ui, "the histogram"),
             Some(JobResult::Histogram(h)) => {
                 ui.label(format!(
                     "volume flat: {} · every slice flat: {} · largest slice deviation {:.1} %",
@@ -54,7 +53,7 @@ impl HistogramView {
                     .collect();
                 Plot::new("histogram")
                     .height((ui.available_height() - 4.0).max(60.0))
-                    .custom_x_axes(super::x_axis("value"))
+                    .custom_x_axes(super::widgets::x_axis("value"))
                     .legend(Legend::default())
                     .show(ui, |p| {
                         let a = if b_line.is_some() { "A count" } else { "count" };

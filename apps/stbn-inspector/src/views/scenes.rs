@@ -9,7 +9,7 @@ use stbn_scenes::{Noise, NoiseKind, SCENES, Scene};
 
 use crate::budget::Wake;
 use crate::ctx::{Action, ViewCtx};
-use crate::dashboard::Pane;
+use crate::layout::Pane;
 use crate::scene_player::{Picture, PlayerWorker};
 
 /// The player's choices (persisted by name).
@@ -114,7 +114,7 @@ impl ScenesPlayer {
         }
         let update = match &p.latest {
             None => {
-                super::computing(ctx, ui, "the scene's masks and truth");
+                super::widgets::computing(ctx, ui, "the scene's masks and truth");
                 return actions;
             }
             Some(Err(e)) => {
@@ -129,7 +129,7 @@ impl ScenesPlayer {
             self.textures.resize(pics.len(), None);
             for (k, (pic, tex)) in pics.into_iter().zip(&mut self.textures).enumerate() {
                 let img = egui::ColorImage::from_rgb(pic.size, &pic.rgb);
-                super::upload(tex, ui, &format!("scene-{k}"), img);
+                super::widgets::upload(tex, ui, &format!("scene-{k}"), img);
             }
         }
         let tex = |k: usize| {
@@ -161,7 +161,7 @@ impl ScenesPlayer {
         Plot::new("scene-rmse")
             .height(plot_h)
             .width(tile.width() - 8.0)
-            .custom_x_axes(super::x_axis("log2 frames"))
+            .custom_x_axes(super::widgets::x_axis("log2 frames"))
             .legend(Legend::default().position(Corner::LeftBottom))
             .show(ui, |plot| {
                 for (name, mc, ema) in &update.curves {

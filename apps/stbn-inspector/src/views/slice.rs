@@ -78,7 +78,7 @@ impl SliceView {
         plane.fit(&dims);
         if live.is_some() {
             actions.push(Action::WantLive(LiveWant::Slice));
-            super::live_caption(ctx, ui, &mut actions);
+            super::widgets::live_caption(ctx, ui, &mut actions);
         }
         self.controls(&mut plane, ui, &dims);
         if plane != *ctx.plane {
@@ -147,7 +147,7 @@ impl SliceView {
                 for (i, (tex, name)) in shown.into_iter().enumerate() {
                     let size = tex.size_vec2();
                     let scale = if fit {
-                        super::fit_scale(size, room)
+                        super::widgets::fit_scale(size, room)
                     } else {
                         zoom
                     };
@@ -199,7 +199,7 @@ impl SliceView {
         };
         let bytes: Vec<u8> = px.into_iter().flatten().collect();
         let img = egui::ColorImage::from_rgba_unmultiplied([w, h], &bytes);
-        super::upload(
+        super::widgets::upload(
             &mut self.textures[i],
             ui,
             if i == 0 { "slice" } else { "slice-b" },

@@ -38,7 +38,7 @@ impl SpectrumView {
             ui.label("no mask");
             return actions;
         }
-        super::live_caption(ctx, ui, &mut actions);
+        super::widgets::live_caption(ctx, ui, &mut actions);
         let two = ctx.b().is_some();
         // (tag, source id, power, autocorrelation) of each curve set available.
         let mut found: Vec<(&'static str, u64, &Profile, &Profile)> = Vec::new();
@@ -54,7 +54,7 @@ impl SpectrumView {
                 let Some(s) = ctx.slots[slot].shown.as_ref().filter(|_| slot == A || two) else {
                     continue;
                 };
-                match super::result(ctx, slot, JobKind::Spectrum, &mut actions) {
+                match super::widgets::result(ctx, slot, JobKind::Spectrum, &mut actions) {
                     None => waiting = true,
                     Some(JobResult::Spectrum {
                         radial,
@@ -68,7 +68,7 @@ impl SpectrumView {
             }
         }
         if waiting {
-            super::computing(ctx, ui, "the spectrum");
+            super::widgets::computing(ctx, ui, "the spectrum");
         }
         let ids: Vec<u64> = found.iter().map(|f| f.1).collect();
         if self.cache.as_ref().is_none_or(|(k, _)| *k != ids) {
@@ -92,7 +92,7 @@ impl SpectrumView {
         ui.label("radial power of XY slices (white noise = 1)");
         Plot::new("radial-spectrum")
             .height(h)
-            .custom_x_axes(super::x_axis("frequency, cycles per pixel"))
+            .custom_x_axes(super::widgets::x_axis("frequency, cycles per pixel"))
             .include_x(0.0)
             .include_y(0.0)
             .legend(Legend::default().position(Corner::RightBottom))
@@ -104,7 +104,7 @@ impl SpectrumView {
         ui.label("radial autocorrelation");
         Plot::new("autocorrelation")
             .height(h)
-            .custom_x_axes(super::x_axis("distance, pixels"))
+            .custom_x_axes(super::widgets::x_axis("distance, pixels"))
             .legend(Legend::default())
             .show(ui, |p| {
                 for (tag, _, corr) in curves {

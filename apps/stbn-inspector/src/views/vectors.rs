@@ -38,7 +38,7 @@ impl VectorsView {
             actions.push(Action::ShowChannel(channel));
         }
         match v.scores() {
-            None => super::computing(ctx, ui, "the half-space scores"),
+            None => super::widgets::computing(ctx, ui, "the half-space scores"),
             Some(Ok(s)) => {
                 let f = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.4}"));
                 ui.label(format!(
@@ -62,7 +62,7 @@ impl VectorsView {
             let (w, h, cells) = plane_cells(&dims, &plane);
             let px = crate::vectors::direction_pixels(&v.mask, &cells);
             let img = egui::ColorImage::from_rgba_unmultiplied([w, h], &px);
-            super::upload(&mut self.texture, ui, "directions", img);
+            super::widgets::upload(&mut self.texture, ui, "directions", img);
             self.key = Some(key);
         }
         if let Some(tex) = &self.texture {
@@ -70,7 +70,7 @@ impl VectorsView {
             let room = egui::vec2(tile.width(), tile.bottom() - ui.cursor().top() - 8.0);
             ui.add(egui::Image::new((
                 tex.id(),
-                size * super::fit_scale(size, room),
+                size * super::widgets::fit_scale(size, room),
             )));
         }
         actions

@@ -448,5 +448,3 @@ impl Energy {
 }
 
 mod totals;
-
-pub use totals::as_arrays;

@@ -3,6 +3,7 @@
 //! Quality grows with the swaps spent, so the optimizer reports (elapsed, swaps, energy)
 //! checkpoints and stops on a swap count, a time budget or an energy target.
 
+mod arrays;
 mod builder;
 mod energy;
 mod form;

@@ -162,7 +162,7 @@ impl SwapOptimizer {
                 }
             }
         };
-        let mut values: Vec<[f32; D]> = super::energy::as_arrays(&st.values);
+        let mut values: Vec<[f32; D]> = super::arrays::as_arrays(&st.values);
         // The quick look decides only where the exact path would reject outright (no
         // annealing: its random acceptance needs every exact delta).
         let mut screen = (self.screen && self.annealing.is_none())

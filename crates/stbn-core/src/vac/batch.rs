@@ -7,7 +7,7 @@
 use super::parts::{BATCH, Candidate, Link, better};
 use super::search::Search;
 use super::simd::Isa;
-use super::window::Coords;
+use super::window::reach::Coords;
 use crate::{CoreError, MAX_AXES};
 
 /// The cells of one batch of steps, and scratch for the next.

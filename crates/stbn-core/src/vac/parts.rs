@@ -11,7 +11,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-use super::tree::LEAF;
+use super::tree::{LEAF, Part};
 use crate::{CoreError, Shape};
 
 /// Below this many cells a search stays on one thread (the batches would cost more than
@@ -41,37 +41,6 @@ const SPINS: u32 = 1 << 8;
 pub(super) struct Split {
     /// Owner of every leaf block, or `None` for one part.
     owner: Option<Vec<u8>>,
-}
-
-/// The blocks one thread owns.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Part<'a> {
-    owner: Option<&'a [u8]>,
-    id: u8,
-}
-
-impl Part<'_> {
-    /// The part that owns every cell.
-    pub(super) const WHOLE: Part<'static> = Part { owner: None, id: 0 };
-
-    /// Whether this part owns `cell` (and every cell of its row).
-    #[inline(always)]
-    pub(super) fn owns(self, cell: usize) -> bool {
-        self.owner.is_none_or(|o| o[cell / LEAF] == self.id)
-    }
-
-    /// The parity of the row offsets this part updates around a centre whose coordinates
-    /// (but x) sum to `center`; `None`: every row.
-    #[inline(always)]
-    pub(super) fn row_parity(self, center: usize) -> Option<usize> {
-        self.owner.map(|_| (center & 1) ^ self.id as usize)
-    }
-
-    /// Whether this part owns leaf block `b`.
-    #[inline(always)]
-    pub(super) fn owns_block(self, b: usize) -> bool {
-        self.owner.is_none_or(|o| o[b] == self.id)
-    }
 }
 
 impl Split {

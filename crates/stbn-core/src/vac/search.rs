@@ -1,8 +1,8 @@
 //! One part's search state: its words, trees and scratch, and the moves of each phase
 //! (turning a cell on or off, then repairing the trees over the blocks the part owns).
 
-use super::parts::Part;
 use super::simd::Isa;
+use super::tree::Part;
 use super::tree::{Cells, FLAG, LEAF, MinTree};
 use super::window::{Scratch, Window};
 use super::words::{Marking, Marks, Words};

@@ -2,14 +2,15 @@
 //! phases 1 to 3 in batches of steps ([`super::batch`]), each part in step with the other. The leading part talks to the observer,
 //! keeps the removal order and the ranks, and gathers the other part's words for a state.
 //! A fresh run comes here once phase 1 has ended beside phase 2 on one thread (a state that
-//! [`super::fast`] hands over); a resumed one whose phase 1 is unfinished runs it first.
+//! [`super::incremental`] hands over); a resumed one whose phase 1 is unfinished runs it first.
 
 use std::sync::mpsc::{self, Receiver, Sender};
 
-use super::parts::{Exchange, Link, Part, Split, StopOnPanic};
+use super::parts::{Exchange, Link, Split, StopOnPanic};
 use super::search::{Relax, Search};
 use super::simd::{Isa, Job, dispatch};
 use super::tree::MinTree;
+use super::tree::Part;
 use super::window::Window;
 use super::words::Words;
 use super::{Taken, batch, relax_limit};

@@ -14,7 +14,6 @@
 //! when keys only grew, as soon as the changed child was not the node's winner; when keys
 //! only shrank, as soon as the new key does not beat the node's.
 
-use super::parts::Part;
 use super::simd::Isa;
 
 /// Fan-out of the levels above the leaves (two vectors per scan; four levels for a
@@ -24,6 +23,39 @@ const FANOUT: usize = 32;
 /// Cells per leaf block. Large blocks mean fewer of them are touched by an update and
 /// fewer whose winner changes, for a little more work per rescan.
 pub(crate) const LEAF: usize = 64;
+
+/// The blocks one thread owns.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Part<'a> {
+    /// Owner of every leaf block, or `None` for one part owning all.
+    pub(super) owner: Option<&'a [u8]>,
+    /// This part's number.
+    pub(super) id: u8,
+}
+
+impl Part<'_> {
+    /// The part that owns every cell.
+    pub(super) const WHOLE: Part<'static> = Part { owner: None, id: 0 };
+
+    /// Whether this part owns `cell` (and every cell of its row).
+    #[inline(always)]
+    pub(super) fn owns(self, cell: usize) -> bool {
+        self.owner.is_none_or(|o| o[cell / LEAF] == self.id)
+    }
+
+    /// The parity of the row offsets this part updates around a centre whose coordinates
+    /// (but x) sum to `center`; `None`: every row.
+    #[inline(always)]
+    pub(super) fn row_parity(self, center: usize) -> Option<usize> {
+        self.owner.map(|_| (center & 1) ^ self.id as usize)
+    }
+
+    /// Whether this part owns leaf block `b`.
+    #[inline(always)]
+    pub(super) fn owns_block(self, b: usize) -> bool {
+        self.owner.is_none_or(|o| o[b] == self.id)
+    }
+}
 
 /// Bit 31 of a cell's word: the cell is on.
 pub(crate) const FLAG: u32 = 1 << 31;
@@ -282,7 +314,7 @@ mod tests {
             let tie = crate::rng::permutation(n, 5, 0);
             let mut tree = MinTree::build(
                 Portable,
-                crate::vac::parts::Part::WHOLE,
+                Part::WHOLE,
                 n,
                 flip,
                 Cells {

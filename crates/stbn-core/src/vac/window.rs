@@ -9,14 +9,12 @@
 //! adds 0 to the cells after the row, which changes nothing, so energy arrays carry
 //! [`SLACK`] spare cells at their end.
 
-mod reach;
+pub(super) mod reach;
 mod runs;
 mod wrapping;
 
-pub(crate) use reach::Coords;
-
-use super::parts::Part;
 use super::simd::{Isa, LANES};
+use super::tree::Part;
 use super::wrap::{Combos, WrapTable};
 use crate::kernel::Kernel;
 use crate::{MAX_AXES, Shape};

@@ -1,7 +1,7 @@
 //! The cell words of a search and the blocks an update marked for repair.
 
-use super::parts::Part;
 use super::simd::Isa;
+use super::tree::Part;
 use super::tree::{FLAG, LEAF, MinTree};
 use super::window::{NoTouch, SLACK, Touch, Window};
 

@@ -2,6 +2,7 @@
 //! slow and sure sums the optimizer's incremental bookkeeping is checked against.
 
 use super::*;
+use crate::swap::arrays::as_arrays;
 
 impl Energy {
     /// Total energy of fixed-size values.
@@ -134,12 +135,4 @@ impl Energy {
             _ => self.delta_of(&as_arrays::<4>(values), p, q, coords),
         }
     }
-}
-
-/// Values of `D` components, channel fastest, as arrays.
-pub fn as_arrays<const D: usize>(values: &[f32]) -> Vec<[f32; D]> {
-    values
-        .chunks_exact(D)
-        .map(|c| std::array::from_fn(|k| c[k]))
-        .collect()
 }

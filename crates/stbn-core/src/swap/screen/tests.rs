@@ -14,7 +14,7 @@ fn builder(dims: &[usize], space: SampleSpace) -> SwapOptimizerBuilder {
 fn bounds<const D: usize>(b: SwapOptimizerBuilder) {
     let opt = b.build().unwrap();
     let e = &opt.energy;
-    let mut values = super::super::energy::as_arrays::<D>(&opt.initial_values());
+    let mut values = super::super::arrays::as_arrays::<D>(&opt.initial_values());
     let fresh = Screen::new(e, &values).expect("toroidal");
     let mut plain = fresh.clone().portable();
     let mut narrow = fresh.clone().narrow();
@@ -86,7 +86,7 @@ fn quick_sums_stay_within_their_bound() {
 fn rejections<const D: usize>(b: SwapOptimizerBuilder, share: f64) {
     let opt = b.build().unwrap();
     let out = opt.optimize(&mut Silent).unwrap();
-    let values = super::super::energy::as_arrays::<D>(out.mask.values());
+    let values = super::super::arrays::as_arrays::<D>(out.mask.values());
     let e = &opt.energy;
     let local = e.local_energies(&values);
     let sc = Screen::new(e, &values).unwrap();

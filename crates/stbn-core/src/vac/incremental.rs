@@ -1,4 +1,4 @@
-//! The fast generator: incremental fixed-point energies, a tournament tree per search.
+//! The incremental generator: fixed-point energies updated in place, a tournament tree per search.
 //! Phase 1 runs on a second thread beside phases 2 and 3; a search whose updates are wide
 //! enough is split between two threads ([`super::split`]) once phase 1 has ended, since
 //! until then each core has a phase of its own.
@@ -12,11 +12,12 @@
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
-use super::parts::{Part, Split};
+use super::parts::Split;
 use super::search::Search;
 use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
 use super::tree::MinTree;
+use super::tree::Part;
 use super::window::Window;
 use super::words::Words;
 use super::{Taken, split, tie_and_pattern};
