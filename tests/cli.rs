@@ -2,18 +2,14 @@
 
 mod common;
 
-use common::{stbn, temp};
+use common::{ok, stbn, temp};
 use std::path::{Path, PathBuf};
 
 #[test]
 fn default_run_writes_16_pngs_and_a_manifest_and_reports_quality() {
     let dir = temp("default");
     let out = stbn(&["generate"], &dir);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("generated 64x64x16 2Dx1D"), "{stdout}");
     assert!(stdout.contains("FAST temporal metric"), "{stdout}");
@@ -54,7 +50,7 @@ fn same_seed_gives_identical_bytes() {
                 ],
                 &dir,
             );
-            assert!(out.status.success());
+            ok(&out);
         }
         let files: Vec<_> = std::fs::read_dir(dir.join(&a)).unwrap().collect();
         for e in files {
@@ -86,16 +82,12 @@ fn compare_prints_one_row_per_mask() {
         ],
         &dir,
     );
-    assert!(g.status.success());
+    ok(&g);
     let out = stbn(
         &["compare", "s", "s/stbn_scalar_2Dx1D_32x32x8_strip.png"],
         &dir,
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(
         text.lines().filter(|l| l.contains("32x32x8")).count(),
@@ -215,7 +207,7 @@ fn report(dir: &Path) -> serde_json::Value {
 fn assert_full_analysis(dir: &Path, mask: &str, out: &str) {
     let o = stbn(&["analyze", mask, "--out", out], dir);
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     assert!(text.contains("FAST temporal metric"), "{text}");
     let r = report(&dir.join(out));
     for key in [
@@ -255,7 +247,7 @@ fn analyze_writes_the_report_and_every_figure() {
         ],
         &dir,
     );
-    assert!(g.status.success());
+    ok(&g);
     assert_full_analysis(&dir, "m", "a");
     let r = report(&dir.join("a"));
     assert_eq!(r["histogram"]["permutation"], serde_json::json!(true));
@@ -279,7 +271,7 @@ fn analyze_only_computes_the_parts_asked_for() {
         &["generate", "--size", "16x16x4", "--out", "m", "--no-report"],
         &dir,
     );
-    assert!(g.status.success());
+    ok(&g);
     let o = stbn(
         &[
             "analyze",
@@ -293,7 +285,7 @@ fn analyze_only_computes_the_parts_asked_for() {
         ],
         &dir,
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     let r = report(&dir.join("a"));
     let keys: Vec<&str> = r.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     assert_eq!(keys, ["figures", "histogram", "mask", "mc", "seconds"]);
@@ -323,7 +315,7 @@ fn analyze_bad_input_is_one_line_exit_2_and_writes_nothing() {
         &["generate", "--size", "8x8x2", "--out", "m", "--no-report"],
         &dir,
     );
-    assert!(g.status.success());
+    ok(&g);
     let cases: &[(&[&str], &str)] = &[
         (&["missing"], "missing"),
         (&["corrupt.png"], "corrupt.png"),
@@ -421,11 +413,7 @@ fn every_kind_works_with_defaults_and_round_trips_through_stbn_io() {
         ],
         &dir,
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     let g = stbn_io::load(&dir.join("gf"), &stbn_io::LoadOptions::default()).unwrap();
     let direct = stbn_core::BaselineBuilder::new(&[8, 8, 3], stbn_core::BaselineKind::Golden)
         .first_frame(1 << 32)
@@ -507,7 +495,7 @@ fn vector_kinds_write_png_npy_manifest_and_trace() {
             ],
             &dir,
         );
-        assert!(r.status.success());
+        ok(&r);
     }
     let name = "stbn_vec2_2Dx1D_16x16x4.npy";
     assert_eq!(
@@ -534,7 +522,7 @@ fn vector_kinds_write_png_npy_manifest_and_trace() {
         ],
         &dir,
     );
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    ok(&r);
     let (_, _, alpha) =
         stbn_io::read_png_channel(&dir.join("img/stbn_image_2Dx1D_16x16x2_0.png"), 3).unwrap();
     let stbn_io::Samples::U8(a) = alpha else {
@@ -583,7 +571,7 @@ fn an_unwritable_output_folder_fails_before_generating_and_leaves_nothing() {
         ],
         &dir,
     );
-    assert!(o.status.success());
+    ok(&o);
     assert!(dir.join("a/b/manifest.json").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{stbn, temp};
+use common::{ok, stbn, temp};
 
 fn convert(dir: &std::path::Path, from: &std::path::Path, to: &std::path::Path, f: &str) {
     let o = stbn(
@@ -56,7 +56,7 @@ fn conversions_keep_every_value() {
             ],
             &dir,
         );
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ok(&o);
         let want = stbn_io::load_all(&src, &Default::default()).unwrap();
         let format: stbn_io::Format = start.parse().unwrap();
         let content = if want.channels > 1 {
@@ -99,7 +99,7 @@ fn a_format_of_another_sample_type_is_refused() {
         ],
         &dir,
     );
-    assert!(o.status.success());
+    ok(&o);
     // A .bin whose sidecar declares 10^12 cells, and a DDS cut short.
     std::fs::write(dir.join("lying.bin"), [0u8; 64]).unwrap();
     std::fs::write(
@@ -108,7 +108,7 @@ fn a_format_of_another_sample_type_is_refused() {
     )
     .unwrap();
     let o = stbn(&["convert", "m", "dds", "--format", "dds"], &dir);
-    assert!(o.status.success());
+    ok(&o);
     let dds = std::fs::read(dir.join("dds/stbn_8x8x4.dds")).unwrap();
     std::fs::write(dir.join("short.dds"), &dds[..dds.len() - 7]).unwrap();
     for (args, want) in [

@@ -3,18 +3,8 @@
 
 mod common;
 
-use common::{assert_refused, stbn, temp};
+use common::{assert_refused, ok, stbn, temp};
 use std::path::Path;
-use std::process::Output;
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
 
 fn is_png(path: &Path) -> bool {
     std::fs::read(path).is_ok_and(|b| b.starts_with(b"\x89PNG"))

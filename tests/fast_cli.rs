@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{assert_refused, stbn, temp};
+use common::{assert_refused, ok, stbn, temp};
 
 #[test]
 fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {
@@ -15,11 +15,7 @@ fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {
         &dir,
     );
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ok(&out);
     assert!(text.contains("gauss:1.3435 x ema:0.1, Product"), "{text}");
     assert!(text.contains("FAST temporal metric"), "{text}");
     let m: serde_json::Value =
@@ -73,7 +69,7 @@ fn fast_kind_writes_a_mask_its_manifest_and_the_polish_trace() {
         &dir,
     );
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     assert!(
         text.contains("circle for filter gauss:1.3435 x ema:0.1"),
         "{text}"

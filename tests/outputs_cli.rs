@@ -5,7 +5,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{listing, outputs, stbn, temp};
+use common::{listing, ok, outputs, stbn, temp};
 
 fn report(dir: &Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap()
@@ -53,11 +53,11 @@ fn float_values_outside_the_unit_range_are_refused_unless_normalized() {
         ],
         &dir,
     );
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     let r = report(&dir.join("a"));
     assert_eq!(r["histogram"]["volume_flat"], true, "{r}");
     let o = stbn(&["compare", "m.npy", "--normalize"], &dir);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    ok(&o);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -168,7 +168,7 @@ fn an_interrupted_generate_or_convert_leaves_nothing_behind() {
         ],
         &dir,
     );
-    assert!(o.status.success());
+    ok(&o);
     let after = listing(&dir);
     assert!(
         after.contains(&"existing/keep.txt".to_string())

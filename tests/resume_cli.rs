@@ -8,7 +8,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{assert_refused, outputs, stbn, temp};
+use common::{assert_refused, ok, outputs, stbn, temp};
 
 /// Starts `stbn args` in `dir` and SIGKILLs it as soon as `ckpt` has held two states (each
 /// write is a new file: a new inode); returns whether it was killed before finishing.
@@ -57,7 +57,7 @@ fn a_killed_run_resumes_to_the_same_bytes() {
         whole.push("whole");
         whole.extend_from_slice(extra);
         let o = stbn(&whole, &dir);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ok(&o);
 
         let mut part = vec!["generate", "--kind", kind, "-q", "--no-report", "--out"];
         part.extend_from_slice(&["part", "--checkpoint", "run.ckpt", "--checkpoint-every"]);
@@ -74,7 +74,7 @@ fn a_killed_run_resumes_to_the_same_bytes() {
 
         let o = stbn(&["resume", "run.ckpt"], &dir);
         let said = String::from_utf8_lossy(&o.stdout);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        ok(&o);
         let line = said.lines().next().unwrap_or_default();
         let done: u64 = line
             .split(": ")
@@ -158,7 +158,7 @@ fn bad_checkpoints_and_arguments_are_refused() {
         ],
         &dir,
     );
-    assert!(o.status.success());
+    ok(&o);
     assert!(!dir.join("keep.ckpt").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

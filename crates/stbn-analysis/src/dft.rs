@@ -30,30 +30,7 @@ pub fn plane_spectrum<'a>(
     let (w, h) = (sizes[0], sizes[1]);
     let n = w * h;
     let plan = Plan2d::new(w, h);
-    let sum = data
-        .par_chunks(n)
-        .fold(
-            || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
-            |(mut acc, mut vals, mut buf, mut scratch), plane| {
-                vals.clear();
-                vals.extend_from_slice(plane);
-                if let Some(scale) = centre(&mut vals) {
-                    buf.clear();
-                    buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
-                    plan.transform(&mut buf, &mut scratch);
-                    for (a, c) in acc.iter_mut().zip(&buf) {
-                        *a += c.norm_sqr() as f64 * scale;
-                    }
-                }
-                (acc, vals, buf, scratch)
-            },
-        )
-        .map(|(acc, ..)| acc)
-        .reduce(|| vec![0f64; n], add);
-    let copies = (data.len() / n) as f64;
-    let mut power: Vec<f64> = sum.into_iter().map(|v| v / copies).collect();
-    // The mean was removed; what is left at DC is rounding.
-    power[0] = 0.0;
+    let power = mean_power(&data, n, |buf, scratch| plan.transform(buf, scratch));
     Ok(PlaneSpectrum {
         axes,
         size: [w, h],
@@ -71,17 +48,29 @@ pub fn axis_spectrum<'a>(
     let (sizes, data) = mask.sections(&[axis])?;
     let n = sizes[0];
     let plan = Plan1d::new(n);
+    Ok(mean_power(&data, n, |buf, scratch| {
+        plan.process(buf, scratch)
+    }))
+}
+
+/// The mean normalized power of every copy of `n` cells in `data` (copies that are
+/// constant add nothing), by the forward transform `dft`; DC is zero.
+fn mean_power(
+    data: &[f32],
+    n: usize,
+    dft: impl Fn(&mut [Complex32], &mut Scratch) + Sync,
+) -> Vec<f64> {
     let sum = data
         .par_chunks(n)
         .fold(
             || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
-            |(mut acc, mut vals, mut buf, mut scratch), line| {
+            |(mut acc, mut vals, mut buf, mut scratch), copy| {
                 vals.clear();
-                vals.extend_from_slice(line);
+                vals.extend_from_slice(copy);
                 if let Some(scale) = centre(&mut vals) {
                     buf.clear();
                     buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
-                    plan.process(&mut buf, &mut scratch);
+                    dft(&mut buf, &mut scratch);
                     for (a, c) in acc.iter_mut().zip(&buf) {
                         *a += c.norm_sqr() as f64 * scale;
                     }
@@ -93,8 +82,9 @@ pub fn axis_spectrum<'a>(
         .reduce(|| vec![0f64; n], add);
     let copies = (data.len() / n) as f64;
     let mut power: Vec<f64> = sum.into_iter().map(|v| v / copies).collect();
+    // The mean was removed; what is left at DC is rounding.
     power[0] = 0.0;
-    Ok(power)
+    power
 }
 
 /// Removes the mean; returns 1 / (cells × variance), or `None` for a constant copy.

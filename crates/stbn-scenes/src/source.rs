@@ -333,15 +333,7 @@ impl NoiseCache {
         (w, h, d, seed): (usize, usize, usize, u64),
         make: impl FnOnce() -> Result<Vec<f32>, SceneError>,
     ) -> Result<(Arc<Vec<f32>>, f64), SceneError> {
-        let key = (kind, w, h, d, seed);
-        if let Some((v, s)) = self.pairs.get(&key) {
-            return Ok((v.clone(), *s));
-        }
-        let start = Instant::now();
-        let v = Arc::new(make()?);
-        let secs = start.elapsed().as_secs_f64();
-        self.pairs.insert(key, (v.clone(), secs));
-        Ok((v, secs))
+        memo(&mut self.pairs, (kind, w, h, d, seed), make)
     }
 
     fn made(
@@ -353,15 +345,7 @@ impl NoiseCache {
         seed: u64,
         make: impl FnOnce() -> Result<ScalarMask, SceneError>,
     ) -> Result<(Arc<ScalarMask>, f64), SceneError> {
-        let key = (kind, w, h, d, seed);
-        if let Some((m, s)) = self.made.get(&key) {
-            return Ok((m.clone(), *s));
-        }
-        let start = Instant::now();
-        let m = Arc::new(make()?);
-        let secs = start.elapsed().as_secs_f64();
-        self.made.insert(key, (m.clone(), secs));
-        Ok((m, secs))
+        memo(&mut self.made, (kind, w, h, d, seed), make)
     }
 
     fn stbn_ranks(
@@ -371,19 +355,12 @@ impl NoiseCache {
         d: usize,
         seed: u64,
     ) -> Result<(Arc<stbn_core::Ranks>, f64), SceneError> {
-        if let Some((r, s)) = self.stbn.get(&(w, h, d, seed)) {
-            return Ok((r.clone(), *s));
-        }
-        let start = Instant::now();
-        let ranks = Arc::new(
-            VoidAndClusterBuilder::new(&[w, h, d])
+        memo(&mut self.stbn, (w, h, d, seed), || {
+            Ok(VoidAndClusterBuilder::new(&[w, h, d])
                 .seed(seed)
                 .build()?
-                .generate(&mut Silent)?,
-        );
-        let secs = start.elapsed().as_secs_f64();
-        self.stbn.insert((w, h, d, seed), (ranks.clone(), secs));
-        Ok((ranks, secs))
+                .generate(&mut Silent)?)
+        })
     }
 
     /// Masks made so far (kind and shape), for reports and tests.
@@ -393,6 +370,22 @@ impl NoiseCache {
 }
 
 /// A value in [0, 1].
+/// The value of `key` in `cache`, made by `make` (and timed) the first time it is asked for.
+fn memo<K: std::hash::Hash + Eq, T>(
+    cache: &mut HashMap<K, (Arc<T>, f64)>,
+    key: K,
+    make: impl FnOnce() -> Result<T, SceneError>,
+) -> Result<(Arc<T>, f64), SceneError> {
+    if let Some((v, secs)) = cache.get(&key) {
+        return Ok((v.clone(), *secs));
+    }
+    let start = Instant::now();
+    let v = Arc::new(make()?);
+    let secs = start.elapsed().as_secs_f64();
+    cache.insert(key, (v.clone(), secs));
+    Ok((v, secs))
+}
+
 fn unit(v: f32) -> f32 {
     v.clamp(0.0, 1.0 - f32::EPSILON / 2.0)
 }

@@ -9,7 +9,7 @@ use stbn_core::{BaselineBuilder, ScalarMask};
 use stbn_io::{Content, Manifest};
 
 use super::output::{Staging, channel_report, finish, output_format, report};
-use super::scalar::configure;
+use super::scalar::{configure, vac_provenance};
 use crate::args::{GenerateArgs, Sigmas};
 use crate::error::{CliError, output};
 use crate::progress::Bar;
@@ -132,31 +132,21 @@ pub fn run_curve(args: &GenerateArgs, curve: Curve) -> Result<(), CliError> {
     );
     let stage = Staging::new(&args.output.out)?;
     let files = stbn_io::write_vectors(stage.dir(), &stem, &vectors, format).map_err(output)?;
+    let base = Manifest::new(
+        curve.name(),
+        shape.dims(),
+        Content::Vectors(2),
+        format,
+        files,
+    );
     let manifest = Manifest {
-        rank_domain: if args.kernel.per_slice {
-            "per-slice"
-        } else {
-            "global"
-        }
-        .into(),
-        groups: config.groups().to_string(),
-        sigma: config.sigma().to_vec(),
-        toroidal: shape.toroidal().to_vec(),
-        density: config.density(),
-        seed: config.seed(),
         algorithm: format!(
             "void and cluster, then curve inversion through a {} curve of order {}",
             curve.name(),
             args.baseline.curve_order
         ),
         wall_time_s: secs,
-        ..Manifest::new(
-            curve.name(),
-            shape.dims(),
-            Content::Vectors(2),
-            format,
-            files,
-        )
+        ..vac_provenance(base, &config, args.kernel.per_slice)
     };
     finish(args, &manifest, stage)?;
     if !args.output.no_report {

@@ -49,23 +49,8 @@ pub fn run_stbn(args: &GenerateArgs, start: Start) -> Result<(), CliError> {
     let stem = format!("stbn_scalar_{}_{}", config.groups(), shape.size_string());
     let stage = Staging::new(&args.output.out)?;
     let files = stbn_io::write_ranks(stage.dir(), &stem, &ranks, format).map_err(output)?;
+    let base = Manifest::new("scalar", shape.dims(), Content::Ranks, format, files);
     let manifest = Manifest {
-        rank_domain: if args.kernel.per_slice {
-            "per-slice"
-        } else {
-            "global"
-        }
-        .into(),
-        groups: config.groups().to_string(),
-        sigma: config.sigma().to_vec(),
-        group_weights: config.weights().to_vec(),
-        toroidal: shape.toroidal().to_vec(),
-        density: config.density(),
-        seed: config.seed(),
-        kernel_cutoff: match config.truncation() {
-            Truncation::Cutoff(c) => Some(c),
-            Truncation::None => None,
-        },
         algorithm: match config.filter() {
             Some(_) => format!(
                 "filter-adapted void-and-cluster ({kernel}; FAST's loss), fixed-point energies{}",
@@ -77,7 +62,7 @@ pub fn run_stbn(args: &GenerateArgs, start: Start) -> Result<(), CliError> {
             None => "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
         },
         wall_time_s: secs,
-        ..Manifest::new("scalar", shape.dims(), Content::Ranks, format, files)
+        ..vac_provenance(base, &config, args.kernel.per_slice)
     };
     finish(args, &manifest, stage)?;
     saver.done();
@@ -86,6 +71,25 @@ pub fn run_stbn(args: &GenerateArgs, start: Start) -> Result<(), CliError> {
         report(&ScalarMask::from_u8(shape.dims(), &ranks.to_u8()));
     }
     Ok(())
+}
+
+/// `base` with how void and cluster made the ranks: rank domain, groups, σ and weights,
+/// toroidal axes, density, seed and kernel cutoff.
+pub fn vac_provenance(base: Manifest, config: &VoidAndCluster, per_slice: bool) -> Manifest {
+    Manifest {
+        rank_domain: if per_slice { "per-slice" } else { "global" }.into(),
+        groups: config.groups().to_string(),
+        sigma: config.sigma().to_vec(),
+        group_weights: config.weights().to_vec(),
+        toroidal: config.shape().toroidal().to_vec(),
+        density: config.density(),
+        seed: config.seed(),
+        kernel_cutoff: match config.truncation() {
+            Truncation::Cutoff(c) => Some(c),
+            Truncation::None => None,
+        },
+        ..base
+    }
 }
 
 /// Every argument checked, before anything is computed or written.
