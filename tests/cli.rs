@@ -137,6 +137,10 @@ const BAD: &[(&[&str], &str)] = &[
     ),
     (&["--non-toroidal", "w"], "expected one of xyz"),
     (&["--cutoff", "2"], "kernel cutoff 2"),
+    (
+        &["--size", "4096x4096x2", "--format", "npy-f32"],
+        "--format npy-f32: a mask of 33554432 levels has no distinct f32 values",
+    ),
     (&["--weights", "1"], "group weights"),
     (&["--bogus"], "--bogus"),
     (&["--kind", "pink"], "invalid value 'pink' for '--kind"),
@@ -259,6 +263,10 @@ fn analyze_writes_the_report_and_every_figure() {
         let t = r["temporal"]["last32_mean"].as_f64().unwrap();
         assert!((t - 0.0051).abs() < 5e-5, "NVIDIA temporal {t}");
     } else {
+        assert!(
+            !std::env::var("CI").is_ok_and(|v| v == "true"),
+            "CI=true but STBN_REFERENCE_DIR is not set: this test needs NVIDIA's mask (shared/reference)"
+        );
         println!("NVIDIA strip part skipped: STBN_REFERENCE_DIR is not set");
     }
     std::fs::remove_dir_all(&dir).unwrap();

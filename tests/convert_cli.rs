@@ -136,3 +136,61 @@ fn a_format_of_another_sample_type_is_refused() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `--normalize` (shared with analyze and compare) maps a float mask of another convention
+/// onto [0, 1) before converting (without it the samples are kept as stored); a vector mask
+/// is refused, not silently cut to one channel.
+#[test]
+fn normalize_maps_floats_of_another_range_and_refuses_vectors() {
+    let dir = temp("normalize");
+    let values: Vec<f32> = (0..64).map(|i| i as f32 * 2.0 - 1.0).collect(); // −1 … 125
+    stbn_io::write_npy(
+        &dir.join("wide.npy"),
+        &[4, 4, 4],
+        &stbn_io::Samples::F32(values),
+    )
+    .unwrap();
+    // Without it, convert keeps the samples as stored.
+    ok(&stbn(
+        &["convert", "wide.npy", "plain", "--format", "npy-f32"],
+        &dir,
+    ));
+    let plain = stbn_io::read_npy(&dir.join("plain/stbn_4x4x4.npy")).unwrap();
+    assert!(matches!(&plain.samples, stbn_io::Samples::F32(v) if v[0] == -1.0 && v[63] == 125.0));
+    let o = stbn(
+        &[
+            "convert",
+            "wide.npy",
+            "norm",
+            "--format",
+            "npy-f32",
+            "--normalize",
+        ],
+        &dir,
+    );
+    ok(&o);
+    let back = stbn_io::read_npy(&dir.join("norm/stbn_4x4x4.npy")).unwrap();
+    let stbn_io::Samples::F32(v) = back.samples else {
+        panic!("f32 samples")
+    };
+    assert_eq!(v[0], 0.0);
+    assert!(v[63] < 1.0 && v[63] > 0.999, "{}", v[63]);
+    assert!(v.windows(2).all(|w| w[0] < w[1]));
+    let g = stbn(
+        &[
+            "generate", "--kind", "vec2", "--size", "8x8x2", "--swaps", "10", "--format",
+            "npy-f32", "--out", "v", "-q",
+        ],
+        &dir,
+    );
+    ok(&g);
+    let o = stbn(&["convert", "v", "never", "--normalize"], &dir);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--normalize") && err.contains("vector mask"),
+        "{err}"
+    );
+    assert!(!dir.join("never").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

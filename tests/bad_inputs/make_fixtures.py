@@ -52,6 +52,8 @@ write("huge_shape.npy", npy_with("{'descr': '<f8', 'fortran_order': False, 'shap
 write("object_dtype.npy", npy_with("{'descr': '|O', 'fortran_order': False, 'shape': (2, 2), }", b"\0" * 32))
 write("zero_d.npy", npy_with("{'descr': '<f4', 'fortran_order': False, 'shape': (), }", struct.pack("<f", 0.5)))
 write("zero_axis.npy", npy_with("{'descr': '<f4', 'fortran_order': False, 'shape': (0, 8), }", b""))
+# A header whose text holds terminal escapes: the error quotes it escaped, on one line.
+write("escape_header.npy", npy_with("{'descr': '<u1', 'fortran_order': False, 'shape': (4, 4, \x1b[31mRED\x1b[0m), }", bytes(16)))
 vals = [((i * 37) % 128 + 0.5) / 128 for i in range(128)]
 def f4(v):
     return struct.pack("<" + "f" * len(v), *v)

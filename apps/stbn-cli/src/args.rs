@@ -1,8 +1,13 @@
 //! Command-line arguments, turned once into validated library configurations.
 
+mod kinds;
+
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
+
+use kinds::kind_parser;
+pub use kinds::{KindArg, MaskKind, SpaceArg};
 
 /// Spatiotemporal blue noise masks: generate them, measure them.
 #[derive(Debug, Parser)]
@@ -43,7 +48,7 @@ pub struct ResumeArgs {
 pub struct GenerateArgs {
     /// What to generate: STBN (void and cluster), filter-adapted masks, a baseline, 2-D
     /// vectors by curve inversion of an STBN mask, or vectors by swap optimization.
-    #[arg(long, value_enum, ignore_case = true, default_value = "stbn")]
+    #[arg(long, value_parser = kind_parser(), ignore_case = true, default_value = "stbn")]
     pub kind: KindArg,
     /// Axis sizes, x first (1 to 8 axes).
     #[arg(long, default_value = "64x64x16")]
@@ -76,51 +81,6 @@ pub struct CheckpointArgs {
     /// Time between checkpoints, e.g. 100ms, 30s, 5min.
     #[arg(long, default_value = "30s", value_parser = duration, value_name = "DURATION")]
     pub checkpoint_every: std::time::Duration,
-}
-
-/// Every `--kind`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum KindArg {
-    /// Spatiotemporal blue noise by void and cluster (eq. 1).
-    Stbn,
-    /// Filter-adapted void and cluster (FAST's loss; --filter-xy, --filter-z).
-    Fast,
-    /// Uniform white noise per cell.
-    White,
-    /// Independent 2-D blue noise per slice.
-    Indep2d,
-    /// 2-D blue noise plus the golden ratio per frame.
-    Golden,
-    /// Golden ratio in f32 without the exact offset.
-    GoldenNaive,
-    /// Golden ratio restarting every --period frames.
-    GoldenMod,
-    /// Interleaved gradient noise.
-    Ign,
-    /// A Bayer matrix.
-    Bayer,
-    /// A Bayer matrix plus the golden ratio per frame.
-    BayerOffset,
-    /// 2-D vectors through a Hilbert curve.
-    Hilbert,
-    /// 2-D vectors through a Morton curve.
-    Morton,
-    /// Uniform scalars in [−1, 1] by swap optimization.
-    Vec1,
-    /// Uniform 2-D vectors.
-    Vec2,
-    /// Uniform 3-D vectors.
-    Vec3,
-    /// Uniform 4-D vectors.
-    Vec4,
-    /// Unit 2-D vectors.
-    Circle,
-    /// Unit 3-D vectors.
-    Sphere,
-    /// Cosine-weighted unit vectors, z ≥ 0.
-    Hemisphere,
-    /// 2-D points distributed by an --importance image.
-    Image,
 }
 
 /// The kernel of void and cluster (and of the vector kinds' spatial term).
@@ -333,37 +293,29 @@ pub fn duration(text: &str) -> Result<std::time::Duration, String> {
     Ok(d)
 }
 
-/// Sample spaces of filter-adapted vector masks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum SpaceArg {
-    /// Uniform in [−1, 1].
-    Vec1,
-    /// Uniform in [−1, 1]².
-    Vec2,
-    /// Uniform in [−1, 1]³.
-    Vec3,
-    /// Uniform in [−1, 1]⁴.
-    Vec4,
-    /// Unit vectors in 2-D.
-    Circle,
-    /// Unit vectors in 3-D.
-    Sphere,
-    /// Cosine-weighted unit vectors, z ≥ 0.
-    Hemisphere,
+/// How analyze, compare and convert read masks.
+#[derive(Debug, Args)]
+pub struct InputArgs {
+    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
+    #[arg(long)]
+    pub slice_height: Option<usize>,
+    /// Map float values from their range onto [0, 1) instead of refusing values outside
+    /// [0, 1] (e.g. an array of another convention).
+    #[arg(long)]
+    pub normalize: bool,
+    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
+    /// 8GiB or 512MiB.
+    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
+    pub memory_limit: u64,
 }
 
-impl SpaceArg {
-    /// The sample space.
-    pub fn space(self) -> stbn_core::swap::SampleSpace {
-        use stbn_core::swap::SampleSpace;
-        match self {
-            SpaceArg::Vec1 => SampleSpace::Uniform(1),
-            SpaceArg::Vec2 => SampleSpace::Uniform(2),
-            SpaceArg::Vec3 => SampleSpace::Uniform(3),
-            SpaceArg::Vec4 => SampleSpace::Uniform(4),
-            SpaceArg::Circle => SampleSpace::Circle,
-            SpaceArg::Sphere => SampleSpace::Sphere,
-            SpaceArg::Hemisphere => SampleSpace::Hemisphere,
+impl InputArgs {
+    /// The reader's options.
+    pub fn load_options(&self) -> stbn_io::LoadOptions {
+        stbn_io::LoadOptions {
+            slice_height: self.slice_height,
+            normalize: self.normalize,
+            ..Default::default()
         }
     }
 }
@@ -378,13 +330,8 @@ pub struct ConvertArgs {
     /// store the input's sample type (u8, u16, u32 ranks or f32).
     #[arg(long)]
     pub format: Option<stbn_io::Format>,
-    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
-    #[arg(long)]
-    pub slice_height: Option<usize>,
-    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
-    /// 8GiB or 512MiB.
-    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
-    pub memory_limit: u64,
+    #[command(flatten)]
+    pub read: InputArgs,
 }
 
 #[derive(Debug, Args)]
@@ -392,17 +339,8 @@ pub struct CompareArgs {
     /// Masks to compare: folders, strip PNGs, .npy files.
     #[arg(required = true)]
     pub masks: Vec<PathBuf>,
-    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
-    #[arg(long)]
-    pub slice_height: Option<usize>,
-    /// Map float values from their range onto [0, 1) instead of refusing values outside
-    /// [0, 1] (e.g. an array of another convention).
-    #[arg(long)]
-    pub normalize: bool,
-    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
-    /// 8GiB or 512MiB.
-    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
-    pub memory_limit: u64,
+    #[command(flatten)]
+    pub read: InputArgs,
 }
 
 #[derive(Debug, Args)]
@@ -424,17 +362,8 @@ pub struct AnalyzeArgs {
     /// σ in pixels of the blur before the blurred RMSE.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub blur_sigma: f64,
-    /// Slice height of strip PNGs (default: from the manifest, else the strip's width).
-    #[arg(long)]
-    pub slice_height: Option<usize>,
-    /// Map float values from their range onto [0, 1) instead of refusing values outside
-    /// [0, 1] (e.g. an array of another convention).
-    #[arg(long)]
-    pub normalize: bool,
-    /// Largest memory estimate accepted (from the input's headers, before reading it), e.g.
-    /// 8GiB or 512MiB.
-    #[arg(long, default_value = "8GiB", value_parser = memory_size)]
-    pub memory_limit: u64,
+    #[command(flatten)]
+    pub read: InputArgs,
 }
 
 /// Which analysis, in report order (`--only` values).

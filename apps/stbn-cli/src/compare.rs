@@ -9,22 +9,18 @@ use crate::quality::{fmt, fmt_temporal, scores};
 const COMPARE_BYTES_PER_SAMPLE: u64 = 32;
 
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
-    let opts = stbn_io::LoadOptions {
-        slice_height: args.slice_height,
-        normalize: args.normalize,
-        ..Default::default()
-    };
+    let opts = args.read.load_options();
     // All masks are held at once: their estimates add up against the limit.
     let mut need = 0u64;
     for p in &args.masks {
         need = need.saturating_add(stbn_io::estimate_samples(p).map_err(input)?);
     }
-    if need.saturating_mul(COMPARE_BYTES_PER_SAMPLE) > args.memory_limit {
+    if need.saturating_mul(COMPARE_BYTES_PER_SAMPLE) > args.read.memory_limit {
         return Err(CliError::Usage(format!(
             "{} masks would need about {} ({need} samples × {COMPARE_BYTES_PER_SAMPLE} bytes), above the limit of {}; expected fewer or smaller masks or a larger --memory-limit",
             args.masks.len(),
             bytesize::ByteSize(need.saturating_mul(COMPARE_BYTES_PER_SAMPLE)),
-            bytesize::ByteSize(args.memory_limit)
+            bytesize::ByteSize(args.read.memory_limit)
         )));
     }
     let masks = args

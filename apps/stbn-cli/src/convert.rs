@@ -17,12 +17,23 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
             args.out.display()
         )));
     }
-    let opts = stbn_io::LoadOptions {
-        slice_height: args.slice_height,
-        ..Default::default()
-    };
-    crate::error::check_memory(&args.input, CONVERT_BYTES_PER_SAMPLE, args.memory_limit)?;
-    let mask = stbn_io::load_all(&args.input, &opts).map_err(input)?;
+    let opts = args.read.load_options();
+    crate::error::check_memory(
+        &args.input,
+        CONVERT_BYTES_PER_SAMPLE,
+        args.read.memory_limit,
+    )?;
+    let mut mask = stbn_io::load_all(&args.input, &opts).map_err(input)?;
+    if opts.normalize {
+        // The scalar reader maps the floats onto [0, 1); vectors are kept as stored.
+        if mask.channels > 1 || Manifest::find(&args.input).is_some_and(|m| m.is_vector()) {
+            return Err(CliError::Usage(format!(
+                "--normalize: {} is a vector mask; expected a scalar mask (vectors are converted as stored)",
+                args.input.display()
+            )));
+        }
+        mask = stbn_io::load(&args.input, &opts).map_err(input)?;
+    }
     let source = Manifest::find(&args.input);
     let content = match &source {
         Some(m) if m.is_vector() => Content::Vectors(mask.channels),

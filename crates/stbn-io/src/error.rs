@@ -57,3 +57,33 @@ impl IoError {
         }
     }
 }
+
+/// `bytes` as text a terminal shows safely: control characters escaped (`\u{1b}`), invalid
+/// UTF-8 replaced, cut to `max` characters with an ellipsis.
+pub(crate) fn quote(bytes: &[u8], max: usize) -> String {
+    let mut out = String::new();
+    for (i, c) in String::from_utf8_lossy(bytes).chars().enumerate() {
+        if i == max {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// A library's multi-line diagnostic as one line: its first line, and the `= …` note of a
+/// parser's report, quoted.
+pub(crate) fn one_line(message: &str) -> String {
+    let mut lines = message.lines();
+    let mut out = quote(lines.next().unwrap_or_default().trim_end().as_bytes(), 200);
+    if let Some(note) = lines.find_map(|l| l.trim().strip_prefix("= ")) {
+        out.push_str(": ");
+        out.push_str(&quote(note.as_bytes(), 120));
+    }
+    out
+}

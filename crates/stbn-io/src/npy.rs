@@ -11,6 +11,7 @@ use ndarray::{ArrayD, ArrayViewD, IxDyn};
 use ndarray_npy::{NpzReader, ReadNpyExt, ReadableElement, WriteNpyExt};
 
 use crate::atomic::write_atomic;
+use crate::error::{one_line, quote};
 use crate::{IoError, LoadedMask, Samples};
 
 /// Writes `samples` of a mask with axis sizes `dims` (x first), little-endian, C order.
@@ -90,13 +91,20 @@ pub fn read_npz(path: &Path) -> Result<LoadedMask, IoError> {
 fn decode(path: &Path, bytes: &[u8]) -> Result<LoadedMask, IoError> {
     let bad = |msg: String| IoError::format(path, msg);
     let mut cursor = Cursor::new(bytes);
-    let header = ndarray_npy::npy::header::Header::from_reader(&mut cursor)
-        .map_err(|e| bad(format!("not a readable .npy header: {e}")))?;
+    let header = ndarray_npy::npy::header::Header::from_reader(&mut cursor).map_err(|e| {
+        let text = &bytes[bytes.iter().position(|&b| b == b'{').unwrap_or(0)..];
+        bad(format!(
+            "not a readable .npy header: {}; the header reads \"{}\"",
+            one_line(&e.to_string()),
+            quote(text, 80)
+        ))
+    })?;
     let descr = match &header.type_descriptor {
         py_literal::Value::String(s) => s.clone(),
         other => {
             return Err(bad(format!(
-                "dtype {other} is not supported; expected a numeric dtype such as <f8, <f4, |u1, <u2"
+                "dtype {} is not supported; expected a numeric dtype such as <f8, <f4, |u1, <u2",
+                quote(other.to_string().as_bytes(), 60)
             )));
         }
     };

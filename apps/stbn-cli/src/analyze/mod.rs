@@ -51,16 +51,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
             args.out.display()
         )));
     }
-    crate::error::check_memory(&args.mask, ANALYZE_BYTES_PER_SAMPLE, args.memory_limit)?;
-    let loaded = stbn_io::load(
-        &args.mask,
-        &stbn_io::LoadOptions {
-            slice_height: args.slice_height,
-            normalize: args.normalize,
-            ..Default::default()
-        },
-    )
-    .map_err(input)?;
+    crate::error::check_memory(&args.mask, ANALYZE_BYTES_PER_SAMPLE, args.read.memory_limit)?;
+    let loaded = stbn_io::load(&args.mask, &args.read.load_options()).map_err(input)?;
     let mask = loaded.to_scalar();
     std::fs::create_dir_all(&args.out).map_err(|e| {
         CliError::Failed(format!(

@@ -4,7 +4,7 @@ use stbn_core::baselines::BaselineKind;
 use stbn_core::curves::Curve;
 use stbn_core::swap::SampleSpace;
 
-use crate::args::{GenerateArgs, KindArg};
+use crate::args::{GenerateArgs, KindArg, MaskKind};
 use crate::error::CliError;
 
 /// What `--kind` asks for.
@@ -18,8 +18,12 @@ pub enum Kind {
 }
 
 pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
-    use KindArg as K;
-    Ok(match args.kind {
+    use MaskKind as K;
+    let kind = match args.kind {
+        KindArg::Space(space) => return Ok(Kind::Vector(space.space())),
+        KindArg::Mask(kind) => kind,
+    };
+    Ok(match kind {
         K::Stbn => Kind::Stbn,
         K::Fast => Kind::Fast,
         K::White => Kind::Baseline(BaselineKind::White),
@@ -34,13 +38,6 @@ pub fn parse_kind(args: &GenerateArgs) -> Result<Kind, CliError> {
         K::BayerOffset => Kind::Baseline(BaselineKind::BayerOffset),
         K::Hilbert => Kind::Curve(Curve::Hilbert),
         K::Morton => Kind::Curve(Curve::Morton),
-        K::Vec1 => Kind::Vector(SampleSpace::Uniform(1)),
-        K::Vec2 => Kind::Vector(SampleSpace::Uniform(2)),
-        K::Vec3 => Kind::Vector(SampleSpace::Uniform(3)),
-        K::Vec4 => Kind::Vector(SampleSpace::Uniform(4)),
-        K::Circle => Kind::Vector(SampleSpace::Circle),
-        K::Sphere => Kind::Vector(SampleSpace::Sphere),
-        K::Hemisphere => Kind::Vector(SampleSpace::Hemisphere),
         K::Image => Kind::Vector(super::vector::image_space(args)?),
     })
 }

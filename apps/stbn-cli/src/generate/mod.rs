@@ -27,8 +27,7 @@ pub fn run(args: &GenerateArgs, start: Start) -> Result<(), CliError> {
         return Err(CliError::Usage(format!(
             "--checkpoint with --kind {}: only void and cluster (stbn, scalar fast) and swap \
              optimization (vec1-vec4, circle, sphere, hemisphere, image) save a state",
-            clap::ValueEnum::to_possible_value(&args.kind)
-                .map_or_else(String::new, |v| v.get_name().to_string())
+            args.kind.name()
         )));
     }
     match kind {

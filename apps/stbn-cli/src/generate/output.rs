@@ -115,6 +115,19 @@ pub fn output_format(args: &GenerateArgs, content: Content) -> Result<Format, Cl
     format
         .supports(content)
         .map_err(|e| CliError::Usage(format!("--format: {e}")))?;
+    if content == Content::Ranks && format.sample == stbn_io::SampleType::F32 {
+        let dims = args.size.dims();
+        let levels: usize = if args.kernel.per_slice {
+            dims.iter().take(2).product()
+        } else {
+            dims.iter().product()
+        };
+        if levels >= stbn_core::F32_DISTINCT_LEVELS {
+            return Err(CliError::Usage(format!(
+                "--format {format}: a mask of {levels} levels has no distinct f32 values (rank + 0.5)/N (2^24 = 16777216 levels or more); expected a smaller mask, --per-slice, or exact u32 ranks (--format npy or bin-u32)"
+            )));
+        }
+    }
     if args.output.out.exists() && !args.output.out.is_dir() {
         return Err(CliError::Usage(format!(
             "--out {} is a file; expected a folder (new or existing)",

@@ -6,9 +6,8 @@ use std::time::Instant;
 use stbn_core::{ResumeState, ScalarMask, Truncation, VoidAndCluster, VoidAndClusterBuilder};
 use stbn_io::{Content, Format, Manifest};
 
-use super::kind::{Kind, parse_kind};
 use super::output::{Staging, finish, join, output_format, report};
-use crate::args::GenerateArgs;
+use crate::args::{GenerateArgs, KindArg, MaskKind};
 use crate::checkpoint::{Saver, Start, mismatched};
 use crate::error::{CliError, output};
 
@@ -111,7 +110,7 @@ pub fn configure(
     if let Some(g) = &args.kernel.groups {
         b = b.groups(g.clone());
     }
-    if matches!(parse_kind(args)?, Kind::Fast) {
+    if args.kind == KindArg::Mask(MaskKind::Fast) {
         b = b.filter(stbn_core::FilterSpec {
             spatial: args.fast.filter_xy,
             temporal: args.fast.filter_z,
