@@ -36,7 +36,7 @@ use eframe::egui;
 /// DejaVu Sans (shared with stbn-analysis's figures) as a fallback after egui's own fonts, for
 /// the symbols labels use (σ, α, ×, →, …).
 pub fn install_fonts(ctx: &egui::Context) {
-    const DEJAVU: &[u8] = include_bytes!("../../../crates/stbn-analysis/assets/DejaVuSans.ttf");
+    const DEJAVU: &[u8] = stbn_analysis::DEJAVU_SANS;
     let mut fonts = egui::FontDefinitions::default();
     fonts.font_data.insert(
         "dejavu".into(),

@@ -14,6 +14,19 @@
 //!
 //! Every analysis takes a [`MaskView`]: a [`ScalarMask`] or any `f32` ndarray view of axes
 //! (…, z, y, x), borrowed when in standard layout. Every analysis is its own function, so a caller computes (and allocates) only what it asks for.
+//!
+//! ```
+//! use stbn_analysis::{ScalarMask, plane_spectrum, xy_low_frequency_ratio, z_low_frequency_ratio};
+//! use stbn_core::{Silent, VoidAndClusterBuilder};
+//! let ranks = VoidAndClusterBuilder::new(&[32, 32, 8]).seed(3).build()?.generate(&mut Silent)?;
+//! let mask = ScalarMask::from_ranks(&ranks);
+//! // Blue in space and in time: far less low-frequency power than white noise (1).
+//! assert!(xy_low_frequency_ratio(&mask).unwrap() < 0.1);
+//! assert!(z_low_frequency_ratio(&mask).unwrap() < 0.5);
+//! let xz = plane_spectrum(&mask, [0, 2])?; // the XZ DFT, averaged over y
+//! assert_eq!(xz.size, [32, 8]);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod blur;
 mod convergence;
@@ -45,3 +58,12 @@ pub use vector::{
 };
 
 pub use stbn_core::ScalarMask;
+
+/// DejaVu Sans (its license is in `assets/`), the font of the figures; viewers can share it
+/// for the symbols labels use (σ, α, ×, →, …). Costs nothing where unused.
+pub const DEJAVU_SANS: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+
+/// The README's examples, compiled and run as doc tests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

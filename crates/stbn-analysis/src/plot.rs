@@ -8,7 +8,7 @@ use plotters::prelude::*;
 
 use crate::AnalysisError;
 
-const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+const FONT: &[u8] = crate::DEJAVU_SANS;
 const FAMILY: &str = "sans-serif";
 
 /// An 8-bit RGB image, rows top to bottom.

@@ -1,5 +1,6 @@
 //! Checks against published data: NVIDIA's 128×128×64 STBN mask and FAST's own curve for it.
-//! Runs only when STBN_REFERENCE_DIR points at the reference folder (CI sets it).
+//! Runs when STBN_REFERENCE_DIR points at the reference folder (.ci/run sets it); without it
+//! the tests pass as skipped, except under `CI=true`, where missing data is a failure.
 
 use std::path::PathBuf;
 
@@ -13,6 +14,10 @@ fn reference_dir() -> Option<PathBuf> {
     match std::env::var_os("STBN_REFERENCE_DIR") {
         Some(d) => Some(PathBuf::from(d)),
         None => {
+            assert!(
+                !std::env::var("CI").is_ok_and(|v| v == "true"),
+                "CI=true but STBN_REFERENCE_DIR is not set: the reference tests need NVIDIA's mask (shared/reference)"
+            );
             println!("skipped: STBN_REFERENCE_DIR is not set");
             None
         }

@@ -57,3 +57,8 @@ pub use resume::{ResumeState, STATE_BYTES_PER_CELL, SwapState, VacState};
 pub use sampling::Spread;
 pub use shape::{AXIS_NAMES, MAX_CELLS, Shape, axis_index, axis_name, parse_size};
 pub use vector_mask::VectorMask;
+
+/// The README's examples, compiled and run as doc tests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -3,6 +3,20 @@
 //! texture arrays, raw `.bin` with a JSON sidecar, and the JSON manifest beside every output.
 //! One module per codec, `read` and `write` over them; every write is atomic (temporary file,
 //! then rename).
+//!
+//! ```
+//! use stbn_core::{Silent, VoidAndClusterBuilder};
+//! use stbn_io::{LoadOptions, load, write_ranks};
+//! let ranks = VoidAndClusterBuilder::new(&[16, 16, 4]).seed(1).build()?.generate(&mut Silent)?;
+//! let dir = std::env::temp_dir().join(format!("stbn-io-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir)?;
+//! // An R8 UNORM 3D texture a shader reads as ⌊rank·256/N⌋/255.
+//! let files = write_ranks(&dir, "mask", &ranks, "ktx2".parse()?)?;
+//! let back = load(&dir.join(&files[0]), &LoadOptions::default())?;
+//! assert_eq!(back.dims, [16, 16, 4]);
+//! # std::fs::remove_dir_all(&dir)?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 mod atomic;
 mod bin;
@@ -46,3 +60,8 @@ pub use vectors::{decode_unorm8, encode_unorm8, load_vectors};
 pub use write::{
     content_of, write_loaded, write_ranks, write_values, write_vectors, write_vectors_with_alpha,
 };
+
+/// The README's examples, compiled and run as doc tests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -56,3 +56,8 @@ pub use scenes::points::{PointSets, PointsReport, Sparse, radial_importance};
 pub use scenes::volume::Cloud;
 pub use scenes::{SCENES, find_scene};
 pub use source::{NoiseCache, Source};
+
+/// The README's examples, compiled and run as doc tests.
+#[doc = include_str!("../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
