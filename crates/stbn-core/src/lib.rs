@@ -22,6 +22,7 @@
 
 pub mod baselines;
 mod config;
+pub mod cpu;
 pub mod curves;
 mod error;
 pub mod filter;

@@ -16,6 +16,7 @@
 use crate::kernel::Kernel;
 use crate::{CoreError, Shape};
 
+use super::form::L2Power;
 pub(super) use super::form::with_term;
 
 /// How far apart two values are.
@@ -74,7 +75,7 @@ struct Offset {
 
 /// The exponent e of the value term, by case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Power {
+pub(crate) enum Power {
     One,
     Half,
     OneAndHalf,
@@ -319,7 +320,7 @@ impl Energy {
 
     /// [`Self::value_term`] on fixed-size values (the hot path).
     #[inline(always)]
-    fn term<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
+    pub(crate) fn term<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
         with_term!(self, D, t, t(a, b))
     }
 
@@ -363,47 +364,36 @@ impl Energy {
         t
     }
 
-    /// The L2 term for one power P (0: e = 1, 1: 1/2, 2: 3/2, 3: 2) with or without the
-    /// channel terms (`CH`): [`Self::term`]'s own arithmetic, without its branches, for loops
-    /// that pick their form once ([`with_term`]).
+    /// The L2 term for one power `P` with or without the channel terms (`CH`):
+    /// [`Self::term`]'s own arithmetic, without its branches, for loops that pick their form
+    /// once ([`with_term`]).
     #[inline(always)]
-    pub(crate) fn term_l2<const D: usize, const P: u8, const CH: bool>(
+    pub(crate) fn term_l2<const D: usize, P: L2Power, const CH: bool>(
         &self,
         a: &[f32; D],
         b: &[f32; D],
     ) -> f32 {
-        let pow = |d: f32| match P {
-            0 => d,
-            1 => d.sqrt(),
-            2 => d * d.sqrt(),
-            _ => d * d,
-        };
         let mut d = 0f32;
         for k in 0..D {
             d += (a[k] - b[k]) * (a[k] - b[k]);
         }
-        let mut t = self.lookup(pow(d.sqrt()));
+        let mut t = self.lookup(P::pow(d.sqrt()));
         if CH {
             let mut c = 0f32;
             for k in 0..D {
-                c += self.lookup(pow((a[k] - b[k]).abs()));
+                c += self.lookup(P::pow((a[k] - b[k]).abs()));
             }
             t += self.channel_weight * c;
         }
         t
     }
 
-    /// (P, CH) of [`Self::term_l2`] where the term has that form.
+    /// The power and channel flag of [`Self::term_l2`] where the term has that form (an L2
+    /// distance with e = 1/2, 1, 3/2 or 2).
     #[inline(always)]
-    pub(crate) fn l2_form(&self) -> Option<(u8, bool)> {
-        let p = match self.power {
-            Power::One => 0,
-            Power::Half => 1,
-            Power::OneAndHalf => 2,
-            Power::Two => 3,
-            Power::Other => return None,
-        };
-        (self.distance == Distance::L2).then_some((p, self.channel_weight > 0.0))
+    pub(crate) fn l2_form(&self) -> Option<(Power, bool)> {
+        (self.distance == Distance::L2 && self.power != Power::Other)
+            .then_some((self.power, self.channel_weight > 0.0))
     }
 
     /// Axis sizes, per axis the reach of the windows, and whether every axis wraps.
@@ -425,12 +415,6 @@ impl Energy {
             }
             (d, o.w)
         })
-    }
-
-    /// [`Self::term`] for the optimizer.
-    #[inline(always)]
-    pub(crate) fn pair<const D: usize>(&self, a: &[f32; D], b: &[f32; D]) -> f32 {
-        self.term(a, b)
     }
 
     /// The value term computed directly (the table's reference).

@@ -6,30 +6,32 @@
 /// evaluates `$body` with it: a hot loop inside `$body` then has no per-term branches.
 macro_rules! with_term {
     ($e:expr, $D:ident, $t:ident, $body:expr) => {{
+        use $crate::swap::energy::Power;
+        use $crate::swap::form::{PowHalf, PowOne, PowOneAndHalf, PowTwo};
         let e: &$crate::swap::Energy = $e;
         match e.l2_form() {
-            Some((0, false)) => {
-                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, 0, false>(a, b);
+            Some((Power::One, false)) => {
+                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, PowOne, false>(a, b);
                 $body
             }
-            Some((0, true)) => {
-                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, 0, true>(a, b);
+            Some((Power::One, true)) => {
+                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, PowOne, true>(a, b);
                 $body
             }
-            Some((1, false)) => {
-                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, 1, false>(a, b);
+            Some((Power::Half, false)) => {
+                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, PowHalf, false>(a, b);
                 $body
             }
-            Some((1, true)) => {
-                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, 1, true>(a, b);
+            Some((Power::Half, true)) => {
+                let $t = |a: &[f32; $D], b: &[f32; $D]| e.term_l2::<$D, PowHalf, true>(a, b);
                 $body
             }
-            Some((2, ch)) => {
+            Some((Power::OneAndHalf, ch)) => {
                 let $t = |a: &[f32; $D], b: &[f32; $D]| {
                     if ch {
-                        e.term_l2::<$D, 2, true>(a, b)
+                        e.term_l2::<$D, PowOneAndHalf, true>(a, b)
                     } else {
-                        e.term_l2::<$D, 2, false>(a, b)
+                        e.term_l2::<$D, PowOneAndHalf, false>(a, b)
                     }
                 };
                 $body
@@ -37,9 +39,9 @@ macro_rules! with_term {
             Some((_, ch)) => {
                 let $t = |a: &[f32; $D], b: &[f32; $D]| {
                     if ch {
-                        e.term_l2::<$D, 3, true>(a, b)
+                        e.term_l2::<$D, PowTwo, true>(a, b)
                     } else {
-                        e.term_l2::<$D, 3, false>(a, b)
+                        e.term_l2::<$D, PowTwo, false>(a, b)
                     }
                 };
                 $body
@@ -52,3 +54,47 @@ macro_rules! with_term {
     }};
 }
 pub(crate) use with_term;
+
+/// The exponent e of an L2 value term as a type, so that a loop compiles for one
+/// ([`with_term`] picks it from the energy's [`Power`](super::energy::Power)).
+pub(crate) trait L2Power {
+    /// d^e.
+    fn pow(d: f32) -> f32;
+}
+
+/// e = 1.
+pub(crate) struct PowOne;
+/// e = 1/2.
+pub(crate) struct PowHalf;
+/// e = 3/2.
+pub(crate) struct PowOneAndHalf;
+/// e = 2.
+pub(crate) struct PowTwo;
+
+impl L2Power for PowOne {
+    #[inline(always)]
+    fn pow(d: f32) -> f32 {
+        d
+    }
+}
+
+impl L2Power for PowHalf {
+    #[inline(always)]
+    fn pow(d: f32) -> f32 {
+        d.sqrt()
+    }
+}
+
+impl L2Power for PowOneAndHalf {
+    #[inline(always)]
+    fn pow(d: f32) -> f32 {
+        d * d.sqrt()
+    }
+}
+
+impl L2Power for PowTwo {
+    #[inline(always)]
+    fn pow(d: f32) -> f32 {
+        d * d
+    }
+}

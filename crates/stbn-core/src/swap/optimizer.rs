@@ -272,7 +272,7 @@ impl SwapOptimizer {
                     e.window_sum(&values, q, &vp, p, &mut coords, &mut buf_q),
                 ),
             };
-            let pair = (wpq * e.pair(&vp, &vq)) as f64;
+            let pair = (wpq * e.term(&vp, &vq)) as f64;
             let delta = 2.0 * ((a - (local[p] - pair)) + (b - (local[q] - pair)));
             let accept =
                 delta < 0.0 || temperature.is_some_and(|t| rng.next_f64() < (-delta / t).exp());
@@ -282,10 +282,10 @@ impl SwapOptimizer {
             if accept {
                 // Neighbours lose their term with the old value and gain the new one.
                 for &(r, w, t) in &buf_p {
-                    local[r] += t as f64 - (w * e.pair(&vp, &values[r])) as f64;
+                    local[r] += t as f64 - (w * e.term(&vp, &values[r])) as f64;
                 }
                 for &(r, w, t) in &buf_q {
-                    local[r] += t as f64 - (w * e.pair(&vq, &values[r])) as f64;
+                    local[r] += t as f64 - (w * e.term(&vq, &values[r])) as f64;
                 }
                 local[p] = a + pair;
                 local[q] = b + pair;

@@ -4,10 +4,10 @@
 //! whose quick sum does not clear its error bound is decided by the exact f64 sums, so every
 //! decision is the exact path's and the runs give the same bytes.
 
+use super::Energy;
 use super::energy::with_term;
 #[cfg(target_arch = "x86_64")]
-use super::screen_simd as vector;
-use super::{Distance, Energy};
+use super::screen_simd::Simd;
 
 /// Padded values and the window's flat offsets into them.
 #[derive(Debug, Clone)]
@@ -50,21 +50,10 @@ impl<const D: usize> Screen<D> {
     fn narrow(mut self) -> Self {
         #[cfg(target_arch = "x86_64")]
         if let Some(s) = &mut self.simd {
-            s.wide = false;
+            s.narrow();
         }
         self
     }
-}
-
-/// The vector loop's window: offsets and weights padded to a multiple of 16 (weight 0).
-#[cfg(target_arch = "x86_64")]
-#[derive(Debug, Clone)]
-struct Simd {
-    offsets: Vec<i32>,
-    weights: Vec<f32>,
-    form: vector::Form,
-    /// Sixteen lanes (AVX-512F), else eight.
-    wide: bool,
 }
 
 /// Largest padded size against the values' own, beyond which the exact path runs alone
@@ -122,8 +111,7 @@ impl<const D: usize> Screen<D> {
         #[cfg(target_arch = "x86_64")]
         let approximation = simd.as_ref().map_or(0.0, |s| {
             let (_, table_error) = energy.exponential();
-            let per_term =
-                (table_error + vector::EXP_ERROR) * (1.0 + s.form.lambda as f64 * D as f64);
+            let per_term = s.error_per_term(table_error, D);
             // Both windows, and the delta doubles them.
             4.0 * per_term * weights.iter().map(|&w| w as f64).sum::<f64>()
         });
@@ -284,7 +272,7 @@ impl<const D: usize> Screen<D> {
             // SAFETY: `Simd::new` checked the CPU, and that every padded index times D fits
             // an i32; `at` holds padded cells' indices and each offset stays in the halo.
             #[allow(unsafe_code)]
-            return unsafe { s.pair_sum(flat, (at.0 as i32, at.1 as i32), v, threshold) };
+            return unsafe { s.pair_sum(flat, (at.0 as i32, at.1 as i32), v, threshold, BLOCK) };
         }
         let p = &self.padded;
         let (ap, aq) = (at.0 as isize, at.1 as isize);
@@ -339,67 +327,6 @@ impl<const D: usize> Screen<D> {
                 }
                 pick[a] = 0;
                 a += 1;
-            }
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-impl Simd {
-    /// The vector loop over window `entries` (offset, weight) for an L2 distance with one of
-    /// the four exponents, on a CPU with AVX2 and FMA, where `len` padded floats index with i32.
-    fn new(energy: &Energy, entries: &[(isize, f32)], len: usize) -> Option<Self> {
-        let (distance, e, lambda) = energy.form();
-        let power = vector::Power::of(e)?;
-        let ok = distance == Distance::L2
-            && len < i32::MAX as usize
-            && !crate::vac::simd::FORCE_PORTABLE.load(std::sync::atomic::Ordering::Relaxed)
-            && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma");
-        if !ok {
-            return None;
-        }
-        let (inv_sigma2, _) = energy.exponential();
-        let padded = entries.len().div_ceil(16) * 16;
-        let mut o: Vec<i32> = entries.iter().map(|&(x, _)| x as i32).collect();
-        let mut w: Vec<f32> = entries.iter().map(|&(_, w)| w).collect();
-        o.resize(padded, 0);
-        w.resize(padded, 0.0);
-        Some(Self {
-            offsets: o,
-            weights: w,
-            form: vector::Form {
-                inv_sigma2,
-                power,
-                lambda,
-                u_max: energy.table_end(),
-            },
-            wide: std::arch::is_x86_feature_detected!("avx512f"),
-        })
-    }
-
-    /// The pair sum on this CPU's widest loop, for the form's channel flag.
-    ///
-    /// # Safety
-    /// As the loops': every `(at + offset) · D + D − 1` indexes `padded`.
-    #[allow(unsafe_code)]
-    #[inline]
-    unsafe fn pair_sum<const D: usize>(
-        &self,
-        padded: &[f32],
-        at: (i32, i32),
-        v: (&[f32; D], &[f32; D]),
-        threshold: f64,
-    ) -> f32 {
-        let w = (&self.offsets[..], &self.weights[..]);
-        let (f, t) = (self.form, threshold);
-        // SAFETY: `new` checked AVX2 and FMA, and AVX-512F for `wide`; the caller the rest.
-        unsafe {
-            match (self.wide, f.lambda > 0.0) {
-                (true, true) => vector::pair_sum_avx512::<D, true>(padded, w, at, v, f, t, BLOCK),
-                (true, false) => vector::pair_sum_avx512::<D, false>(padded, w, at, v, f, t, BLOCK),
-                (false, true) => vector::pair_sum_avx2::<D, true>(padded, w, at, v, f, t, BLOCK),
-                (false, false) => vector::pair_sum_avx2::<D, false>(padded, w, at, v, f, t, BLOCK),
             }
         }
     }

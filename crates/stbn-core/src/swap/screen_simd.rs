@@ -8,6 +8,7 @@
 use std::arch::x86_64::{__m256, __m512};
 
 use super::lanes::Lanes;
+use super::{Distance, Energy};
 
 /// Largest absolute error of [`exp_neg`] for x ≥ 0 (Taylor remainder of degree 6 on
 /// |y| ≤ ln 2 / 2 is 1.2e-7 relative; f32 rounding of the steps and of u adds a few ulps).
@@ -185,6 +186,85 @@ pub(super) unsafe fn pair_sum_avx512<const D: usize, const CH: bool>(
     block: usize,
 ) -> f32 {
     unsafe { pair_sum::<__m512, D, CH>(padded, window, at, v, form, threshold, block) }
+}
+
+/// The vector loop's window: offsets and weights padded to a multiple of 16 (weight 0).
+#[derive(Debug, Clone)]
+pub(super) struct Simd {
+    offsets: Vec<i32>,
+    weights: Vec<f32>,
+    form: Form,
+    /// Sixteen lanes (AVX-512F), else eight.
+    wide: bool,
+}
+
+impl Simd {
+    /// The largest error of one pair term on this loop against the exact one: the table's
+    /// and the polynomial exponential's, over the joint and `d` channel terms.
+    pub(super) fn error_per_term(&self, table_error: f64, d: usize) -> f64 {
+        (table_error + EXP_ERROR) * (1.0 + self.form.lambda as f64 * d as f64)
+    }
+
+    /// The eight-lane loop even where sixteen would run (tests reach both).
+    #[cfg(test)]
+    pub(super) fn narrow(&mut self) {
+        self.wide = false;
+    }
+
+    /// The vector loop over window `entries` (offset, weight) for an L2 distance with one of
+    /// the four exponents, on a CPU with AVX2 and FMA, where `len` padded floats index with i32.
+    pub(super) fn new(energy: &Energy, entries: &[(isize, f32)], len: usize) -> Option<Self> {
+        let (distance, e, lambda) = energy.form();
+        let power = Power::of(e)?;
+        let ok = distance == Distance::L2 && len < i32::MAX as usize && crate::cpu::avx2_fma();
+        if !ok {
+            return None;
+        }
+        let (inv_sigma2, _) = energy.exponential();
+        let padded = entries.len().div_ceil(16) * 16;
+        let mut o: Vec<i32> = entries.iter().map(|&(x, _)| x as i32).collect();
+        let mut w: Vec<f32> = entries.iter().map(|&(_, w)| w).collect();
+        o.resize(padded, 0);
+        w.resize(padded, 0.0);
+        Some(Self {
+            offsets: o,
+            weights: w,
+            form: Form {
+                inv_sigma2,
+                power,
+                lambda,
+                u_max: energy.table_end(),
+            },
+            wide: crate::cpu::avx512(),
+        })
+    }
+
+    /// The pair sum on this CPU's widest loop, for the form's channel flag.
+    ///
+    /// # Safety
+    /// As the loops': every `(at + offset) · D + D − 1` indexes `padded`.
+    #[allow(unsafe_code)]
+    #[inline]
+    pub(super) unsafe fn pair_sum<const D: usize>(
+        &self,
+        padded: &[f32],
+        at: (i32, i32),
+        v: (&[f32; D], &[f32; D]),
+        threshold: f64,
+        block: usize,
+    ) -> f32 {
+        let w = (&self.offsets[..], &self.weights[..]);
+        let (f, t) = (self.form, threshold);
+        // SAFETY: `new` checked AVX2 and FMA, and AVX-512F for `wide`; the caller the rest.
+        unsafe {
+            match (self.wide, f.lambda > 0.0) {
+                (true, true) => pair_sum_avx512::<D, true>(padded, w, at, v, f, t, block),
+                (true, false) => pair_sum_avx512::<D, false>(padded, w, at, v, f, t, block),
+                (false, true) => pair_sum_avx2::<D, true>(padded, w, at, v, f, t, block),
+                (false, false) => pair_sum_avx2::<D, false>(padded, w, at, v, f, t, block),
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -405,7 +405,7 @@ pub fn incremental_energy(config: &VoidAndCluster, cells: &[usize]) -> Vec<u32> 
 mod tests {
     use std::sync::atomic::Ordering;
 
-    use crate::vac::simd::FORCE_PORTABLE;
+    use crate::cpu::FORCE_PORTABLE;
     use crate::{AxisGroups, Silent, VoidAndClusterBuilder};
 
     /// The vector loops and the portable ones rank every cell the same. (Other tests that

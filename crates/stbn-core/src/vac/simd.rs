@@ -7,15 +7,8 @@
 //! [`Avx2`] where the CPU has it and with [`Portable`] elsewhere. Both do the same integer
 //! arithmetic, so the ranks never depend on the machine.
 
-#[cfg_attr(not(target_arch = "x86_64"), allow(unused_imports))]
-use std::sync::atomic::{AtomicBool, Ordering};
-
 /// Words per vector step: one leaf block, one padded row piece.
 pub(crate) const LANES: usize = 16;
-
-/// Set by tests to run the portable loops even where AVX2 is available.
-#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
-pub(crate) static FORCE_PORTABLE: AtomicBool = AtomicBool::new(false);
 
 /// The vector operations of the hot loops.
 pub(crate) trait Isa: Copy {
@@ -84,8 +77,7 @@ pub(crate) struct Avx2(());
 #[cfg(target_arch = "x86_64")]
 impl Avx2 {
     fn detect() -> Option<Self> {
-        (!FORCE_PORTABLE.load(Ordering::Relaxed) && std::arch::is_x86_feature_detected!("avx2"))
-            .then_some(Avx2(()))
+        crate::cpu::avx2().then_some(Avx2(()))
     }
 }
 
@@ -113,10 +105,7 @@ pub(crate) struct Avx512(());
 #[cfg(target_arch = "x86_64")]
 impl Avx512 {
     fn detect() -> Option<Self> {
-        (!FORCE_PORTABLE.load(Ordering::Relaxed)
-            && std::arch::is_x86_feature_detected!("avx512f")
-            && std::arch::is_x86_feature_detected!("avx2"))
-        .then_some(Avx512(()))
+        crate::cpu::avx512().then_some(Avx512(()))
     }
 }
 

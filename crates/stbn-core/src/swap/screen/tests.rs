@@ -102,7 +102,7 @@ fn rejections<const D: usize>(b: SwapOptimizerBuilder, share: f64) {
         let (vp, vq) = (values[p], values[q]);
         let (a, wpq) = e.window_sum(&values, p, &vq, q, &mut c, &mut buf);
         let (b, _) = e.window_sum(&values, q, &vp, p, &mut c, &mut buf);
-        let pair = (wpq * e.pair(&vp, &vq)) as f64;
+        let pair = (wpq * e.term(&vp, &vq)) as f64;
         let delta = 2.0 * ((a - (local[p] - pair)) + (b - (local[q] - pair)));
         opt.shape.coords(p, &mut cp);
         opt.shape.coords(q, &mut cq);
