@@ -42,6 +42,14 @@ pub enum NoiseKind {
 }
 
 impl NoiseKind {
+    /// The scalar noises most scenes compare: white, independent 2D, golden ratio, STBN.
+    pub const BASIC: [NoiseKind; 4] = [
+        NoiseKind::White,
+        NoiseKind::Independent2d,
+        NoiseKind::Golden,
+        NoiseKind::Stbn,
+    ];
+
     /// Every kind, in the order tables list them.
     pub const ALL: [NoiseKind; 13] = [
         NoiseKind::White,

@@ -21,12 +21,7 @@ impl Scene for Albedo {
     }
 
     fn default_noises(&self) -> Vec<NoiseKind> {
-        vec![
-            NoiseKind::White,
-            NoiseKind::Independent2d,
-            NoiseKind::Golden,
-            NoiseKind::Stbn,
-        ]
+        NoiseKind::BASIC.to_vec()
     }
 
     fn denoised(&self) -> bool {

@@ -51,15 +51,12 @@ impl Scene for Ao {
     }
 
     fn default_noises(&self) -> Vec<NoiseKind> {
-        vec![
-            NoiseKind::White,
-            NoiseKind::Independent2d,
-            NoiseKind::Golden,
-            NoiseKind::Stbn,
+        let vectors = [
             NoiseKind::StbnAdvanceZ,
             NoiseKind::Hilbert,
             NoiseKind::Hemisphere(None),
-        ]
+        ];
+        [&NoiseKind::BASIC[..], &vectors].concat()
     }
 
     fn rendering(&self, config: &SceneConfig) -> Rendering {

@@ -42,12 +42,7 @@ impl Scene for Points {
     }
 
     fn default_noises(&self) -> Vec<NoiseKind> {
-        vec![
-            NoiseKind::White,
-            NoiseKind::Independent2d,
-            NoiseKind::Golden,
-            NoiseKind::Stbn,
-        ]
+        NoiseKind::BASIC.to_vec()
     }
 
     fn rendering(&self, config: &crate::SceneConfig) -> Rendering {
