@@ -25,14 +25,14 @@ pub fn run(args: &ConvertArgs) -> Result<(), CliError> {
     )?;
     let mut mask = stbn_io::load_all(&args.input, &opts).map_err(input)?;
     if opts.normalize {
-        // The scalar reader maps the floats onto [0, 1); vectors are kept as stored.
-        if mask.channels > 1 || Manifest::find(&args.input).is_some_and(|m| m.is_vector()) {
+        // As the scalar reader does; vectors are kept as stored.
+        if stbn_io::is_vector(&args.input, &mask) {
             return Err(CliError::Usage(format!(
                 "--normalize: {} is a vector mask; expected a scalar mask (vectors are converted as stored)",
                 args.input.display()
             )));
         }
-        mask = stbn_io::load(&args.input, &opts).map_err(input)?;
+        stbn_io::unit_range(&args.input, &mut mask, true).map_err(input)?;
     }
     let source = Manifest::find(&args.input);
     let content = match &source {

@@ -53,7 +53,7 @@ pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{
     numbered_slices, read_gray_png, read_png_channel, write_gray_png, write_rgb_png, write_rgba_png,
 };
-pub use read::{LoadOptions, load, load_all};
+pub use read::{LoadOptions, is_vector, load, load_all, unit_range};
 pub use samples::{LoadedMask, Samples};
 pub use texture::{Layout, MAX_TEXTURE_SAMPLES};
 pub use vectors::{decode_unorm8, encode_unorm8, load_vectors};

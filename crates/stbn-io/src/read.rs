@@ -26,11 +26,8 @@ pub struct LoadOptions {
 /// strip PNG, a `.npy`, `.npz`, `.exr`, `.dds`, `.ktx2` or `.bin` file, or a manifest.
 pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
     let mut all = load_all(path, opts)?;
-    let vector = all.channels > 1 || Manifest::find(path).is_some_and(|m| m.is_vector());
-    if !vector {
-        if let Samples::F32(v) = &mut all.samples {
-            in_unit_range(path, v, opts.normalize)?;
-        }
+    if !is_vector(path, &all) {
+        unit_range(path, &mut all, opts.normalize)?;
         return Ok(all);
     }
     if opts.channel >= all.channels {
@@ -47,6 +44,21 @@ pub fn load(path: &Path, opts: &LoadOptions) -> Result<LoadedMask, IoError> {
 
 /// Checks that scalar float values lie in [0, 1], or (with `normalize`) maps [min, max] onto
 /// [0, 1) — the largest value just below 1, so thresholds `v < t` keep their meaning.
+/// Whether `mask`, read from `path`, is a vector mask (several channels, or a manifest that
+/// says so).
+pub fn is_vector(path: &Path, mask: &LoadedMask) -> bool {
+    mask.channels > 1 || Manifest::find(path).is_some_and(|m| m.is_vector())
+}
+
+/// What [`load`] does to a scalar mask's float values: checks that they lie in [0, 1], or
+/// with `normalize` maps their range onto [0, 1).
+pub fn unit_range(path: &Path, mask: &mut LoadedMask, normalize: bool) -> Result<(), IoError> {
+    match &mut mask.samples {
+        Samples::F32(v) => in_unit_range(path, v, normalize),
+        _ => Ok(()),
+    }
+}
+
 fn in_unit_range(path: &Path, v: &mut [f32], normalize: bool) -> Result<(), IoError> {
     let (lo, hi) = v
         .iter()

@@ -49,11 +49,11 @@ impl Player {
         let source = cache.source(noise, config)?;
         let rendering = scene.rendering(config);
         let dim = rendering.truth.dim();
-        let (per_pixel, spread) = scene.scalars();
+        let (per_pixel, _) = scene.scalars();
         Ok(Self {
             values: Array3::zeros((per_pixel, dim.1, dim.2)),
             rendering,
-            reads: Reads::Scalars { per_pixel, spread },
+            reads: scene.scalar_reads(),
             source,
             first_frame: config.first_frame,
             alpha: config.ema_alpha,

@@ -3,8 +3,7 @@
 use crate::image::to_srgb8;
 use crate::render::{Measured, Run};
 use crate::{
-    Noise, NoiseCache, Picture, Reads, Scene, SceneConfig, SceneError, SceneReport, Source,
-    column_frames,
+    Noise, NoiseCache, Picture, Scene, SceneConfig, SceneError, SceneReport, Source, column_frames,
 };
 
 /// Runs `scene` with every noise: makes (or reuses) their masks, renders the frames, and
@@ -23,12 +22,11 @@ pub fn run_scene(
     let frames = config.frames_or(scene.default_frames());
     let rendering = scene.rendering(config);
     let blur = config.blur();
-    let (per_pixel, spread) = scene.scalars();
     let run = Run {
         config,
         sources: &sources,
         rendering: &rendering,
-        reads: Reads::Scalars { per_pixel, spread },
+        reads: scene.scalar_reads(),
         denoised: scene.denoised(),
         blur: &blur,
         frames,

@@ -60,13 +60,19 @@ pub trait Scene: Sync {
 impl dyn Scene + '_ {
     /// Values per pixel per frame and where they come from.
     pub fn scalars(&self) -> (usize, Spread) {
+        match self.scalar_reads() {
+            Reads::Scalars { per_pixel, spread } => (per_pixel, spread),
+            Reads::Volume => unreachable!("scalar_reads is a Reads::Scalars"),
+        }
+    }
+
+    /// Its [`Reads::Scalars`] (one value at R2 offsets if it declares none).
+    pub fn scalar_reads(&self) -> Reads {
         self.reads()
             .iter()
-            .find_map(|r| match *r {
-                Reads::Scalars { per_pixel, spread } => Some((per_pixel, spread)),
-                Reads::Volume => None,
-            })
-            .unwrap_or((1, Spread::R2))
+            .copied()
+            .find(|r| matches!(r, Reads::Scalars { .. }))
+            .unwrap_or(ONE_SCALAR)
     }
 
     /// Whether it analyzes the whole mask volume too.

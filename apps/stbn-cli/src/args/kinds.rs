@@ -57,8 +57,8 @@ impl KindArg {
 pub(super) fn kind_parser() -> impl clap::builder::TypedValueParser<Value = KindArg> {
     use clap::ValueEnum;
     use clap::builder::TypedValueParser;
-    let masks = || MaskKind::value_variants().iter();
-    let values = masks()
+    let values = MaskKind::value_variants()
+        .iter()
         .filter(|k| **k != MaskKind::Image)
         .filter_map(ValueEnum::to_possible_value)
         .chain(

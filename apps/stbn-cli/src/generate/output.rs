@@ -116,11 +116,10 @@ pub fn output_format(args: &GenerateArgs, content: Content) -> Result<Format, Cl
         .supports(content)
         .map_err(|e| CliError::Usage(format!("--format: {e}")))?;
     if content == Content::Ranks && format.sample == stbn_io::SampleType::F32 {
-        let dims = args.size.dims();
-        let levels: usize = if args.kernel.per_slice {
-            dims.iter().take(2).product()
+        let levels = if args.kernel.per_slice {
+            args.size.slice_cells()
         } else {
-            dims.iter().product()
+            args.size.cells()
         };
         if levels >= stbn_core::F32_DISTINCT_LEVELS {
             return Err(CliError::Usage(format!(

@@ -3,13 +3,12 @@
 //! unquantized one. The albedo variant quantizes to 2 bits and is measured after a denoiser.
 
 use ndarray::{ArrayView3, ArrayViewMut3, Axis, Zip};
-use stbn_analysis::GaussianBlur;
 
 use crate::image::{albedo, hstack, picture, to_srgb8, vstack};
 use crate::render::{Run, fill_values};
 use crate::{
     Extras, Image, NoiseKind, NoiseReport, Picture, Reads, Renderer, Rendering, Scene,
-    SceneConfig, SceneError, Source,
+    SceneConfig, SceneError,
 };
 
 /// Three scalars per pixel per frame, one per channel, at R2 offsets.
@@ -45,7 +44,7 @@ impl Scene for Dither {
 
     fn extras(&self, run: &Run<'_>, _: &[NoiseReport]) -> Result<Extras, SceneError> {
         Ok(Extras {
-            pictures: blurred_comparison(run.sources, run.config, run.blur)?
+            pictures: blurred_comparison(run)?
                 .into_iter()
                 .collect(),
             ..Extras::default()
@@ -91,25 +90,22 @@ impl Renderer for Quantize {
 
 /// Fig. 2: frame 1 dithered with white noise and with STBN, raw (top) and blurred (bottom),
 /// for the noises of the run named white and stbn (whichever are present).
-pub(crate) fn blurred_comparison(
-    sources: &[Source],
-    config: &SceneConfig,
-    blur: &GaussianBlur,
-) -> Result<Option<Picture>, SceneError> {
+fn blurred_comparison(run: &Run<'_>) -> Result<Option<Picture>, SceneError> {
+    let (config, blur) = (run.config, run.blur);
     let (w, h) = config.size;
-    let scene = Quantize::rendering(picture(w, h), 1.0);
     let mut raw = Vec::new();
     let mut blurred = Vec::new();
     let mut values = ndarray::Array3::zeros((3, h, w));
     let mut buf = Vec::new();
     let mut tmp = Vec::new();
-    for s in sources
+    for s in run
+        .sources
         .iter()
         .filter(|s| matches!(s.name(), "white" | "stbn"))
     {
-        fill_values(s, THREE_SCALARS, config.first_frame, &mut values, &mut buf);
+        fill_values(s, run.reads, config.first_frame, &mut values, &mut buf);
         let mut img = Image::zeros((3, h, w));
-        scene.renderer.render(values.view(), img.view_mut());
+        run.rendering.renderer.render(values.view(), img.view_mut());
         let mut b = Image::zeros((3, h, w));
         for (src, mut dst) in img.axis_iter(Axis(0)).zip(b.axis_iter_mut(Axis(0))) {
             let src = src.as_standard_layout().to_owned();

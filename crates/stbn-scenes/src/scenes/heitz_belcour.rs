@@ -65,13 +65,14 @@ impl Scene for HeitzBelcour {
                 .into_iter()
                 .map(|e| noise_report(&e.name, e.mask_seconds, e.rendered))
                 .collect(),
-            extras: Extras {
-                section: Some(crate::Section::new(HeitzBelcourReport {
+            extras: Extras::new(
+                HeitzBelcourReport {
                     tile: TILE,
                     stylized_correlation,
-                })),
-                ..Extras::default()
-            },
+                },
+                Vec::new(),
+                Vec::new(),
+            ),
         })
     }
 }
