@@ -22,12 +22,24 @@ enum Msg {
     Progress(u64, u64),
     Snapshot(Vec<u32>),
     Checkpoint(f64, f64),
-    /// The result, the generator's own time, and the units done after Cancel was pressed.
+    /// The result, the generator's own time, and what it did after Cancel was pressed.
     Done(
         Result<(ScalarMask, Option<Ranks>), CoreError>,
         Duration,
-        Option<u64>,
+        Option<AfterCancel>,
     ),
+}
+
+/// What the generator did between Cancel and its stop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AfterCancel {
+    /// Progress reports it sent once the flag was up: the one that saw it, at most (a
+    /// generator that ignored the flag would send one per 1024 cells to the end).
+    pub reports: u64,
+    /// Units between the last report before Cancel and the last one sent. Where phase 1
+    /// runs on a thread beside phase 2, its removals count too, at whatever pace the
+    /// scheduler gives that thread, so this is a figure to show, not a bound.
+    pub units: u64,
 }
 
 /// How the run stands, as the UI shows it.
@@ -53,6 +65,8 @@ struct Shared {
     done: AtomicU64,
     /// `done` when Cancel was pressed, plus one (0: not pressed).
     cancelled_at: AtomicU64,
+    /// Progress reports the observer sent with the cancel flag up.
+    reports_after_cancel: AtomicU64,
 }
 
 /// A running or finished generation.
@@ -88,8 +102,8 @@ pub struct Generation {
     pub generator_time: Option<Duration>,
     /// The result, taken by the app once.
     pub result: Option<(ScalarMask, Option<Ranks>)>,
-    /// Units the generator did between Cancel and its stop, once cancelled.
-    pub units_after_cancel: Option<u64>,
+    /// What the generator did between Cancel and its stop, once cancelled.
+    pub after_cancel: Option<AfterCancel>,
 }
 
 /// Capacity of the event channel: progress beyond it is dropped, never blocks the worker.
@@ -117,11 +131,17 @@ impl ChannelObserver {
 
 impl Observer for ChannelObserver {
     fn event(&mut self, event: Event<'_>) -> Flow {
+        let cancel = self.shared.cancel.load(Ordering::Relaxed);
         match event {
             Event::Started { total } => self.send(Msg::Started(total), true),
             Event::Phase(p) => self.send(Msg::Phase(p), true),
             Event::Progress { done, total } => {
                 self.shared.done.store(done, Ordering::Relaxed);
+                if cancel {
+                    self.shared
+                        .reports_after_cancel
+                        .fetch_add(1, Ordering::Relaxed);
+                }
                 self.send(Msg::Progress(done, total), false);
             }
             Event::Snapshot { ranks } => {
@@ -136,11 +156,7 @@ impl Observer for ChannelObserver {
             } => self.send(Msg::Checkpoint(elapsed.as_secs_f64(), energy), false),
             Event::Finished { .. } | Event::State(_) => {}
         }
-        if self.shared.cancel.load(Ordering::Relaxed) {
-            Flow::Cancel
-        } else {
-            Flow::Continue
-        }
+        if cancel { Flow::Cancel } else { Flow::Continue }
     }
 
     fn wants_snapshot(&self) -> bool {
@@ -174,7 +190,10 @@ impl Generation {
             let took = t.elapsed();
             let after = match flags.cancelled_at.load(Ordering::Relaxed) {
                 0 => None,
-                at => Some(flags.done.load(Ordering::Relaxed).saturating_sub(at - 1)),
+                at => Some(AfterCancel {
+                    reports: flags.reports_after_cancel.load(Ordering::Relaxed),
+                    units: flags.done.load(Ordering::Relaxed).saturating_sub(at - 1),
+                }),
             };
             let _ = tx.send(Msg::Done(result, took, after));
             wake.soon();
@@ -197,7 +216,7 @@ impl Generation {
             elapsed: None,
             generator_time: None,
             result: None,
-            units_after_cancel: None,
+            after_cancel: None,
         }
     }
 
@@ -282,7 +301,7 @@ impl Generation {
         &mut self,
         r: Result<(ScalarMask, Option<Ranks>), CoreError>,
         took: Duration,
-        after: Option<u64>,
+        after: Option<AfterCancel>,
     ) {
         self.elapsed = Some(self.started.elapsed());
         self.generator_time = Some(took);
@@ -294,7 +313,7 @@ impl Generation {
                 LiveStatus::Finished
             }
             Err(CoreError::Cancelled) => {
-                self.units_after_cancel = after;
+                self.after_cancel = after;
                 LiveStatus::Cancelled
             }
             Err(e) => LiveStatus::Failed(e.to_string()),

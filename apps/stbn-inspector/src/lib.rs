@@ -51,7 +51,7 @@ pub fn install_fonts(ctx: &egui::Context) {
     }
     ctx.set_fonts(fonts);
 }
-pub use generation::LiveStatus;
+pub use generation::{AfterCancel, LiveStatus};
 pub use generator::{GenKind, GeneratorSettings};
 pub use layout::{Pane, default_layout, is_visible};
 pub use live::{LIVE_CELLS, LiveView};

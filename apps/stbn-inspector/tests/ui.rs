@@ -78,11 +78,12 @@ fn a_live_generation_starts_streams_and_stops_within_a_few_reports_of_cancel() {
         a.live_status() != Some(&LiveStatus::Running)
     });
     assert_eq!(h.state().live_status(), Some(&LiveStatus::Cancelled));
-    // The observer sees the flag at its next event: the generator reports every 1024 ranks,
-    // and phase 1 removes cells beside it on the other core (counted too), so it stops
-    // within a few reports; ignoring Cancel would rank the other ~1 M cells.
-    let after = h.state().units_after_cancel().expect("counted");
-    assert!(after <= 8 * 1024, "{after} cells ranked after Cancel");
+    // The observer sees the flag at its next event, so at most the report that saw it goes
+    // out; ignoring Cancel would send one per 1024 of the other ~1 M cells. (The cells
+    // counted after Cancel include phase 1's removals on the thread beside, at the pace the
+    // scheduler gives it, so they bound nothing.)
+    let after = h.state().after_cancel().expect("counted");
+    assert!(after.reports <= 1, "{after:?} after Cancel");
     h.get_by_label("status: cancelled");
     h.get_by_label_contains("cells after Cancel");
 }

@@ -3,7 +3,7 @@
 use std::time::Duration;
 
 use super::Inspector;
-use crate::generation::LiveStatus;
+use crate::generation::{AfterCancel, LiveStatus};
 use crate::slot::{A, B};
 
 /// How a generation went while the inspector watched it.
@@ -83,9 +83,9 @@ impl Inspector {
         self.generation.as_ref().map(|g| g.done)
     }
 
-    /// Units the generator did between Cancel and its stop, once it stopped.
-    pub fn units_after_cancel(&self) -> Option<u64> {
-        self.generation.as_ref().and_then(|g| g.units_after_cancel)
+    /// What the generator did between Cancel and its stop, once it stopped.
+    pub fn after_cancel(&self) -> Option<AfterCancel> {
+        self.generation.as_ref().and_then(|g| g.after_cancel)
     }
 
     /// Index of the shown plane along every axis.

@@ -153,8 +153,11 @@ fn status(ctx: &ViewCtx, ui: &mut egui::Ui) {
     if let Some(t) = g.generator_time {
         ui.label(format!("generator's own time {:.3} s", t.as_secs_f64()));
     }
-    if let Some(u) = g.units_after_cancel {
-        ui.label(format!("stopped {u} cells after Cancel"));
+    if let Some(a) = g.after_cancel {
+        ui.label(format!(
+            "stopped {} report(s), {} cells after Cancel",
+            a.reports, a.units
+        ));
     }
     if !g.energy.is_empty() {
         ui.label("energy against seconds (error against run time)");
