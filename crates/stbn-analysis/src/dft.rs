@@ -53,6 +53,10 @@ pub fn axis_spectrum<'a>(
     }))
 }
 
+/// Groups the copies of [`mean_power`] are summed in: enough to keep both cores busy, few
+/// enough that their partial sums take no more memory than the mask in f64.
+const SUM_GROUPS: usize = 16;
+
 /// The mean normalized power of every copy of `n` cells in `data` (copies that are
 /// constant add nothing), by the forward transform `dft`; DC is zero.
 fn mean_power(
@@ -60,27 +64,35 @@ fn mean_power(
     n: usize,
     dft: impl Fn(&mut [Complex32], &mut Scratch) + Sync,
 ) -> Vec<f64> {
+    // Copies are summed in a fixed number of groups, in order, so that the result does not
+    // depend on how rayon splits the work (the same bits in every run and on every machine).
+    let copies = data.len() / n;
+    let per_group = copies.div_ceil(SUM_GROUPS).max(1);
     let sum = data
-        .par_chunks(n)
-        .fold(
-            || (vec![0f64; n], Vec::new(), Vec::new(), Scratch::default()),
-            |(mut acc, mut vals, mut buf, mut scratch), copy| {
-                vals.clear();
-                vals.extend_from_slice(copy);
-                if let Some(scale) = centre(&mut vals) {
-                    buf.clear();
-                    buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
-                    dft(&mut buf, &mut scratch);
-                    for (a, c) in acc.iter_mut().zip(&buf) {
-                        *a += c.norm_sqr() as f64 * scale;
+        .par_chunks(n * per_group)
+        .map_init(
+            || (Vec::new(), Vec::new(), Scratch::default()),
+            |(vals, buf, scratch), group| {
+                let mut acc = vec![0f64; n];
+                for copy in group.chunks(n) {
+                    vals.clear();
+                    vals.extend_from_slice(copy);
+                    if let Some(scale) = centre(vals) {
+                        buf.clear();
+                        buf.extend(vals.iter().map(|&v| Complex32::new(v, 0.0)));
+                        dft(buf, scratch);
+                        for (a, c) in acc.iter_mut().zip(buf.iter()) {
+                            *a += c.norm_sqr() as f64 * scale;
+                        }
                     }
                 }
-                (acc, vals, buf, scratch)
+                acc
             },
         )
-        .map(|(acc, ..)| acc)
-        .reduce(|| vec![0f64; n], add);
-    let copies = (data.len() / n) as f64;
+        .collect::<Vec<_>>()
+        .into_iter()
+        .fold(vec![0f64; n], add);
+    let copies = copies as f64;
     let mut power: Vec<f64> = sum.into_iter().map(|v| v / copies).collect();
     // The mean was removed; what is left at DC is rounding.
     power[0] = 0.0;

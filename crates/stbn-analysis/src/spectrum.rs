@@ -84,8 +84,9 @@ pub fn z_low_frequency_ratio<'a>(mask: impl Into<MaskView<'a>>) -> Option<f64> {
     let plan = Plan1d::new(z);
     let blocks = mask.values().len() / (s * z);
     let values = mask.values();
-    // Constant sequences have no non-DC power; they are left out of the mean.
-    let (sum, count) = (0..blocks * s)
+    // Constant sequences have no non-DC power; they are left out of the mean. The fractions
+    // are collected in order and summed in order: the same bits however rayon splits.
+    let fractions: Vec<Option<f64>> = (0..blocks * s)
         .into_par_iter()
         .map_init(
             || (vec![Complex32::default(); z], Scratch::default()),
@@ -105,8 +106,10 @@ pub fn z_low_frequency_ratio<'a>(mask: impl Into<MaskView<'a>>) -> Option<f64> {
                 (total > 0.0).then(|| lowp / total)
             },
         )
+        .collect();
+    let (sum, count) = fractions
+        .into_iter()
         .flatten()
-        .fold(|| (0f64, 0usize), |(s, n), v| (s + v, n + 1))
-        .reduce(|| (0.0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+        .fold((0f64, 0usize), |(s, n), v| (s + v, n + 1));
     (count > 0).then(|| sum / count as f64 / white)
 }
