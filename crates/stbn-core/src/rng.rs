@@ -60,13 +60,30 @@ impl SplitMix64 {
 
 /// A seeded uniformly random permutation of `0..n` (Fisher–Yates).
 pub fn permutation(n: usize, seed: u64, stream: u64) -> Vec<u32> {
+    permutation_until(n, seed, stream, &mut || false).expect("never stopped")
+}
+
+/// Swaps between two calls of [`permutation_until`]'s `stop` (about a millisecond).
+const SWAPS_PER_CHECK: usize = 1 << 16;
+
+/// [`permutation`], asking `stop` every [`SWAPS_PER_CHECK`] swaps whether to give up
+/// (`None`): millions of cells take a tenth of a second and more.
+pub(crate) fn permutation_until(
+    n: usize,
+    seed: u64,
+    stream: u64,
+    stop: &mut dyn FnMut() -> bool,
+) -> Option<Vec<u32>> {
     let mut rng = SplitMix64::new(seed, stream);
     let mut p: Vec<u32> = (0..n as u32).collect();
-    for i in (1..n).rev() {
+    for (k, i) in (1..n).rev().enumerate() {
+        if k % SWAPS_PER_CHECK == SWAPS_PER_CHECK - 1 && stop() {
+            return None;
+        }
         let j = rng.below(i as u64 + 1) as usize;
         p.swap(i, j);
     }
-    p
+    Some(p)
 }
 
 #[cfg(test)]
@@ -115,6 +132,30 @@ mod tests {
             }
             assert_eq!(a.state(), b.state(), "same draws consumed, n {n}");
         }
+    }
+
+    #[test]
+    fn a_permutation_asks_to_stop_every_few_swaps_and_gives_up_when_told() {
+        let n = 5 * SWAPS_PER_CHECK + 7;
+        let mut asked = 0;
+        let p = permutation_until(n, 9, 2, &mut || {
+            asked += 1;
+            false
+        });
+        assert_eq!(asked, (n - 1) / SWAPS_PER_CHECK);
+        // The same swaps as the plain loop.
+        let mut want: Vec<u32> = (0..n as u32).collect();
+        let mut rng = SplitMix64::new(9, 2);
+        for i in (1..n).rev() {
+            want.swap(i, rng.below(i as u64 + 1) as usize);
+        }
+        assert_eq!(p, Some(want));
+        let mut asked = 0;
+        let stopped = permutation_until(n, 9, 2, &mut || {
+            asked += 1;
+            asked == 2
+        });
+        assert_eq!((stopped, asked), (None, 2));
     }
 
     #[test]

@@ -23,7 +23,8 @@ use super::words::Words;
 use super::{Taken, split, tie_and_pattern};
 use crate::progress::proceed;
 use crate::{
-    CoreError, Event, Observer, Phase, RankDomain, Ranks, ResumeState, VacState, VoidAndCluster,
+    CoreError, Event, Flow, Observer, Phase, RankDomain, Ranks, ResumeState, VacState,
+    VoidAndCluster,
 };
 
 /// Ranks between progress reports.
@@ -63,7 +64,13 @@ impl VoidAndCluster {
             return Ok(Ranks::new(self.shape.clone(), vec![0], RankDomain::Global));
         }
         let win = Window::new(&self.shape, &self.kernel);
-        let (tie, pattern) = tie_and_pattern(n, ones, self.seed, resume.is_none());
+        // The keys of millions of cells take a while: the observer may cancel meanwhile.
+        let keys = tie_and_pattern(n, ones, self.seed, resume.is_none(), &mut || {
+            observer.event(Event::Progress { done: 0, total }) == Flow::Cancel
+        });
+        let Some((tie, pattern)) = keys else {
+            return Err(CoreError::Cancelled);
+        };
         let split = Split::new(&self.shape, self.threads, win.rows());
         let (order, ranks) = if split.parts() == 2 {
             let mut resume = resume;

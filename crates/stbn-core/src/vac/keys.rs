@@ -1,7 +1,9 @@
 //! What every void-and-cluster search starts from and orders by: the tie-breaking keys,
 //! the initial pattern, the set of cells taken, and the keys of the void and cluster heaps.
 
-use crate::rng::permutation;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use crate::rng::{permutation, permutation_until};
 
 /// Stream of the tie-break permutation.
 const TIE_STREAM: u64 = 1;
@@ -25,30 +27,45 @@ const TWO_THREAD_SEEDS: usize = 1 << 16;
 
 /// The tie keys and, if `pattern`, the initial pattern's cells in index order (in which
 /// their kernels are added with the fewest cache misses; the order changes no energy):
-/// on two threads for large shapes.
+/// on two threads for large shapes. `stop` is asked now and then (on this thread) whether
+/// to give up; `None` if it said so.
 pub(crate) fn tie_and_pattern(
     n: usize,
     ones: usize,
     seed: u64,
     pattern: bool,
-) -> (Vec<u32>, Vec<u32>) {
+    stop: &mut dyn FnMut() -> bool,
+) -> Option<(Vec<u32>, Vec<u32>)> {
+    let stopped = AtomicBool::new(false);
     let cells = || {
         if !pattern {
-            return Vec::new();
+            return Some(Vec::new());
         }
+        let mut p = permutation_until(n, seed, PATTERN_STREAM, &mut || {
+            stopped.load(Ordering::Relaxed)
+        })?;
+        p.truncate(ones);
         let mut on = vec![false; n];
-        for c in initial_cells(n, ones, seed) {
+        for c in p {
             on[c as usize] = true;
         }
-        (0..n as u32).filter(|&c| on[c as usize]).collect()
+        Some((0..n as u32).filter(|&c| on[c as usize]).collect())
+    };
+    let mut tie = || {
+        let t = permutation_until(n, seed, TIE_STREAM, stop);
+        if t.is_none() {
+            stopped.store(true, Ordering::Relaxed);
+        }
+        t
     };
     if n < TWO_THREAD_SEEDS {
-        return (tie_keys(n, seed), cells());
+        return Some((tie()?, cells()?));
     }
     std::thread::scope(|s| {
         let p = s.spawn(cells);
-        let tie = tie_keys(n, seed);
-        (tie, p.join().expect("the pattern's thread panicked"))
+        let tie = tie();
+        let cells = p.join().expect("the pattern's thread panicked");
+        Some((tie?, cells?))
     })
 }
 

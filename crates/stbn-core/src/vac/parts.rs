@@ -306,6 +306,11 @@ impl<'a> Link<'a> {
         })
     }
 
+    /// Whether the other part (or this one) stopped early.
+    pub(super) fn stopped(&self) -> bool {
+        self.ex.is_some_and(|ex| ex.stop.0.load(Ordering::Relaxed))
+    }
+
     /// Stops the other part (this one is stopping early).
     pub(super) fn stop(&self) {
         if let Some(ex) = self.ex {

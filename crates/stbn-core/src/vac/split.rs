@@ -19,6 +19,9 @@ use crate::{CoreError, Event, Observer, Phase, ResumeState, VacState, VoidAndClu
 
 /// Ranks between progress reports (and chances to cancel or save a state).
 const REPORT_EVERY: usize = 1024;
+/// Initial-pattern cells whose kernels are added between two reports (a few milliseconds
+/// at σ 1.9 in 3-D).
+const PATTERN_PIECE: usize = 4096;
 
 /// A leader's command, sent with its candidate: both parts hand over their words.
 const SEND_STATE: u64 = 1;
@@ -287,14 +290,16 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
     #[inline(always)]
     fn relax(&mut self, link: &mut Link<'_>) -> Result<Relax<'a, I>, CoreError> {
         let (s, isa, part, n) = (self.s, self.isa, self.part, self.n);
-        let words = Words::with_kernels(
-            isa,
-            s.win,
-            part,
-            n,
-            s.pattern.iter().map(|&c| c as usize),
-            true,
-        );
+        // The initial pattern's energies, in pieces: the leader's observer may cancel between
+        // them, and the follower stops when the leader has.
+        let mut words = Words::with_kernels(isa, s.win, part, n, std::iter::empty(), true);
+        for piece in s.pattern.chunks(PATTERN_PIECE) {
+            self.report(0)?;
+            if link.stopped() {
+                return Err(CoreError::Cancelled);
+            }
+            words.add_kernels(isa, s.win, part, piece.iter().map(|&c| c as usize), true);
+        }
         let mut st = Relax::new(isa, part, s.win, s.tie, words);
         for step in 0..relax_limit(n) {
             if step % REPORT_EVERY == REPORT_EVERY - 1 {

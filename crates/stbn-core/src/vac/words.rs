@@ -40,15 +40,28 @@ impl Words {
         on: bool,
     ) -> Self {
         let mut w = Self::zeroed(n);
+        w.add_kernels(isa, win, part, cells, on);
+        w
+    }
+
+    /// Adds the kernel of every one of `cells` (turned on with `on`): what
+    /// [`Self::with_kernels`] does, in pieces a caller can stop between.
+    pub(super) fn add_kernels(
+        &mut self,
+        isa: impl Isa,
+        win: &Window,
+        part: Part<'_>,
+        cells: impl IntoIterator<Item = usize>,
+        on: bool,
+    ) {
         let mut scratch = win.scratch();
         for c in cells {
-            let all = w.all_mut();
+            let all = self.all_mut();
             if on {
                 all[c] |= FLAG;
             }
             win.apply::<true>(isa, part, all, c, &mut scratch, &mut NoTouch);
         }
-        w
     }
 
     pub(super) fn copy(&self) -> Self {
