@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Structure checks run by CI: no import circle between the files of any crate, and no
-source file over 500 lines outside tests and SIMD kernels.
+source file (Rust, and the Python package's) over 500 lines outside tests and SIMD kernels.
 
 An edge A -> B means file A names an item that file B defines: through `use`, or a path
 in code starting with `crate::`, `super::`, `self::` or a submodule's name. A name imported
@@ -233,17 +233,19 @@ def main():
             for root in ("lib.rs", "main.rs"):
                 if os.path.exists(os.path.join(src, root)):
                     roots.append((src, root))
+    roots.append(("python/src", "lib.rs"))
     for src, root in roots:
         crate = Crate(os.path.join(src, root))
         for comp in cycles(crate.edges()):
             bad = True
             print(f"error: import circle in {src}/{root}: " + " <-> ".join(comp))
-    for group in ("crates", "apps"):
+    for group in ("crates", "apps", "python"):
         for dirpath, _, files in os.walk(group):
             if "/tests" in dirpath or "/benches" in dirpath or "/examples" in dirpath:
                 continue
             for f in files:
-                if not f.endswith(".rs") or f == "tests.rs" or "simd" in f:
+                source = f.endswith(".rs") or (group == "python" and f.endswith(".py"))
+                if not source or f == "tests.rs" or "simd" in f:
                     continue
                 p = os.path.join(dirpath, f)
                 n = sum(1 for _ in open(p, encoding="utf-8"))
