@@ -50,6 +50,10 @@ fn split_and_single_thread_searches_give_the_same_ranks() {
 #[test]
 fn states_of_a_split_search_resume_in_either_mode() {
     for b in [cases().remove(0), cases().remove(4)] {
+        // 1024 initial cells of the 9216: phase 2 starts on a report point, so its first
+        // state is taken while phase 1 (on the other thread) has barely begun, however the
+        // two threads are scheduled.
+        let b = b.density(1024.0 / 9216.0);
         let two = b.clone().threads(2).build().unwrap();
         let one = b.threads(1).build().unwrap();
         let whole = one.generate(&mut Silent).unwrap();
