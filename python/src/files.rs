@@ -125,22 +125,11 @@ pub fn save(
         } else {
             stbn_io::content_of(&mask)
         };
+        // Refused before anything is written (write_loaded checks the sample type, and the
+        // folder made for it is removed again if it refuses).
         format
             .supports(content)
             .map_err(|e| value(format!("format {format}: {e}")))?;
-        let have = mask.samples.sample_type();
-        if format.sample != have {
-            let fits: Vec<&str> = Format::storing(have, content)
-                .into_iter()
-                .map(Format::name)
-                .collect();
-            return Err(value(format!(
-                "format {format} stores {} samples but the array holds {}; expected one of {}",
-                format.sample.name(),
-                have.name(),
-                fits.join(", ")
-            )));
-        }
         let kind = match content {
             Content::Ranks => "scalar",
             Content::Values => "values",
@@ -154,15 +143,22 @@ pub fn save(
             None => fresh,
             Some(json) => merge(fresh, json)?,
         };
+        let fresh_dir = !out.exists();
         std::fs::create_dir_all(&out).map_err(|source| {
             io(stbn_io::IoError::Io {
                 path: out.clone(),
                 source,
             })
         })?;
-        let files = py
-            .detach(|| stbn_io::write_loaded(&out, name, &mask, format))
-            .map_err(io)?;
+        let files = match py.detach(|| stbn_io::write_loaded(&out, name, &mask, format)) {
+            Ok(f) => f,
+            Err(e) => {
+                if fresh_dir {
+                    let _ = std::fs::remove_dir_all(&out);
+                }
+                return Err(io(e));
+            }
+        };
         manifest.files = files.clone();
         manifest.write(&out.join(MANIFEST_NAME)).map_err(io)?;
         Ok(files)

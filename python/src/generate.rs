@@ -3,11 +3,11 @@
 
 use std::time::Duration;
 
-use numpy::{IntoPyArray, PyArrayDyn};
+use numpy::{IntoPyArray, PyArrayDyn, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stbn_core::baselines::BaselineKind;
-use stbn_core::swap::{Distance, SampleSpace, SwapOptimizerBuilder, SwapScope};
+use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
 use stbn_core::{
     AxisGroups, BaselineBuilder, Combine, Filter, FilterSpec, Ranks, ScalarMask, Truncation,
     VoidAndClusterBuilder,
@@ -288,7 +288,7 @@ where
 #[pyfunction]
 #[pyo3(signature = (dims, space, groups, sigma, value_sigma, seed, time_budget, swaps,
     energy_target, distance, within_slice, stratified_time, channel_weight, memory_limit,
-    progress))]
+    progress, importance))]
 #[allow(clippy::too_many_arguments)]
 pub fn generate_vectors<'py>(
     py: Python<'py>,
@@ -307,21 +307,43 @@ pub fn generate_vectors<'py>(
     channel_weight: Option<f64>,
     memory_limit: &Bound<'py, PyAny>,
     progress: Option<&Bound<'py, PyAny>>,
+    importance: Option<PyReadonlyArray2<'py, f32>>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
     guarded(|| {
         let limit = self::memory_limit(memory_limit)?;
-        let all = spaces();
-        let space = all
-            .iter()
-            .find(|s| s.name() == space)
-            .cloned()
-            .ok_or_else(|| {
-                let names: Vec<String> = all.iter().map(SampleSpace::name).collect();
-                value(format!(
-                    "space '{space}' is unknown; expected one of {}",
-                    names.join(", ")
-                ))
-            })?;
+        let space = match (space, importance) {
+            ("image", Some(lum)) => {
+                let [h, w] = [lum.shape()[0], lum.shape()[1]];
+                let lum = lum.as_array().iter().copied().collect::<Vec<f32>>();
+                SampleSpace::Image(
+                    ImportanceMap::new(w, h, &lum)
+                        .map_err(|e| value(format!("importance: {e}")))?,
+                )
+            }
+            ("image", None) => {
+                return Err(value(
+                    "space 'image' needs importance= (a 2-D array of luminance, rows y)",
+                ));
+            }
+            (_, Some(_)) => {
+                return Err(value(format!(
+                    "importance with space '{space}': only space 'image' reads it"
+                )));
+            }
+            (name, None) => {
+                let all = spaces();
+                all.iter()
+                    .find(|s| s.name() == name)
+                    .cloned()
+                    .ok_or_else(|| {
+                        let names: Vec<String> = all.iter().map(SampleSpace::name).collect();
+                        value(format!(
+                            "space '{name}' is unknown; expected one of {}, image",
+                            names.join(", ")
+                        ))
+                    })?
+            }
+        };
         let distance = [Distance::L1, Distance::L2, Distance::LInf, Distance::NegDot]
             .into_iter()
             .find(|d| d.name() == distance)

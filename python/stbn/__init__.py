@@ -37,7 +37,6 @@ __version__ = _stbn.__version__
 
 __all__ = [
     "Vectors",
-    "Experiment",
     "generate",
     "generate_vectors",
     "scores",
@@ -61,17 +60,6 @@ Vectors.__doc__ = """A vector mask and its optimization trace.
 values: float32 array of axes (..., z, y, x, c), components in [-1, 1].
 trace: dict of arrays "elapsed" (s), "swaps", "accepted", "energy" per checkpoint:
 the energy the optimizer reached against its run time."""
-
-Experiment = namedtuple("Experiment", ["report", "strips", "pictures"])
-Experiment.__doc__ = """A scene's run.
-
-report: report.json's content as a dict, number lists as numpy arrays (each noise's
-"frame", "mc" and "ema" error curves against frames among them).
-strips: {noise name: (h, w, 3) uint8 image} of the frame, MC and EMA columns and the
-error's DFT, as ``stbn experiment`` writes them.
-pictures: {name: (h, w, 3) uint8 image} of the scene's own figures."""
-
-
 
 def kinds() -> Tuple[list, list]:
     """The scalar kinds of :func:`generate` and the sample spaces of :func:`generate_vectors`."""
@@ -177,11 +165,13 @@ def generate_vectors(
     channel_weight: Optional[float] = None,
     memory_limit: Union[int, str] = "8GiB",
     progress: ProgressArg = None,
+    importance: Optional[Any] = None,
 ) -> Vectors:
     """Generate a vector mask by swap optimization, as ``stbn generate --kind SPACE``.
 
-    space: vec1, vec2, vec3, vec4 (uniform in [-1, 1]^d), circle, sphere or hemisphere
-        (cosine-weighted).
+    space: vec1, vec2, vec3, vec4 (uniform in [-1, 1]^d), circle, sphere, hemisphere
+        (cosine-weighted), or image: 2-D points with density proportional to ``importance``,
+        a 2-D array of luminance (rows y), as ``--kind image --importance IMAGE.png``.
     time_budget (seconds), swaps, energy_target: when to stop (the command line's defaults
         when none is given).
     Returns ``Vectors(values, trace)``: float32 values of axes (..., z, y, x, c) and the
@@ -189,6 +179,12 @@ def generate_vectors(
     :func:`generate`.
     """
     dims = dims_of(shape)
+    if importance is not None:
+        importance = np.ascontiguousarray(importance, dtype=np.float32)
+        if importance.ndim != 2:
+            raise ValueError(
+                f"importance of shape {importance.shape}: expected a 2-D array of luminance"
+            )
     values, trace = _stbn.generate_vectors(
         dims,
         space,
@@ -205,6 +201,7 @@ def generate_vectors(
         channel_weight,
         memory_limit,
         progress_callback(progress),
+        importance,
     )
     return Vectors(values, trace)
 
@@ -322,9 +319,13 @@ def experiment(
     opacity: Union[float, str] = 0.9,
     stratified_budget: float = 3.0,
     vector_budget: float = 2.0,
-) -> Experiment:
+) -> Dict[str, Any]:
     """Run one of the supplement's rendering experiments (see :func:`scenes`), as
-    ``stbn experiment SCENE`` does, and return its report.
+    ``stbn experiment SCENE`` does, and return its report: report.json's content as a dict,
+    number lists as numpy arrays (each noise's "frame", "mc" and "ema" error curves against
+    frames, "rmse" and "rmse_blurred", among them). Each noise also has its "strip", the
+    (h, w, 3) uint8 image of its frame, MC and EMA columns and the error's DFT that
+    ``stbn experiment`` writes as a PNG; "pictures" holds the scene's own figures.
 
     noises: names the command line accepts ("stbn", "white", "golden-mod:32", ...) or
         (name, array) pairs of your own masks (values as :func:`scores` reads them); the
@@ -359,4 +360,8 @@ def experiment(
         float(stratified_budget),
         float(vector_budget),
     )
-    return Experiment(with_arrays(json.loads(report)), strips, pictures)
+    out = with_arrays(json.loads(report))
+    for n in out["noises"]:
+        n["strip"] = strips[n["name"]]
+    out["pictures"] = pictures
+    return out

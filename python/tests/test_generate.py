@@ -61,6 +61,22 @@ def test_a_vector_kind_gives_the_command_lines_values(cli, tmp):
     assert v.values.tobytes() == b.tobytes()
 
 
+def test_an_importance_image_gives_the_command_lines_points(cli, tmp):
+    y, x = np.mgrid[0:16, 0:16]
+    lum = (255 * np.exp(-((x - 5) ** 2 + (y - 9) ** 2) / 30)).astype(np.uint8)
+    stbn.save(tmp / "img", lum, "png8", name="lum")
+    (png,) = (tmp / "img").glob("*.png")
+    v = stbn.generate_vectors((4, 8, 8), space="image", importance=lum, swaps=2000)
+    cli("generate", "--kind", "image", "--importance", png, "--size", "8x8x4", "--swaps", "2000",
+        "--format", "npy-f32", "--out", tmp / "cli", "--quiet", "--no-report")
+    b = npy_of(tmp / "cli")
+    assert v.values.shape == (4, 8, 8, 2)
+    assert v.values.tobytes() == b.tobytes()
+    # The points crowd where the image is bright: near x 5, y 9 of 16 (in [-1, 1]: -0.3, 0.2).
+    mean = v.values.reshape(-1, 2).mean(axis=0)
+    assert abs(mean[0] - (-0.3)) < 0.15 and abs(mean[1] - 0.2) < 0.15, mean
+
+
 def test_a_size_string_is_the_same_mask_as_its_numpy_shape():
     assert np.array_equal(stbn.generate("16x8x4"), stbn.generate((4, 8, 16)))
     assert stbn.generate("16x8x4").shape == (4, 8, 16)

@@ -18,7 +18,7 @@ def albedo():
 
 
 def test_an_experiment_reports_error_against_frames_as_arrays(albedo):
-    r = albedo.report
+    r = albedo
     assert r["scene"] == "albedo" and r["frames"] == 16
     names = [n["name"] for n in r["noises"]]
     assert names == ["white", "stbn"]
@@ -28,19 +28,19 @@ def test_an_experiment_reports_error_against_frames_as_arrays(albedo):
                 c = n[curve][key]
                 assert isinstance(c, np.ndarray) and c.shape == (16,), (curve, key)
                 assert np.all(np.isfinite(c)) and np.all(c >= 0)
-    assert set(albedo.strips) == {"white", "stbn"}
-    assert albedo.strips["stbn"].ndim == 3 and albedo.strips["stbn"].shape[2] == 3
+        assert n["strip"].dtype == np.uint8 and n["strip"].ndim == 3 and n["strip"].shape[2] == 3
+    assert isinstance(r["pictures"], dict)
 
 
 def test_blue_noise_converges_faster_than_white_in_the_albedo_scene(albedo):
     def last_ema(n):
         return n["ema"]["rmse_blurred"][-1]
 
-    white, blue = albedo.report["noises"]
+    white, blue = albedo["noises"]
     assert last_ema(blue) < last_ema(white)
 
 
 def test_an_array_of_ones_own_is_a_noise():
     mine = stbn.generate((16, 32, 32), seed=9)
     e = stbn.experiment("albedo", noises=[("mine", mine), "white"], size=32, frames=8, depth=16)
-    assert [n["name"] for n in e.report["noises"]] == ["mine", "white"]
+    assert [n["name"] for n in e["noises"]] == ["mine", "white"]

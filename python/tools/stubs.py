@@ -10,8 +10,6 @@ out = ['"""Type stubs of the stbn package (signatures of stbn/__init__.py)."""',
        "", "import numpy as np", "",
        "__version__: str", "",
        "class Vectors(NamedTuple):", "    values: np.ndarray", "    trace: Dict[str, np.ndarray]", "",
-       "class Experiment(NamedTuple):", "    report: Dict[str, Any]", "    strips: Dict[str, np.ndarray]",
-       "    pictures: Dict[str, np.ndarray]", "",
        "ProgressArg = Union[None, bool, Callable[[int, int, Optional[str]], Any]]", ""]
 for node in tree.body:
     if isinstance(node, ast.FunctionDef) and not node.name.startswith("_"):
