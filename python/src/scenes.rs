@@ -60,7 +60,7 @@ fn noise(item: &Bound<'_, PyAny>) -> PyResult<Noise> {
 /// Runs one scene; returns (report JSON, {noise name: strip}, {picture name: picture}).
 #[pyfunction]
 #[pyo3(signature = (scene, noises, width, height, frames, depth, seed, ema_alpha, blur_sigma,
-    first_frame, opacity, stratified_budget, vector_budget))]
+    first_frame, opacity, stratified_budget, vector_budget, vector_swaps))]
 #[allow(clippy::too_many_arguments)]
 pub fn experiment<'py>(
     py: Python<'py>,
@@ -77,6 +77,7 @@ pub fn experiment<'py>(
     opacity: Option<f64>,
     stratified_budget: f64,
     vector_budget: f64,
+    vector_swaps: Option<u64>,
 ) -> PyResult<(String, Bound<'py, PyDict>, Bound<'py, PyDict>)> {
     guarded(|| {
         let scene = find_scene(scene).map_err(|e| value(e.to_string()))?;
@@ -95,6 +96,9 @@ pub fn experiment<'py>(
             .vector_budget(secs("vector_budget", vector_budget)?);
         if let Some(k) = frames {
             b = b.frames(k);
+        }
+        if let Some(n) = vector_swaps {
+            b = b.vector_swaps(n);
         }
         let config = b.build().map_err(|e| value(e.to_string()))?;
         let noises: Vec<Noise> = match noises {

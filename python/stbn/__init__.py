@@ -319,6 +319,7 @@ def experiment(
     opacity: Union[float, str] = 0.9,
     stratified_budget: float = 3.0,
     vector_budget: float = 2.0,
+    vector_swaps: Optional[int] = None,
 ) -> Dict[str, Any]:
     """Run one of the supplement's rendering experiments (see :func:`scenes`), as
     ``stbn experiment SCENE`` does, and return its report: report.json's content as a dict,
@@ -332,6 +333,8 @@ def experiment(
         scene's own list when None.
     size: image side, or (width, height).
     opacity: transparency's alpha, or "gradient".
+    vector_swaps: swaps of the scene's own vector masks instead of ``vector_budget``
+        seconds (the same report on any machine).
     """
     w, h = (size, size) if isinstance(size, (int, np.integer)) else size
     if opacity == "gradient":
@@ -359,6 +362,7 @@ def experiment(
         alpha,
         float(stratified_budget),
         float(vector_budget),
+        None if vector_swaps is None else int(vector_swaps),
     )
     out = with_arrays(json.loads(report))
     for n in out["noises"]:

@@ -54,5 +54,5 @@ def load(path: Any, *, slice_height: Optional[int]=None, normalize: bool=False) 
 def save(out: Any, mask: Any, format: str='npy-u8', *, name: str='stbn', vector: bool=False, manifest: Optional[dict]=None) -> list:
     ...
 
-def experiment(scene: str, *, noises: Optional[Sequence[Union[str, Tuple[str, Any]]]]=None, size: Union[int, Tuple[int, int]]=256, frames: Optional[int]=None, depth: int=64, seed: int=0, ema_alpha: float=0.1, blur_sigma: float=1.0, first_frame: int=0, opacity: Union[float, str]=0.9, stratified_budget: float=3.0, vector_budget: float=2.0) -> Dict[str, Any]:
+def experiment(scene: str, *, noises: Optional[Sequence[Union[str, Tuple[str, Any]]]]=None, size: Union[int, Tuple[int, int]]=256, frames: Optional[int]=None, depth: int=64, seed: int=0, ema_alpha: float=0.1, blur_sigma: float=1.0, first_frame: int=0, opacity: Union[float, str]=0.9, stratified_budget: float=3.0, vector_budget: float=2.0, vector_swaps: Optional[int]=None) -> Dict[str, Any]:
     ...

@@ -44,3 +44,10 @@ def test_an_array_of_ones_own_is_a_noise():
     mine = stbn.generate((16, 32, 32), seed=9)
     e = stbn.experiment("albedo", noises=[("mine", mine), "white"], size=32, frames=8, depth=16)
     assert [n["name"] for n in e["noises"]] == ["mine", "white"]
+
+
+def test_vector_swaps_make_a_vector_noise_reproducible():
+    run = lambda: stbn.experiment("ao", noises=["hemisphere"], size=16, frames=4, depth=4,
+                                  vector_swaps=3000)
+    a, b = run(), run()
+    assert np.array_equal(a["noises"][0]["ema"]["rmse"], b["noises"][0]["ema"]["rmse"])

@@ -3,6 +3,7 @@
 use std::time::Duration;
 
 use stbn_analysis::GaussianBlur;
+use stbn_core::swap::SwapOptimizerBuilder;
 
 use crate::SceneError;
 
@@ -40,6 +41,9 @@ pub struct SceneConfig {
     pub stratified_budget: Duration,
     /// Swap-optimizer budget of vector noises that name none (`hemisphere`).
     pub vector_budget: Duration,
+    /// Swaps proposed for those noises instead of the budget: the same vectors on any
+    /// machine under any load (tests, reports to reproduce). `None`: the budget.
+    pub vector_swaps: Option<u64>,
     /// Side of the tile vector masks are baked at (at most the image's), tiled over the
     /// image as engines tile NVIDIA's 128×128 masks: a 256×256×64 vector mask would spend
     /// every budget below a minute on its initial energies.
@@ -55,6 +59,15 @@ pub const MAX_FRAMES: usize = 1 << 16;
 pub const MAX_SIDE: usize = 4096;
 
 impl SceneConfig {
+    /// `builder` stopped as vector noises that name no time stop: after
+    /// [`Self::vector_swaps`] swaps if set, else after [`Self::vector_budget`].
+    pub fn stop_vectors(&self, builder: SwapOptimizerBuilder) -> SwapOptimizerBuilder {
+        match self.vector_swaps {
+            Some(n) => builder.max_swaps(n),
+            None => builder.time_budget(self.vector_budget),
+        }
+    }
+
     /// Settings for a `width`×`height` image, every other value at its default.
     pub fn builder(width: usize, height: usize) -> SceneConfigBuilder {
         SceneConfigBuilder(SceneConfig {
@@ -69,6 +82,7 @@ impl SceneConfig {
             importance: None,
             stratified_budget: Duration::from_secs(3),
             vector_budget: Duration::from_secs(2),
+            vector_swaps: None,
             vector_tile: 64,
             bake_times: vec![
                 Duration::from_millis(500),
@@ -151,6 +165,12 @@ impl SceneConfigBuilder {
     /// Budget of vector noises that name none.
     pub fn vector_budget(mut self, t: Duration) -> Self {
         self.0.vector_budget = t;
+        self
+    }
+
+    /// Swaps of vector noises that name no time, instead of the budget.
+    pub fn vector_swaps(mut self, n: u64) -> Self {
+        self.0.vector_swaps = Some(n);
         self
     }
 

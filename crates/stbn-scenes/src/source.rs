@@ -283,15 +283,17 @@ impl NoiseCache {
                 (Data::Pairs { values, slices: d }, stbn_secs + secs)
             }
             NoiseKind::Hemisphere(ms) => {
-                let budget = ms.map_or(config.vector_budget, Duration::from_millis);
                 let (tw, th) = (config.vector_tile.min(w), config.vector_tile.min(h));
                 tile = (tw, th);
                 let (values, secs) = self.made_pairs(kind, (tw, th, d, seed), || {
-                    let out = SwapOptimizerBuilder::new(&[tw, th, d], SampleSpace::Hemisphere)
-                        .seed(seed)
-                        .time_budget(budget)
-                        .build()?
-                        .optimize(&mut Silent)?;
+                    let b =
+                        SwapOptimizerBuilder::new(&[tw, th, d], SampleSpace::Hemisphere).seed(seed);
+                    let out = match ms {
+                        Some(ms) => b.time_budget(Duration::from_millis(ms)),
+                        None => config.stop_vectors(b),
+                    }
+                    .build()?
+                    .optimize(&mut Silent)?;
                     Ok(out
                         .mask
                         .values()

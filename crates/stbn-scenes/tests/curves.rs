@@ -1,8 +1,6 @@
 //! The curves scene (fig. 15): vector masks by curve inversion against the swap optimizer's,
 //! and the source it reads them through.
 
-use std::time::Duration;
-
 use stbn_core::VectorMask;
 use stbn_scenes::scenes::curves::CurvesReport;
 use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, Source, find_scene, run_scene};
@@ -31,13 +29,18 @@ fn a_vector_source_refuses_other_channel_counts_and_values_outside_0_1() {
     );
 }
 
+/// Enough swaps for the figure's order on every score (about 2 s on the standard machine;
+/// 400 000 leave vec2's XY ratio, 0.336, above Hilbert's 0.321).
+const VEC2_SWAPS: u64 = 1_000_000;
+
 #[test]
 fn swap_optimized_vectors_beat_curve_inversion_and_hilbert_beats_morton() {
     let config = SceneConfig::builder(32, 32)
         .depth(16)
         .frames(16)
         .vector_tile(32)
-        .vector_budget(Duration::from_millis(1500))
+        // A swap count, not a time: the same vectors however loaded the machine is.
+        .vector_swaps(VEC2_SWAPS)
         .build()
         .unwrap();
     let noises = [Noise::Kind(NoiseKind::White), Noise::Kind(NoiseKind::Stbn)];

@@ -101,6 +101,10 @@ pub struct ExperimentArgs {
     /// Swap-optimizer budget of `hemisphere` without a time of its own.
     #[arg(long, default_value = "2s", value_parser = humantime::parse_duration)]
     pub vector_budget: Duration,
+    /// Swaps of those vector masks (and of curves' vec2) instead of --vector-budget: the
+    /// same vectors on any machine under any load.
+    #[arg(long)]
+    pub vector_swaps: Option<u64>,
     /// ao: bake times of its default hemisphere vector masks (the error-against-bake-time
     /// chart), e.g. 500ms,2s,10s,60s.
     #[arg(long, value_delimiter = ',', default_value = "500ms,2s,10s", value_parser = humantime::parse_duration)]
@@ -136,6 +140,9 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         .bake_times(args.bake_times.clone());
     if let Some(k) = args.frames {
         builder = builder.frames(k);
+    }
+    if let Some(n) = args.vector_swaps {
+        builder = builder.vector_swaps(n);
     }
     if let Some(map) = inputs::importance_map(&args.importance, width, height)? {
         builder = builder.importance(map);

@@ -158,9 +158,8 @@ fn vector_masks(config: &SceneConfig) -> Result<Vec<Made>, SceneError> {
         });
     }
     let start = Instant::now();
-    let swapped = SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2))
-        .seed(config.seed)
-        .time_budget(config.vector_budget)
+    let swapped = config
+        .stop_vectors(SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2)).seed(config.seed))
         .build()?
         .optimize(&mut Silent)?;
     out.push(Made {
