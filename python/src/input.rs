@@ -6,7 +6,7 @@
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use stbn_analysis::MaskView;
+use stbn_analysis::{MaskView, ScalarMask};
 use stbn_io::{LoadedMask, Samples};
 
 use crate::errors::value;
@@ -25,10 +25,7 @@ impl<'py> Input<'py> {
         if let Ok(a) = array.extract::<PyReadonlyArrayDyn<'py, f32>>() {
             check_shape(a.shape())?;
             let view = a.as_array();
-            match view.as_slice() {
-                Some(s) => check_unit(s.iter().copied(), a.shape())?,
-                None => check_unit(view.iter().copied(), a.shape())?,
-            }
+            check_unit(view.iter().copied(), a.shape())?;
             if view.is_standard_layout() {
                 return Ok(Input::Borrowed(a));
             }
@@ -75,6 +72,17 @@ impl<'py> Input<'py> {
             .values()
             .to_vec();
         Ok(Input::Owned { dims, values })
+    }
+
+    /// The values as a mask of their own (converted values are moved, not copied).
+    pub fn into_mask(self) -> Result<ScalarMask, stbn_core::CoreError> {
+        match self {
+            Input::Borrowed(a) => {
+                let dims = dims_of(a.shape());
+                ScalarMask::new(&dims, a.as_array().iter().copied().collect())
+            }
+            Input::Owned { dims, values } => ScalarMask::new(&dims, values),
+        }
     }
 
     /// The mask as the analyses see it.

@@ -7,7 +7,6 @@ use std::time::Duration;
 use numpy::{IntoPyArray, PyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use stbn_core::ScalarMask;
 use stbn_scenes::{
     Noise, NoiseCache, NoiseKind, Opacity, Picture, SCENES, SceneConfig, find_scene, run_scene,
 };
@@ -47,9 +46,8 @@ fn noise(item: &Bound<'_, PyAny>) -> PyResult<Noise> {
     let (name, array): (String, Bound<'_, PyAny>) = item
         .extract()
         .map_err(|_| value("noises: expected names such as 'stbn' or (name, array) pairs"))?;
-    let input = Input::new(&array)?;
-    let view = input.view();
-    let mask = ScalarMask::new(view.dims(), view.values().to_vec())
+    let mask = Input::new(&array)?
+        .into_mask()
         .map_err(|e| value(format!("noise '{name}': {e}")))?;
     Ok(Noise::Mask {
         name,
