@@ -9,8 +9,8 @@ use pyo3::types::PyDict;
 use stbn_core::baselines::BaselineKind;
 use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
 use stbn_core::{
-    AxisGroups, BaselineBuilder, Combine, Filter, FilterSpec, Ranks, ScalarMask, Truncation,
-    VoidAndClusterBuilder,
+    AxisGroups, BaselineBuilder, Combine, Filter, FilterSpec, RankDomain, Ranks, ScalarMask,
+    Truncation, VoidAndClusterBuilder,
 };
 use stbn_io::{SampleType, Samples};
 
@@ -215,16 +215,14 @@ pub fn generate<'py>(
                 }
                 let config = b.build().map_err(core)?;
                 if sample == SampleType::F32 {
-                    let levels = if per_slice {
-                        config.shape().slice_cells()
+                    let domain = if per_slice {
+                        RankDomain::PerSlice
                     } else {
-                        config.shape().cells()
+                        RankDomain::Global
                     };
-                    if levels >= stbn_core::F32_DISTINCT_LEVELS {
-                        return Err(value(format!(
-                            "dtype f32: a mask of {levels} levels has no distinct f32 values (rank + 0.5)/N (2^24 = 16777216 levels or more); expected a smaller mask, per_slice=True, or dtype='ranks'"
-                        )));
-                    }
+                    domain
+                        .check_f32(config.shape())
+                        .map_err(|e| value(format!("dtype f32: {e}")))?;
                 }
                 let ranks: Ranks = observed(py, progress, |obs| config.generate(obs))?;
                 let ranks = if per_slice { ranks.per_slice() } else { ranks };

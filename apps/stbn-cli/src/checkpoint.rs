@@ -7,9 +7,14 @@ use std::time::{Duration, Instant};
 use stbn_core::{Event, Flow, Observer, ResumeState};
 use stbn_io::RunCheckpoint;
 
-use crate::args::GenerateArgs;
 use crate::error::{CliError, output};
 use crate::progress::Bar;
+
+/// `--checkpoint FILE` and `--checkpoint-every`.
+pub struct Checkpointing {
+    pub path: PathBuf,
+    pub every: Duration,
+}
 
 /// Where a run starts: afresh from this process's command line, or from a checkpoint.
 pub enum Start {
@@ -46,9 +51,13 @@ struct Target {
 impl Saver {
     /// Checks that the checkpoint can be written (writing the first one, with no state, on a
     /// fresh run) before anything is generated.
-    pub fn new(args: &GenerateArgs, start: Start) -> Result<Self, CliError> {
-        let bar = Bar::new(args.output.quiet);
-        let Some(path) = args.checkpoint.checkpoint.clone() else {
+    pub fn new(
+        checkpoint: Option<&Checkpointing>,
+        quiet: bool,
+        start: Start,
+    ) -> Result<Self, CliError> {
+        let bar = Bar::new(quiet);
+        let Some(Checkpointing { path, every }) = checkpoint else {
             return Ok(Self {
                 bar,
                 to: None,
@@ -66,7 +75,7 @@ impl Saver {
                     args: argv.clone(),
                     state: None,
                 };
-                stbn_io::write_checkpoint(&path, &first).map_err(|e| {
+                stbn_io::write_checkpoint(path, &first).map_err(|e| {
                     CliError::Usage(format!("--checkpoint: {e}; expected a writable file"))
                 })?;
                 (cwd, argv, None)
@@ -75,8 +84,8 @@ impl Saver {
         Ok(Self {
             bar,
             to: Some(Target {
-                path,
-                every: args.checkpoint.checkpoint_every,
+                path: path.clone(),
+                every: *every,
                 last: Instant::now(),
                 cwd,
                 args: argv,

@@ -30,6 +30,11 @@ pub enum CoreError {
         /// Cells of the shape.
         cells: usize,
     },
+    /// Ranks with so many levels that their f32 values would not be distinct.
+    #[error(
+        "a mask of {0} levels has no distinct f32 values (rank + 0.5)/N (2^24 = 16777216 levels or more); expected fewer levels (a smaller mask or per-slice ranks) or exact u32 ranks (npy, bin-u32)"
+    )]
+    F32Levels(usize),
     /// A saved state does not belong to this configuration or is damaged.
     #[error("the checkpoint cannot continue this run: {0}")]
     Resume(String),

@@ -1,6 +1,6 @@
 //! Ranks produced by a generator, and their conversion to stored values.
 
-use crate::Shape;
+use crate::{CoreError, Shape};
 
 /// Whether ranks run over the whole volume or restart in each XY slice.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,6 +21,26 @@ pub struct Ranks {
 
 /// Levels from which `(rank + 0.5) / levels` in f32 maps neighbouring ranks to one value.
 pub const F32_DISTINCT_LEVELS: usize = 1 << 24;
+
+impl RankDomain {
+    /// How many ranks this domain has over `shape`: every cell, or one XY slice's cells.
+    pub fn levels(self, shape: &Shape) -> usize {
+        match self {
+            RankDomain::Global => shape.cells(),
+            RankDomain::PerSlice => shape.slice_cells(),
+        }
+    }
+
+    /// Refuses, before anything is generated, ranks over `shape` that f32 values
+    /// `(rank + 0.5) / levels` would not keep distinct (2^24 levels or more).
+    pub fn check_f32(self, shape: &Shape) -> Result<(), CoreError> {
+        let levels = self.levels(shape);
+        if levels >= F32_DISTINCT_LEVELS {
+            return Err(CoreError::F32Levels(levels));
+        }
+        Ok(())
+    }
+}
 
 impl Ranks {
     /// Wraps ranks; `ranks.len()` must equal the shape's cell count.
@@ -50,10 +70,7 @@ impl Ranks {
 
     /// Number of distinct ranks: N, or the cells of one slice.
     pub fn levels(&self) -> usize {
-        match self.domain {
-            RankDomain::Global => self.shape.cells(),
-            RankDomain::PerSlice => self.shape.slice_cells(),
-        }
+        self.domain.levels(&self.shape)
     }
 
     /// True if the ranks are a permutation of `0..levels` (in every slice, if per slice).
@@ -72,7 +89,7 @@ impl Ranks {
     /// values are more than one f32 step apart in [0.5, 1); from 2^24 on, neighbours round to
     /// the same float (use [`Self::to_f64`] or the ranks themselves).
     pub fn f32_distinct(&self) -> bool {
-        self.levels() < F32_DISTINCT_LEVELS
+        self.domain.check_f32(&self.shape).is_ok()
     }
 
     /// Values `(rank + 0.5) / levels` in (0, 1) in f64: distinct for every mask size.
@@ -152,5 +169,21 @@ mod tests {
             h[v as usize] += 1;
         }
         assert!(h.iter().all(|&c| c == 0 || c == 2));
+    }
+
+    #[test]
+    fn f32_ranks_are_refused_from_2_to_the_24_levels_in_their_domain() {
+        let below = Shape::new(&[4096, 4095]).unwrap();
+        let at = Shape::new(&[4096, 4096]).unwrap();
+        let frames = Shape::new(&[4096, 4095, 2]).unwrap();
+        assert_eq!(RankDomain::Global.check_f32(&below), Ok(()));
+        assert_eq!(
+            RankDomain::Global.check_f32(&at),
+            Err(CoreError::F32Levels(1 << 24))
+        );
+        // Two frames of just under 2^24 cells: too many levels globally, fine per slice.
+        assert!(RankDomain::Global.check_f32(&frames).is_err());
+        assert_eq!(RankDomain::PerSlice.check_f32(&frames), Ok(()));
+        assert_eq!(RankDomain::PerSlice.levels(&frames), 4096 * 4095);
     }
 }

@@ -19,14 +19,11 @@ pub fn write_ranks(
     ranks: &Ranks,
     format: Format,
 ) -> Result<Vec<String>, IoError> {
-    if format.sample == crate::SampleType::F32 && !ranks.f32_distinct() {
-        return Err(IoError::format(
-            dir,
-            format!(
-                "a mask of {} levels has no distinct f32 values (rank + 0.5)/N from 2^24 levels on; write exact u32 ranks instead (npy, bin-u32)",
-                ranks.levels()
-            ),
-        ));
+    if format.sample == crate::SampleType::F32 {
+        ranks
+            .domain()
+            .check_f32(ranks.shape())
+            .map_err(|e| IoError::format(dir, e.to_string()))?;
     }
     let mask = LoadedMask::scalar(
         ranks.shape().dims().to_vec(),

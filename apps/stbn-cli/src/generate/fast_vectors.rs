@@ -2,19 +2,12 @@
 //! that lower FAST's vector loss, from the swap optimizer's initial values.
 
 use std::fmt::Write as _;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-use stbn_core::swap::SwapOptimizerBuilder;
-use stbn_core::vac::{PolishBudget, ValueDistance};
-use stbn_core::{Event, FilterSpec, Flow, Observer, VectorMask, VoidAndClusterBuilder};
-use stbn_io::Content;
+use stbn_core::{Event, Flow, Observer, VectorMask};
 
-use super::output::output_format;
-use crate::args::GenerateArgs;
+use super::plan::{FastVectors, Output};
 use crate::error::{CliError, output};
-
-/// Default polish of vector masks.
-const DEFAULT_POLISH: Duration = Duration::from_secs(10);
 
 /// Collects (elapsed, proposed, accepted, ΔL) checkpoints.
 struct Trace(String);
@@ -38,69 +31,33 @@ impl Observer for Trace {
     }
 }
 
-pub fn run(args: &GenerateArgs) -> Result<(), CliError> {
-    let space = args.fast.space.expect("called for vector spaces").space();
-    let dims = args.size.dims().to_vec();
-    let spec = FilterSpec {
-        spatial: args.fast.filter_xy,
-        temporal: args.fast.filter_z,
-        combine: args.fast.combine,
-    };
-    let config = VoidAndClusterBuilder::new(&dims)
-        .filter(spec)
-        .seed(args.seed)
-        .build()?;
-    let init = SwapOptimizerBuilder::new(&dims, space.clone())
-        .seed(args.seed)
-        .max_swaps(0)
-        .build()?;
-    let format = output_format(args, Content::Vectors(space.dim()))?;
-    let budget = PolishBudget {
-        swaps: args.swap.swaps,
-        time: args
-            .swap
-            .swaps
-            .is_none()
-            .then(|| args.fast.polish.unwrap_or(DEFAULT_POLISH)),
-        seed: args.seed,
-        ..PolishBudget::default()
-    };
+pub fn run(job: &FastVectors, out: &Output) -> Result<(), CliError> {
+    let (config, space) = (&job.config, job.init.space());
+    let spec = config.filter().expect("a filter-adapted configuration");
+    let dims = config.shape().dims();
     let start = Instant::now();
-    let mask = VectorMask::new(&dims, space.dim(), init.initial_values())?;
-    let distance = if space.is_unit() {
-        ValueDistance::Arc
-    } else {
-        ValueDistance::Euclidean
-    };
+    let mask = VectorMask::new(dims, space.dim(), job.init.initial_values())?;
     let mut trace = Trace(String::from("elapsed_s,swaps,accepted,loss_change\n"));
-    let out = config.polish_vectors(mask, distance, &budget, &mut trace)?;
+    let polished = config.polish_vectors(mask, job.distance, &job.budget, &mut trace)?;
     let secs = start.elapsed().as_secs_f64();
     outln!(
         "generated {} {} for filter {} x {} ({:?}) in {secs:.3} s: {} swaps proposed, {} accepted, ΔL {:.6e}",
-        dims.iter()
-            .map(ToString::to_string)
-            .collect::<Vec<_>>()
-            .join("x"),
+        config.shape().size_string(),
         space.name(),
         spec.spatial,
         spec.temporal,
         spec.combine,
-        out.proposed,
-        out.accepted,
-        out.loss_change
+        polished.proposed,
+        polished.accepted,
+        polished.loss_change
     );
-    if let Some(path) = &args.swap.trace {
+    if let Some(path) = &out.trace {
         stbn_io::write_bytes_atomic(path, trace.0.as_bytes()).map_err(output)?;
     }
-    let what = super::vector::Written {
-        space: &space,
-        groups: config.groups().to_string(),
-        sigma: Vec::new(),
-        algorithm: format!(
-            "filter-adapted swaps (FAST's vector loss, {distance:?} distance), filter {} x {} ({:?}), {} swaps proposed, {} accepted",
-            spec.spatial, spec.temporal, spec.combine, out.proposed, out.accepted
-        ),
-        secs,
-    };
-    super::vector::write(args, &out.mask, format, &what)
+    let run = format!(
+        ", {} swaps proposed, {} accepted",
+        polished.proposed, polished.accepted
+    );
+    let groups = config.groups().to_string();
+    super::vector::write(out, &polished.mask, space, &groups, &run, secs)
 }

@@ -3,13 +3,14 @@
 //! time), optionally written to `--trace`.
 
 use std::fmt::Write as _;
+use std::path::Path;
 use std::time::Instant;
 
 use stbn_analysis::{ScalarMask, TemporalParams, fast_temporal_metric};
 use stbn_core::vac::PolishBudget;
 use stbn_core::{Ranks, Silent, VoidAndCluster};
 
-use crate::args::GenerateArgs;
+use super::plan::Polish;
 use crate::error::{CliError, output};
 
 /// Segments the polish is measured at.
@@ -23,10 +24,15 @@ fn metric(ranks: &Ranks) -> Option<f64> {
         .map(|c| c.score())
 }
 
-/// Polishes `ranks` for `args.fast.polish` (or `args.swap.swaps` proposals), printing and tracing
+/// Polishes `ranks` for `polish.time` (or `polish.swaps` proposals), printing and tracing
 /// (seconds, proposals, accepted, ΔL, FAST metric) after each segment.
-pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result<Ranks, CliError> {
-    let total = args.fast.polish.unwrap_or_default();
+pub fn run(
+    config: &VoidAndCluster,
+    ranks: Ranks,
+    polish: &Polish,
+    trace: Option<&Path>,
+) -> Result<Ranks, CliError> {
+    let total = polish.time;
     let start = Instant::now();
     let mut ranks = ranks;
     let mut csv = String::from("elapsed_s,swaps,accepted,loss_change,fast_metric\n");
@@ -44,9 +50,9 @@ pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result
     let (mut swaps, mut accepted, mut change) = (0u64, 0u64, 0i64);
     for k in 0..SEGMENTS {
         let budget = PolishBudget {
-            swaps: args.swap.swaps.map(|s| s / u64::from(SEGMENTS)),
-            time: (args.swap.swaps.is_none()).then(|| total / SEGMENTS),
-            seed: args.seed.wrapping_add(u64::from(k)),
+            swaps: polish.swaps.map(|s| s / u64::from(SEGMENTS)),
+            time: polish.swaps.is_none().then(|| total / SEGMENTS),
+            seed: polish.seed.wrapping_add(u64::from(k)),
             ..PolishBudget::default()
         };
         let out = config.polish(ranks, &budget, &mut Silent)?;
@@ -66,7 +72,7 @@ pub fn run(config: &VoidAndCluster, ranks: Ranks, args: &GenerateArgs) -> Result
             m.map_or("-".into(), |m| format!("{m:.5}"))
         );
     }
-    if let Some(path) = &args.swap.trace {
+    if let Some(path) = trace {
         stbn_io::write_bytes_atomic(path, csv.as_bytes()).map_err(output)?;
         outln!("wrote the polish trace to {}", path.display());
     }
