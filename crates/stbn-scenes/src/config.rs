@@ -39,6 +39,9 @@ pub struct SceneConfig {
     pub importance: Option<Vec<f32>>,
     /// Swap-optimizer budget of the stratified-over-time noise.
     pub stratified_budget: Duration,
+    /// Swaps proposed for the stratified-over-time noise instead of its budget: the same
+    /// mask on any machine under any load. `None`: the budget.
+    pub stratified_swaps: Option<u64>,
     /// Swap-optimizer budget of vector noises that name none (`hemisphere`).
     pub vector_budget: Duration,
     /// Swaps proposed for those noises instead of the budget: the same vectors on any
@@ -59,6 +62,15 @@ pub const MAX_FRAMES: usize = 1 << 16;
 pub const MAX_SIDE: usize = 4096;
 
 impl SceneConfig {
+    /// `builder` stopped as the stratified-over-time noise stops: after
+    /// [`Self::stratified_swaps`] swaps if set, else after [`Self::stratified_budget`].
+    pub fn stop_stratified(&self, builder: SwapOptimizerBuilder) -> SwapOptimizerBuilder {
+        match self.stratified_swaps {
+            Some(n) => builder.max_swaps(n),
+            None => builder.time_budget(self.stratified_budget),
+        }
+    }
+
     /// `builder` stopped as vector noises that name no time stop: after
     /// [`Self::vector_swaps`] swaps if set, else after [`Self::vector_budget`].
     pub fn stop_vectors(&self, builder: SwapOptimizerBuilder) -> SwapOptimizerBuilder {
@@ -81,6 +93,7 @@ impl SceneConfig {
             opacity: Opacity::Constant(0.9),
             importance: None,
             stratified_budget: Duration::from_secs(3),
+            stratified_swaps: None,
             vector_budget: Duration::from_secs(2),
             vector_swaps: None,
             vector_tile: 64,
@@ -159,6 +172,12 @@ impl SceneConfigBuilder {
     /// Budget of the stratified-over-time noise's swap optimizer.
     pub fn stratified_budget(mut self, t: Duration) -> Self {
         self.0.stratified_budget = t;
+        self
+    }
+
+    /// Swaps of the stratified-over-time noise, instead of its budget.
+    pub fn stratified_swaps(mut self, n: u64) -> Self {
+        self.0.stratified_swaps = Some(n);
         self
     }
 

@@ -307,12 +307,12 @@ impl NoiseCache {
                 (Data::Pairs { values, slices: d }, secs)
             }
             NoiseKind::Stratified => {
-                let budget = config.stratified_budget;
                 let (m, secs) = self.made(kind, w, h, d, seed, || {
-                    let out = SwapOptimizerBuilder::new(&[w, h, d], SampleSpace::Uniform(1))
+                    let builder = SwapOptimizerBuilder::new(&[w, h, d], SampleSpace::Uniform(1))
                         .stratified_time(true)
-                        .seed(seed)
-                        .time_budget(budget)
+                        .seed(seed);
+                    let out = config
+                        .stop_stratified(builder)
                         .build()?
                         .optimize(&mut Silent)?;
                     Ok(out.mask.channel(0))

@@ -1,12 +1,15 @@
 //! The supplement's claims at a small size (64×64, masks 32 deep, 32 frames), asserted where
 //! they hold here; docs/results.md has the full-size figures and the claims that do not hold.
 
-use std::time::Duration;
-
 use stbn_scenes::{
     Noise, NoiseCache, NoiseKind, PointsReport, Scene, SceneConfig, SceneReport, StrobeReport,
     find_scene, run_scene,
 };
+
+/// Swaps of the stratified-over-time mask: about what 1 s proposes on a quiet 2-core machine,
+/// as a count so the mask is the same under any load (the claim holds from 100 000 to
+/// 2 000 000 here).
+const STRATIFIED_SWAPS: u64 = 1_000_000;
 
 /// The registered scene named `name`.
 fn scene(name: &str) -> &'static dyn Scene {
@@ -22,7 +25,7 @@ fn run(
     let config = SceneConfig::builder(64, 64)
         .depth(32)
         .frames(frames)
-        .stratified_budget(Duration::from_secs(1))
+        .stratified_swaps(STRATIFIED_SWAPS)
         .build()
         .unwrap();
     let noises: Vec<Noise> = kinds.iter().map(|&k| Noise::Kind(k)).collect();

@@ -92,4 +92,23 @@ mod stratified {
             assert_eq!(bins, (0..8).collect::<Vec<_>>(), "pixel {p}");
         }
     }
+
+    #[test]
+    fn a_swap_count_gives_the_same_stratified_mask_every_run() {
+        let volume = |swaps: u64| {
+            let config = SceneConfig::builder(16, 16)
+                .depth(8)
+                .stratified_swaps(swaps)
+                .build()
+                .unwrap();
+            NoiseCache::default()
+                .source(&Noise::Kind(NoiseKind::Stratified), &config)
+                .unwrap()
+                .volume(0, 8)
+                .values()
+                .to_vec()
+        };
+        assert_eq!(volume(20_000), volume(20_000));
+        assert_ne!(volume(20_000), volume(0), "the swaps changed nothing");
+    }
 }
