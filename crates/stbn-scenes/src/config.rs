@@ -56,6 +56,18 @@ pub struct SceneConfig {
     pub bake_times: Vec<Duration>,
 }
 
+/// `builder` stopped after `swaps` swaps if given, else after `budget`.
+fn stop(
+    builder: SwapOptimizerBuilder,
+    swaps: Option<u64>,
+    budget: Duration,
+) -> SwapOptimizerBuilder {
+    match swaps {
+        Some(n) => builder.max_swaps(n),
+        None => builder.time_budget(budget),
+    }
+}
+
 /// Most frames a run renders.
 pub const MAX_FRAMES: usize = 1 << 16;
 /// Largest image side.
@@ -65,19 +77,13 @@ impl SceneConfig {
     /// `builder` stopped as the stratified-over-time noise stops: after
     /// [`Self::stratified_swaps`] swaps if set, else after [`Self::stratified_budget`].
     pub fn stop_stratified(&self, builder: SwapOptimizerBuilder) -> SwapOptimizerBuilder {
-        match self.stratified_swaps {
-            Some(n) => builder.max_swaps(n),
-            None => builder.time_budget(self.stratified_budget),
-        }
+        stop(builder, self.stratified_swaps, self.stratified_budget)
     }
 
     /// `builder` stopped as vector noises that name no time stop: after
     /// [`Self::vector_swaps`] swaps if set, else after [`Self::vector_budget`].
     pub fn stop_vectors(&self, builder: SwapOptimizerBuilder) -> SwapOptimizerBuilder {
-        match self.vector_swaps {
-            Some(n) => builder.max_swaps(n),
-            None => builder.time_budget(self.vector_budget),
-        }
+        stop(builder, self.vector_swaps, self.vector_budget)
     }
 
     /// Settings for a `width`×`height` image, every other value at its default.

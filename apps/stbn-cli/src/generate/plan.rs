@@ -239,7 +239,7 @@ fn scalar(args: &GenerateArgs) -> Result<Resolved, CliError> {
         format,
         vec![],
     );
-    let manifest = provenance::scalar(base, &config, domain(args), args.fast.polish);
+    let manifest = provenance::scalar(base, &config, domain(args), polish.as_ref().map(|p| p.time));
     let job = Scalar {
         config,
         domain: domain(args),

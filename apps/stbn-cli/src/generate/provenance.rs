@@ -18,7 +18,7 @@ pub fn kernel(config: &VoidAndCluster) -> String {
     }
 }
 
-/// Scalar void and cluster, with the polish a filter-adapted mask gets.
+/// Scalar void and cluster, with the polish (if any) a filter-adapted mask gets.
 pub fn scalar(
     base: Manifest,
     config: &VoidAndCluster,
@@ -29,10 +29,7 @@ pub fn scalar(
         Some(_) => format!(
             "filter-adapted void-and-cluster ({}; FAST's loss), fixed-point energies{}",
             kernel(config),
-            match polish {
-                Some(d) if !d.is_zero() => format!(", swap polish {d:?}"),
-                _ => String::new(),
-            }
+            polish.map_or(String::new(), |d| format!(", swap polish {d:?}"))
         ),
         None => "void-and-cluster, eq. 1 unnormalized, fixed-point energies".into(),
     };
