@@ -132,6 +132,10 @@ const BAD: &[(&[&str], &str)] = &[
         "[possible values: l1, l2, linf, negdot]",
     ),
     (
+        &["--kind", "vec2", "--init", "sobol"],
+        "[possible values: stratified, stbn, stbn-channels, stbn-shifted]",
+    ),
+    (
         &["--kind", "vec2", "--format", "bin-u32"],
         "format bin-u32 cannot store vectors",
     ),

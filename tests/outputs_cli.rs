@@ -1,5 +1,6 @@
 //! What `stbn` promises about its outputs: float inputs range-checked (or normalized), the
-//! same bytes on any number of threads, and no partial output when a run is interrupted.
+//! same bytes on any number of threads and on every SIMD path, and no partial output when a
+//! run is interrupted.
 
 mod common;
 
@@ -179,5 +180,50 @@ fn an_interrupted_generate_or_convert_leaves_nothing_behind() {
         after.iter().all(|f| !f.contains("stbn-partial")),
         "{after:?}"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_simd_path_gives_the_same_bytes_and_an_unknown_one_is_refused() {
+    let dir = temp("simd");
+    let run = |simd: &str, kind: &str, out: &str| {
+        let format = if kind == "stbn" { "npy" } else { "npy-f32" };
+        std::process::Command::new(env!("CARGO_BIN_EXE_stbn"))
+            .args([
+                "generate", "--kind", kind, "--size", "24x16x4", "--swaps", "4000",
+            ])
+            .args(["--format", format, "--no-report", "--out", out])
+            .env("STBN_SIMD", simd)
+            .current_dir(&dir)
+            .output()
+            .expect("stbn runs")
+    };
+    for kind in ["stbn", "vec2", "hemisphere"] {
+        let text = ok(&run("portable", kind, "portable"));
+        ok(&run("avx2", kind, "avx2"));
+        ok(&run("avx512", kind, "widest"));
+        let files = outputs(&dir.join("portable"));
+        for other in ["avx2", "widest"] {
+            let theirs = outputs(&dir.join(other));
+            assert!(files == theirs, "{kind}: portable against {other}");
+        }
+        if kind != "stbn" {
+            // The vector kinds say how their time went, and which start they took.
+            assert!(text.contains("time: start-up"), "{text}");
+            assert!(text.contains("start, energies"), "{text}");
+        }
+        for d in ["portable", "avx2", "widest"] {
+            std::fs::remove_dir_all(dir.join(d)).unwrap();
+        }
+    }
+    let o = run("sse9", "stbn", "never");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("STBN_SIMD=\"sse9\"; expected portable, avx2 or avx512"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(!dir.join("never").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -14,6 +14,7 @@ use stbn_core::{Silent, VoidAndClusterBuilder};
 static ALLOC: CountingAlloc = CountingAlloc;
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let dims = [128, 128, 64];
     let ranks = VoidAndClusterBuilder::new(&dims)
         .build()

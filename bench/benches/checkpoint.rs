@@ -64,6 +64,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let args: Vec<String> = std::env::args().collect();
     let every = args
         .iter()

@@ -10,6 +10,7 @@ use stbn_core::Silent;
 use stbn_core::swap::{Init, SampleSpace, SwapOptimizerBuilder};
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let args: Vec<String> = std::env::args().collect();
     let most: u64 = args
         .iter()

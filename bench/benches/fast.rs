@@ -27,6 +27,7 @@ fn row(name: &str, secs: Option<f64>, mask: &ScalarMask) {
 }
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let dims = [128, 128, 64];
     println!(
         "128x128x64, seed 0, 8-bit values; FAST metric ratio against FAST's published 0.00383"

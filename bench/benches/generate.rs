@@ -9,6 +9,7 @@ use stbn_core::{AxisGroups, Silent, VoidAndClusterBuilder};
 static ALLOC: CountingAlloc = CountingAlloc;
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let filter: Vec<String> = std::env::args()
         .skip(1)
         .filter(|a| !a.starts_with('-'))

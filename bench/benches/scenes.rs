@@ -45,6 +45,7 @@ fn quality(r: &SceneReport, mc: Option<usize>) -> (f64, f64, String) {
 }
 
 fn main() {
+    println!("{}", stbn_bench::machine());
     let config = SceneConfig::builder(256, 256).build().unwrap();
     let mut cache = NoiseCache::default();
     println!(

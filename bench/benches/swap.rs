@@ -1,6 +1,7 @@
-//! Error against run time of the vec2 swap optimizer: for each time budget, the
-//! swaps done, the energy, and the half-space and per-channel quality scores, run over 64
-//! frames. `cargo bench --manifest-path bench/Cargo.toml --bench swap [64x64x16|128x128x64]`
+//! Error against run time of the swap optimizer (vec2, and hemisphere at 256×256×64): for
+//! each time budget, the start it took and its time, the swaps done, the energy, and the
+//! half-space and per-channel quality scores, run over 64 frames.
+//! `cargo bench --manifest-path bench/Cargo.toml --bench swap [64x64x16|128x128x64|hemisphere]`
 //! Writes the plot to docs/swap-quality-vs-time.png (not with `STBN_BENCH_NO_PLOT` set).
 
 use std::time::Duration;
@@ -13,71 +14,133 @@ use stbn_analysis::{
 use stbn_core::Silent;
 use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
 
+/// One row group: a shape, a sample space, λ (None: the space's default), the budgets.
+struct Case {
+    dims: [usize; 3],
+    space: SampleSpace,
+    lambda: Option<f64>,
+    budgets: &'static [f64],
+}
+
 fn main() {
     let filter: Vec<String> = std::env::args()
         .skip(1)
         .filter(|a| !a.starts_with('-'))
         .collect();
-    let budgets = [0.3, 1.0, 2.0, 3.0, 10.0];
+    let small: &[f64] = &[0.3, 1.0, 2.0, 3.0, 10.0];
+    let large: &[f64] = &[0.25, 0.5, 1.0, 2.0, 4.0, 10.0];
+    let vec2 = SampleSpace::Uniform(2);
+    let cases = [
+        Case {
+            dims: [64, 64, 16],
+            space: vec2.clone(),
+            lambda: Some(0.0),
+            budgets: small,
+        },
+        Case {
+            dims: [64, 64, 16],
+            space: vec2.clone(),
+            lambda: Some(0.08),
+            budgets: small,
+        },
+        Case {
+            dims: [128, 128, 64],
+            space: vec2.clone(),
+            lambda: Some(0.0),
+            budgets: large,
+        },
+        Case {
+            dims: [128, 128, 64],
+            space: vec2.clone(),
+            lambda: Some(0.08),
+            budgets: large,
+        },
+        Case {
+            dims: [256, 256, 64],
+            space: SampleSpace::Hemisphere,
+            lambda: None,
+            budgets: large,
+        },
+    ];
     let mut series = Vec::new();
+    println!("{}", stbn_bench::machine());
     println!(
-        "| size | channel weight | budget s | swaps | accepted | energy | half-space FAST | worst channel FAST | worst channel XY LF | worst channel Z LF | NVIDIA's four met |"
+        "| size | space | channel weight | budget s | start | start-up s (values + energies) | swaps | accepted | energy | half-space FAST | worst channel FAST | worst channel XY LF | worst channel Z LF | NVIDIA's four met |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for dims in [[64usize, 64, 16], [128, 128, 64]] {
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for case in &cases {
+        let dims = case.dims;
         let size = format!("{}x{}x{}", dims[0], dims[1], dims[2]);
-        if !filter.is_empty() && !filter.iter().any(|f| size.contains(f.as_str())) {
+        let name = case.space.name();
+        if !filter.is_empty()
+            && !filter
+                .iter()
+                .any(|f| size.contains(f.as_str()) || name == *f)
+        {
             continue;
         }
-        for lambda in [0.0, 0.08] {
-            let mut pts = Vec::new();
-            for &b in &budgets {
-                let out = SwapOptimizerBuilder::new(&dims, SampleSpace::Uniform(2))
-                    .seed(0)
-                    .channel_weight(lambda)
-                    .time_budget(Duration::from_secs_f64(b))
-                    .build()
-                    .unwrap()
-                    .optimize(&mut Silent)
-                    .unwrap();
-                let last = out.trace.last().unwrap();
-                let p = TemporalParams::default();
-                let hs = halfspace_temporal_metric(&out.mask, false, &p)
-                    .unwrap()
-                    .score();
-                // The worst of the two channels on each scalar measure.
-                let (mut cf, mut xy, mut z) = (0f64, 0f64, 0f64);
-                for c in 0..2 {
+        let mut pts = Vec::new();
+        let mut lambda = 0.0;
+        for &b in case.budgets {
+            let mut builder = SwapOptimizerBuilder::new(&dims, case.space.clone())
+                .seed(0)
+                .time_budget(Duration::from_secs_f64(b));
+            if let Some(l) = case.lambda {
+                builder = builder.channel_weight(l);
+            }
+            let opt = builder.build().unwrap();
+            lambda = opt.channel_weight();
+            let out = opt.optimize(&mut Silent).unwrap();
+            let last = out.trace.last().unwrap();
+            let p = TemporalParams::default();
+            let unit = case.space.is_unit();
+            let hs = halfspace_temporal_metric(&out.mask, unit, &p)
+                .unwrap()
+                .score();
+            // The worst channel on each scalar measure (vecN, whose channels are used alone).
+            let (mut cf, mut xy, mut z) = (0f64, 0f64, 0f64);
+            if !unit {
+                for c in 0..case.space.dim() {
                     let ch = out.mask.channel(c).quantized_u8();
                     cf = cf.max(fast_temporal_metric(&ch, &p).unwrap().score());
                     xy = xy.max(xy_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
                     z = z.max(z_low_frequency_ratio(&ch).unwrap_or(f64::NAN));
                 }
-                // NVIDIA's vec2 64x64x16 result: 0.0103, 0.0099, 0.059, 0.20.
-                let met = hs <= 0.0103 && cf <= 0.0099 && xy <= 0.059 && z <= 0.20;
-                println!(
-                    "| {size} | {lambda} | {b} | {} | {} | {:.5e} | {hs:.5} | {cf:.5} | {xy:.4} | {z:.4} | {} |",
-                    last.proposed,
-                    last.accepted,
-                    last.energy,
-                    if met { "yes" } else { "no" }
-                );
-                pts.push((last.elapsed.as_secs_f64(), hs));
             }
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
-            series.push(Series::new(
-                format!("vec2 {size}, channel weight {lambda}"),
-                &x,
-                &y,
-            ));
+            let channels = if unit {
+                "— | — | —".to_string()
+            } else {
+                format!("{cf:.5} | {xy:.4} | {z:.4}")
+            };
+            // NVIDIA's vec2 64x64x16 result: 0.0103, 0.0099, 0.059, 0.20.
+            let met = !unit && hs <= 0.0103 && cf <= 0.0099 && xy <= 0.059 && z <= 0.20;
+            let s = out.startup;
+            println!(
+                "| {size} | {name} | {lambda} | {b} | {} | {:.3} ({:.3} + {:.3}) | {} | {} | {:.5e} | {hs:.5} | {channels} | {} |",
+                s.init.map_or("resumed", |i| i.name()),
+                (s.values + s.energies).as_secs_f64(),
+                s.values.as_secs_f64(),
+                s.energies.as_secs_f64(),
+                last.proposed,
+                last.accepted,
+                last.energy,
+                if met { "yes" } else { "no" }
+            );
+            pts.push((last.elapsed.as_secs_f64(), hs));
         }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (x, y): (Vec<f64>, Vec<f64>) = pts.into_iter().unzip();
+        series.push(Series::new(
+            format!("{name} {size}, channel weight {lambda}"),
+            &x,
+            &y,
+        ));
     }
     // bench/compare.py runs two versions: neither writes the plot.
     if !series.is_empty() && std::env::var_os("STBN_BENCH_NO_PLOT").is_none() {
         let img = plot::lines(&LinePlot {
-            title: "vec2 swap optimizer: half-space temporal metric against run time".into(),
-            x_label: "seconds (initial STBN channels included)".into(),
+            title: "swap optimizer: half-space temporal metric against run time".into(),
+            x_label: "seconds (start-up included)".into(),
             y_label: "half-space FAST metric (last 32 of 64 frames)".into(),
             log_x: true,
             log_y: false,

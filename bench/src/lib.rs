@@ -58,3 +58,21 @@ pub fn measure<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, usize, T) {
     let peak = PEAK.load(Ordering::Relaxed).saturating_sub(base);
     (times[times.len() / 2], peak, last.expect("runs > 0"))
 }
+
+/// The CPU model and the SIMD path the generators take, for the line above every table.
+pub fn machine() -> String {
+    let model = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!(
+        "CPU: {model}, {threads} threads, SIMD path {}",
+        stbn_core::cpu::simd_path()
+    )
+}

@@ -182,6 +182,10 @@ pub struct SwapArgs {
     /// Value distance.
     #[arg(long, value_enum, ignore_case = true, default_value = "l2")]
     pub distance: DistanceArg,
+    /// Where the values start [default: stbn-channels for vecN, stbn for circle and
+    /// hemisphere, else stratified]; a time budget too short for it takes a cheaper one.
+    #[arg(long, value_enum, ignore_case = true)]
+    pub init: Option<InitArg>,
     /// Swap only within each slice.
     #[arg(long)]
     pub within_slice: bool,
@@ -191,6 +195,32 @@ pub struct SwapArgs {
     /// Kind image: the gray PNG whose luminance is the density of the 2-D points.
     #[arg(long)]
     pub importance: Option<PathBuf>,
+}
+
+/// Starts of the swap optimizer's values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum InitArg {
+    /// Stratified per slice, in random order (NVIDIA's start).
+    Stratified,
+    /// One scalar STBN mask through the sample space's curve.
+    Stbn,
+    /// One scalar STBN mask per component (vecN).
+    StbnChannels,
+    /// One scalar STBN mask, moved around the torus for each further component (vecN).
+    StbnShifted,
+}
+
+impl InitArg {
+    /// The optimizer's start.
+    pub fn init(self) -> stbn_core::swap::Init {
+        use stbn_core::swap::Init;
+        match self {
+            InitArg::Stratified => Init::Stratified,
+            InitArg::Stbn => Init::Stbn,
+            InitArg::StbnChannels => Init::StbnChannels,
+            InitArg::StbnShifted => Init::StbnShifted,
+        }
+    }
 }
 
 /// Value distances of the swap optimizer.

@@ -307,6 +307,9 @@ fn vectors(args: &GenerateArgs, space: SampleSpace) -> Result<Resolved, CliError
     if let Some(w) = args.swap.channel_weight {
         b = b.channel_weight(w);
     }
+    if let Some(i) = args.swap.init {
+        b = b.init(i.init());
+    }
     if let Some(t) = &args.swap.time_budget {
         b = b.time_budget(*t);
     }

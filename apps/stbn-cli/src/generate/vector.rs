@@ -67,31 +67,63 @@ pub fn run(
             path.display()
         );
     }
+    let startup = outcome.startup;
     let run = format!(
-        ", {} swaps proposed, {} accepted{}",
+        ", {} swaps proposed, {} accepted{}{}",
         last.proposed,
         last.accepted,
+        startup
+            .init
+            .map_or(String::new(), |i| format!(", {} start", i.name())),
         if job.stratified_time {
             ", stratified over time"
         } else {
             ""
         }
     );
-    write(
-        out,
-        &outcome.mask,
-        opt.space(),
-        &opt.groups().to_string(),
-        &run,
-        secs,
-    )?;
+    let writing = Instant::now();
+    let (mask, space) = (&outcome.mask, opt.space());
+    save(out, mask, space, &opt.groups().to_string(), &run, secs)?;
+    let swaps = last
+        .elapsed
+        .saturating_sub(startup.values + startup.energies);
+    outln!(
+        "time: start-up {:.3} s (initial values {:.3} s{}, energies {:.3} s), swaps {:.3} s, write {:.3} s",
+        (startup.values + startup.energies).as_secs_f64(),
+        startup.values.as_secs_f64(),
+        startup
+            .init
+            .map_or(String::new(), |i| format!(" from the {} start", i.name())),
+        startup.energies.as_secs_f64(),
+        swaps.as_secs_f64(),
+        writing.elapsed().as_secs_f64()
+    );
+    if out.report {
+        vector_report(mask, space);
+    }
     saver.done();
     Ok(())
 }
 
-/// Writes a vector mask (RGBA PNGs carry the pdf as alpha) and its manifest, `run` appended
-/// to its algorithm, then prints its half-space report.
+/// Writes a vector mask and its manifest ([`save`]), then prints its half-space report.
 pub fn write(
+    out: &Output,
+    mask: &VectorMask,
+    space: &SampleSpace,
+    groups: &str,
+    run: &str,
+    secs: f64,
+) -> Result<(), CliError> {
+    save(out, mask, space, groups, run, secs)?;
+    if out.report {
+        vector_report(mask, space);
+    }
+    Ok(())
+}
+
+/// Writes a vector mask (RGBA PNGs carry the pdf as alpha) and its manifest, `run` appended
+/// to its algorithm.
+fn save(
     out: &Output,
     mask: &VectorMask,
     space: &SampleSpace,
@@ -110,11 +142,7 @@ pub fn write(
     let files =
         stbn_io::write_vectors_with_alpha(stage.dir(), &stem, mask, out.format, Some(&alpha))
             .map_err(output)?;
-    finish(out, &out.manifest(files, secs, run), stage)?;
-    if out.report {
-        vector_report(mask, space);
-    }
-    Ok(())
+    finish(out, &out.manifest(files, secs, run), stage)
 }
 
 /// Half-space scores (FAST's way of judging vector noise) and each channel's scalar scores.

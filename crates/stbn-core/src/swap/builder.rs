@@ -257,7 +257,7 @@ impl SwapOptimizerBuilder {
         let uniform = matches!(self.space, SampleSpace::Uniform(_));
         let init = match self.init {
             _ if self.stratified_time => Init::Stratified,
-            Some(Init::StbnChannels) if !uniform => Init::Stratified,
+            Some(Init::StbnChannels | Init::StbnShifted) if !uniform => Init::Stratified,
             Some(Init::Stbn) if self.space.params() > 2 => Init::Stratified,
             Some(i) => i,
             None if uniform => Init::StbnChannels,

@@ -269,6 +269,12 @@ impl Energy {
         self.term_of_distance(d.abs())
     }
 
+    /// The value-term table and its entries per unit of u (for loops that interpolate it
+    /// themselves, as [`Self::lookup`] does).
+    pub(super) fn table(&self) -> (&[f32], f32) {
+        (&self.table[..], self.table_scale)
+    }
+
     /// The largest u the table holds (lookups clamp there).
     pub(super) fn table_end(&self) -> f32 {
         (TABLE - 1) as f32 / self.table_scale

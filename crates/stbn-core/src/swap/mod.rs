@@ -5,6 +5,8 @@
 
 mod arrays;
 mod builder;
+#[cfg(target_arch = "x86_64")]
+mod energies_simd;
 mod energy;
 mod form;
 mod init;
@@ -22,7 +24,7 @@ mod strata;
 
 pub use builder::{DEFAULT_CHANNEL_WEIGHT, SwapOptimizerBuilder};
 pub use energy::{Distance, Energy};
-pub use optimizer::SwapOptimizer;
-pub use options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope, swap_bytes};
+pub use optimizer::{START_SHARE, SwapOptimizer};
+pub use options::{Annealing, Checkpoint, Init, Startup, SwapOutcome, SwapScope, swap_bytes};
 pub use reference::reference_total;
 pub use space::{ImportanceMap, SampleSpace};

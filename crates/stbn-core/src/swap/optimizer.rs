@@ -3,13 +3,17 @@
 
 use std::time::{Duration, Instant};
 
-use super::options::{Annealing, Checkpoint, Init, SwapOutcome, SwapScope};
+use super::options::{Annealing, Checkpoint, Init, Startup, SwapOutcome, SwapScope};
 use super::screen::Screen;
 use super::strata::Strata;
 use super::{Distance, Energy, SampleSpace};
 use crate::progress::proceed;
 use crate::rng::SplitMix64;
 use crate::{AxisGroups, CoreError, Event, Observer, ResumeState, Shape, SwapState, VectorMask};
+
+/// The share of a time budget the initial values may take: past it, a cheaper start is
+/// taken ([`Startup::init`]), so that swaps get the rest.
+pub const START_SHARE: f64 = 0.6;
 
 /// A checked swap-optimization configuration.
 #[derive(Debug, Clone)]
@@ -97,7 +101,9 @@ impl SwapOptimizer {
     /// or time budget at most 0.001·N² swaps) or the observer cancels. Checkpoints go to the observer as
     /// [`Event::Checkpoint`] and into the outcome. Deterministic for a seed: one thread, one
     /// random stream, so a swap budget gives the same bytes everywhere, and a time budget
-    /// gives a prefix of that same sequence.
+    /// gives a prefix of that same sequence. A time budget bounds the whole run, start
+    /// included: where the configured start would take more than [`START_SHARE`] of it, a
+    /// cheaper one is taken ([`SwapOutcome::startup`] says which).
     pub fn optimize(&self, observer: &mut dyn Observer) -> Result<SwapOutcome, CoreError> {
         self.dispatch(None, observer)
     }
@@ -144,10 +150,14 @@ impl SwapOptimizer {
         let total = if max_swaps == u64::MAX { 0 } else { max_swaps };
         proceed(observer.event(Event::Started { total }))?;
         let fresh = resume.is_none();
+        let mut init = None;
         let st = match resume {
             Some(st) => st,
             None => {
-                let values = self.initial_values();
+                // Under a time budget the start takes at most its share of it.
+                let deadline = self.time_budget.map(|b| start + b.mul_f64(START_SHARE));
+                let (values, took) = self.values_by(deadline);
+                init = Some(took);
                 SwapState {
                     energy: 0.0,
                     values,
@@ -161,6 +171,11 @@ impl SwapOptimizer {
                     next_checkpoint: Duration::ZERO,
                 }
             }
+        };
+        let values_time = if fresh {
+            start.elapsed()
+        } else {
+            Duration::ZERO
         };
         let mut values: Vec<[f32; D]> = super::arrays::as_arrays(&st.values);
         // The quick look decides only where the exact path would reject outright (no
@@ -179,6 +194,11 @@ impl SwapOptimizer {
             (local, energy)
         } else {
             (st.local, st.energy)
+        };
+        let startup = Startup {
+            values: values_time,
+            energies: start.elapsed() - values_time,
+            init,
         };
         let (mut buf_p, mut buf_q) = (Vec::new(), Vec::new());
         let mut strata = self
@@ -307,6 +327,7 @@ impl SwapOptimizer {
         Ok(SwapOutcome {
             mask: VectorMask::new(self.shape.dims(), d, values.into_iter().flatten().collect())?,
             trace,
+            startup,
         })
     }
 }

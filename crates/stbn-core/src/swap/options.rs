@@ -28,6 +28,23 @@ pub enum Init {
     /// For vecN: each component from its own scalar STBN mask (seeds derived from the seed),
     /// so every channel is scalar STBN on its own; the swaps then work on the joint values.
     StbnChannels,
+    /// For vecN: channel 0 from a scalar STBN mask, every other channel the same mask moved
+    /// around the torus by a different offset: every channel is scalar STBN on its own, from
+    /// one void-and-cluster run instead of one per channel (the start a time budget too short
+    /// for `StbnChannels` takes).
+    StbnShifted,
+}
+
+impl Init {
+    /// A short name for reports and manifests.
+    pub fn name(self) -> &'static str {
+        match self {
+            Init::Stratified => "stratified",
+            Init::Stbn => "STBN-through-a-curve",
+            Init::StbnChannels => "STBN-per-channel",
+            Init::StbnShifted => "STBN-shifted-channels",
+        }
+    }
 }
 
 /// Simulated annealing: accept a worse swap with probability exp(−ΔE / T), T falling
@@ -61,16 +78,32 @@ pub struct SwapOutcome {
     pub mask: VectorMask,
     /// Checkpoints from the start to the end.
     pub trace: Vec<Checkpoint>,
+    /// How the time before the first swap was spent.
+    pub startup: Startup,
+}
+
+/// The time a run spent before its first swap (zero for what a resumed run did not redo).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Startup {
+    /// Initial values (void and cluster behind an STBN start).
+    pub values: Duration,
+    /// Every cell's energy (and the quick look's padded copy).
+    pub energies: Duration,
+    /// The start the values took: the configured one, or a cheaper one where a time budget
+    /// left no room for it; `None` for a resumed run (its values came from the state).
+    pub init: Option<Init>,
 }
 
 /// Upper bound on a swap optimization's memory for `cells` cells of `d` components: the
 /// values twice (the state's and the working copy), each cell's energy, the quick look's
-/// padded copy and its cell map (at most 4× the cells past 2^20 padded cells), and the
-/// void-and-cluster run behind the initial values.
+/// padded copy and its cell map (at most 4× the cells past 2^20 padded cells) and, while the
+/// energies are summed, that copy again one component per plane; the void-and-cluster run
+/// behind the initial values and the ranks of every channel.
 pub fn swap_bytes(cells: usize, d: usize) -> u64 {
     let d = d as u64;
-    let per_cell = 2 * 4 * d + 8 + 4 * (4 * d + 4) + crate::BYTES_PER_CELL;
+    let padded = (4 * d + 4) + 4 * d;
+    let per_cell = 2 * 4 * d + 8 + 4 * padded + 4 * d + crate::BYTES_PER_CELL;
     (cells as u64)
         .saturating_mul(per_cell)
-        .saturating_add((1 << 20) * (4 * d + 4))
+        .saturating_add((1 << 20) * padded)
 }

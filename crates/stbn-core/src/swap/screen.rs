@@ -4,6 +4,8 @@
 //! whose quick sum does not clear its error bound is decided by the exact f64 sums, so every
 //! decision is the exact path's and the runs give the same bytes.
 
+use rayon::prelude::*;
+
 use super::Energy;
 use super::energy::with_term;
 #[cfg(target_arch = "x86_64")]
@@ -86,19 +88,8 @@ impl<const D: usize> Screen<D> {
                 (flat.sum::<isize>(), w)
             })
             .unzip();
-        let mut c = vec![0usize; dims.len()];
-        let cells: Vec<u32> = (0..padded_cells)
-            .map(|i| {
-                let mut rest = i;
-                for a in 0..dims.len() {
-                    let pc = rest % padded_dims[a];
-                    rest /= padded_dims[a];
-                    c[a] = (pc + dims[a] * reach[a] - reach[a]) % dims[a];
-                }
-                flat(&c, dims) as u32
-            })
-            .collect();
-        let padded = cells.iter().map(|&i| values[i as usize]).collect();
+        let cells = cell_map(dims, reach, &padded_dims);
+        let padded = cells.par_iter().map(|&i| values[i as usize]).collect();
         let n = offsets.len().max(1) as f64;
         let mut heavy: Vec<(isize, f32)> = offsets
             .iter()
@@ -199,34 +190,93 @@ impl<const D: usize> Screen<D> {
         (sum, w_skip)
     }
 
-    /// [`Energy::local_energies`] over the padded copy (the same sums, in parallel).
+    /// [`Energy::local_energies`] over the padded copy: the same sums, in parallel by rows
+    /// along x, eight cells at a time on the vector loop where the screen has one.
     pub(super) fn local_energies(&self, energy: &Energy) -> Vec<f64> {
-        use rayon::prelude::*;
         let n: usize = self.dims.iter().product();
-        (0..n)
-            .into_par_iter()
-            .map_init(
-                || vec![0usize; self.dims.len()],
-                |c, cell| {
-                    let mut rest = cell;
-                    for (a, &d) in self.dims.iter().enumerate() {
-                        c[a] = rest % d;
-                        rest /= d;
-                    }
-                    self.index(c)
-                },
+        let row = self.dims[0];
+        #[cfg(target_arch = "x86_64")]
+        let planes = self.simd.as_ref().map(|_| {
+            let (values, scale) = energy.table();
+            (
+                self.planes(),
+                super::energies_simd::Table::new(values, scale),
             )
-            .map(|at| {
-                let v = &self.padded[at];
-                let mut s = 0f64;
-                with_term!(energy, D, term, {
-                    for (&o, &w) in self.offsets.iter().zip(&self.weights) {
-                        s += (w * term(v, &self.padded[(at as isize + o) as usize])) as f64;
+        });
+        let mut out = vec![0f64; n];
+        out.par_chunks_mut(row).enumerate().for_each_init(
+            || vec![0usize; self.dims.len()],
+            |c, (r, cells)| {
+                let mut rest = r;
+                for (a, &d) in self.dims.iter().enumerate().skip(1) {
+                    c[a] = rest % d;
+                    rest /= d;
+                }
+                let at = self.index(c);
+                #[allow(unused_mut)]
+                let mut x = 0;
+                #[cfg(target_arch = "x86_64")]
+                if let (Some(s), Some((planes, table))) = (&self.simd, &planes) {
+                    while x + 8 <= row {
+                        let eight: &mut [f64; 8] = (&mut cells[x..x + 8]).try_into().unwrap();
+                        self.eight(s, planes, table, at + x, eight);
+                        x += 8;
                     }
-                });
-                s
-            })
-            .collect()
+                }
+                for (x, e) in cells.iter_mut().enumerate().skip(x) {
+                    *e = self.cell_energy(energy, at + x);
+                }
+            },
+        );
+        out
+    }
+
+    /// The energy of the cell at padded index `at`.
+    #[inline]
+    fn cell_energy(&self, energy: &Energy, at: usize) -> f64 {
+        let v = &self.padded[at];
+        let mut s = 0f64;
+        with_term!(energy, D, term, {
+            for (&o, &w) in self.offsets.iter().zip(&self.weights) {
+                s += (w * term(v, &self.padded[(at as isize + o) as usize])) as f64;
+            }
+        });
+        s
+    }
+
+    /// The padded values one component per plane (the vector loop loads eight cells at once).
+    #[cfg(target_arch = "x86_64")]
+    fn planes(&self) -> Vec<f32> {
+        let len = self.padded.len();
+        let mut planes = vec![0f32; len * D];
+        for (i, v) in self.padded.iter().enumerate() {
+            for (k, &x) in v.iter().enumerate() {
+                planes[k * len + i] = x;
+            }
+        }
+        planes
+    }
+
+    /// The energies of the eight cells from padded index `at` on the vector loop.
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    fn eight(
+        &self,
+        s: &Simd,
+        planes: &[f32],
+        table: &super::energies_simd::Table,
+        at: usize,
+        out: &mut [f64; 8],
+    ) {
+        use super::energies_simd::{Window, eight};
+        let window = Window {
+            offsets: &self.offsets,
+            weights: &self.weights,
+        };
+        // SAFETY: `Simd::new` checked AVX2; the eight cells from `at` are cells of one row
+        // (unit stride along x in the padded layout), and every window entry of a cell lies
+        // in its halo.
+        unsafe { eight::<D>(planes, self.padded.len(), at, &window, table, s.form(), out) }
     }
 
     /// Whether the quick look rejects swapping the cells at `c.0` and `c.1` (values `v`,
@@ -332,12 +382,38 @@ impl<const D: usize> Screen<D> {
     }
 }
 
-/// Flat index of `c` in a shape of `dims` (first axis fastest).
-fn flat(c: &[usize], dims: &[usize]) -> usize {
-    c.iter()
-        .zip(dims)
-        .rev()
-        .fold(0, |acc, (&x, &n)| acc * n + x)
+/// The cell each padded entry copies (axis sizes `dims`, a halo of `reach` on each side), by
+/// rows along x in parallel.
+fn cell_map(dims: &[usize], reach: &[usize], padded_dims: &[usize]) -> Vec<u32> {
+    // Per axis, each padded coordinate's flat contribution in the values' own layout.
+    let mut stride = 1;
+    let maps: Vec<Vec<u32>> = dims
+        .iter()
+        .zip(reach)
+        .zip(padded_dims)
+        .map(|((&n, &r), &pn)| {
+            let m = (0..pn)
+                .map(|pc| (((pc + n * r - r) % n) * stride) as u32)
+                .collect();
+            stride *= n;
+            m
+        })
+        .collect();
+    let mut cells = vec![0u32; padded_dims.iter().product()];
+    cells
+        .par_chunks_mut(padded_dims[0])
+        .enumerate()
+        .for_each(|(row, out)| {
+            let (mut rest, mut base) = (row, 0u32);
+            for (m, &pn) in maps.iter().zip(padded_dims).skip(1) {
+                base += m[rest % pn];
+                rest /= pn;
+            }
+            for (o, &x) in out.iter_mut().zip(&maps[0]) {
+                *o = base + x;
+            }
+        });
+    cells
 }
 
 #[cfg(test)]

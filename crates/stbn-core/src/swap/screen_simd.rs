@@ -205,6 +205,11 @@ impl Simd {
         (table_error + EXP_ERROR) * (1.0 + self.form.lambda as f64 * d as f64)
     }
 
+    /// The term's form.
+    pub(super) fn form(&self) -> Form {
+        self.form
+    }
+
     /// The eight-lane loop even where sixteen would run (tests reach both).
     #[cfg(test)]
     pub(super) fn narrow(&mut self) {

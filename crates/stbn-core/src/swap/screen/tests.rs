@@ -180,3 +180,38 @@ fn screened_runs_give_the_exact_runs_bytes() {
     let g = AxisGroups::parse("2Dx2D").unwrap();
     same_run(builder(&[8, 8, 4, 4], SampleSpace::Uniform(2)).groups(g));
 }
+
+/// The screen's energies of every cell (eight at a time on the vector loop, the rest one by
+/// one) have the bits of the plain loop's and of the energy's own.
+fn same_local_energies<const D: usize>(b: SwapOptimizerBuilder) {
+    let opt = b.build().unwrap();
+    let e = &opt.energy;
+    let values = super::super::arrays::as_arrays::<D>(&opt.initial_values());
+    let sc = Screen::new(e, &values).expect("toroidal");
+    let vector = sc.local_energies(e);
+    let plain = sc.clone().portable().local_energies(e);
+    let direct = e.local_energies(&values);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&vector), bits(&plain), "{:?}", opt.shape.dims());
+    assert_eq!(bits(&vector), bits(&direct), "{:?}", opt.shape.dims());
+}
+
+#[test]
+fn local_energies_have_the_plain_loops_bits() {
+    let b = |dims: &[usize], s| builder(dims, s).init(crate::swap::Init::Stratified);
+    // Each exponent (1/2, 1, 3/2, 2), with and without channel terms, rows of 8 and of
+    // others (a remainder, and rows shorter than the lanes).
+    same_local_energies::<1>(b(&[16, 16, 8], SampleSpace::Uniform(1)).channel_weight(0.1));
+    same_local_energies::<2>(b(&[32, 16, 8], SampleSpace::Uniform(2)));
+    same_local_energies::<2>(b(&[19, 13, 5], SampleSpace::Uniform(2)).channel_weight(0.08));
+    same_local_energies::<3>(b(&[21, 16, 4], SampleSpace::Hemisphere));
+    same_local_energies::<3>(b(&[12, 10, 6], SampleSpace::Uniform(3)).channel_weight(0.1));
+    same_local_energies::<4>(b(&[9, 8, 4], SampleSpace::Uniform(4)).channel_weight(0.1));
+    same_local_energies::<2>(b(&[16, 16, 8], SampleSpace::Uniform(2)).exponent(false));
+    // Stiff and huge value σ (the table's ends), axes of 2 and 1, a 4-D grouping.
+    same_local_energies::<2>(b(&[24, 16, 8], SampleSpace::Uniform(2)).value_sigma(0.05));
+    same_local_energies::<2>(b(&[16, 16, 8], SampleSpace::Uniform(2)).value_sigma(100.0));
+    same_local_energies::<2>(b(&[2, 16, 1], SampleSpace::Uniform(2)).sigma(&[3.0]));
+    let g = AxisGroups::parse("2Dx2D").unwrap();
+    same_local_energies::<2>(b(&[8, 8, 4, 4], SampleSpace::Uniform(2)).groups(g));
+}
