@@ -177,6 +177,7 @@ pub fn generate<'py>(
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     guarded(|| {
+        stbn_core::cpu::check_env().map_err(core)?;
         let limit = self::memory_limit(memory_limit)?;
         let sample = sample_type(dtype)?;
         let period = period.unwrap_or(stbn_core::baselines::DEFAULT_GOLDEN_PERIOD);
@@ -308,6 +309,7 @@ pub fn generate_vectors<'py>(
     importance: Option<PyReadonlyArray2<'py, f32>>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
     guarded(|| {
+        stbn_core::cpu::check_env().map_err(core)?;
         let limit = self::memory_limit(memory_limit)?;
         let space = match (space, importance) {
             ("image", Some(lum)) => {
@@ -407,6 +409,11 @@ pub fn generate_vectors<'py>(
                 .into_pyarray(py),
         )?;
         trace.set_item("energy", col(|c| c.energy).into_pyarray(py))?;
+        // Where the values started and how long the start took (values, then energies).
+        let s = out.startup;
+        trace.set_item("start", s.init.map(|i| i.name()))?;
+        trace.set_item("startup_values", s.values.as_secs_f64())?;
+        trace.set_item("startup_energies", s.energies.as_secs_f64())?;
         let values = samples_array(
             py,
             mask.dims(),

@@ -59,7 +59,9 @@ Vectors.__doc__ = """A vector mask and its optimization trace.
 
 values: float32 array of axes (..., z, y, x, c), components in [-1, 1].
 trace: dict of arrays "elapsed" (s), "swaps", "accepted", "energy" per checkpoint:
-the energy the optimizer reached against its run time."""
+the energy the optimizer reached against its run time; and "start" (the start the values
+took: a time budget too short for the default one takes a cheaper one), "startup_values"
+and "startup_energies" (seconds before the first swap)."""
 
 def kinds() -> Tuple[list, list]:
     """The scalar kinds of :func:`generate` and the sample spaces of :func:`generate_vectors`."""

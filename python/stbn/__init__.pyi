@@ -8,7 +8,7 @@ __version__: str
 
 class Vectors(NamedTuple):
     values: np.ndarray
-    trace: Dict[str, np.ndarray]
+    trace: Dict[str, Any]
 
 ProgressArg = Union[None, bool, Callable[[int, int, Optional[str]], Any]]
 

@@ -183,10 +183,30 @@ def test_two_threads_generate_what_sequential_calls_do_while_a_third_runs():
     assert ticks[0] > took * 1000 * 0.3, (ticks[0], took)
 
 
+def test_a_time_budget_too_short_for_the_stbn_start_starts_stratified():
+    v = stbn.generate_vectors((16, 64, 64), space="vec2", time_budget=0.001)
+    assert v.trace["start"] == "stratified"
+    full = stbn.generate_vectors((4, 16, 16), space="vec2", swaps=0)
+    assert full.trace["start"] == "STBN-per-channel"
+
+
+def test_an_unknown_simd_path_is_refused(monkeypatch):
+    monkeypatch.setenv("STBN_SIMD", "sse9")
+    with pytest.raises(ValueError, match='STBN_SIMD="sse9"; expected portable, avx2 or avx512'):
+        stbn.generate((4, 16, 16))
+    with pytest.raises(ValueError, match="STBN_SIMD"):
+        stbn.generate_vectors((4, 16, 16), space="vec2", swaps=10)
+
+
 def test_vector_trace_reports_energy_against_run_time():
     v = stbn.generate_vectors((4, 16, 16), space="circle", swaps=5000)
     t = v.trace
-    assert set(t) == {"elapsed", "swaps", "accepted", "energy"}
+    assert set(t) == {
+        "elapsed", "swaps", "accepted", "energy",
+        "start", "startup_values", "startup_energies",
+    }
+    assert t["start"] == "STBN-through-a-curve"
+    assert 0 < t["startup_values"] + t["startup_energies"] <= t["elapsed"][-1]
     assert len(t["energy"]) >= 2
     assert t["energy"][-1] < t["energy"][0]
     assert np.all(np.diff(t["elapsed"]) >= 0)

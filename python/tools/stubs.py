@@ -9,7 +9,7 @@ out = ['"""Type stubs of the stbn package (signatures of stbn/__init__.py)."""',
        "from typing import Any, Callable, Dict, NamedTuple, Optional, Sequence, Tuple, Union",
        "", "import numpy as np", "",
        "__version__: str", "",
-       "class Vectors(NamedTuple):", "    values: np.ndarray", "    trace: Dict[str, np.ndarray]", "",
+       "class Vectors(NamedTuple):", "    values: np.ndarray", "    trace: Dict[str, Any]", "",
        "ProgressArg = Union[None, bool, Callable[[int, int, Optional[str]], Any]]", ""]
 for node in tree.body:
     if isinstance(node, ast.FunctionDef) and not node.name.startswith("_"):
