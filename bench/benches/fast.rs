@@ -1,13 +1,15 @@
 //! Filter-adapted masks at 128×128×64: time and quality of void and cluster with
 //! each filter's self-correlation, against our eq. 1 STBN and NVIDIA's published mask
-//! measured in the same run, and FAST's published product texture (0.00383, design notes §7):
+//! measured in the same run, and FAST's published product texture (0.00383, design notes §7);
+//! then the product kernels in the layout they run in against the shape's own (the previous
+//! version's), median of three:
 //! `cargo bench --manifest-path bench/Cargo.toml --bench fast`.
 
 use std::path::Path;
 use std::time::Instant;
 
 use stbn_analysis::{ScalarMask, scores};
-use stbn_core::{Combine, Filter, FilterSpec, Silent, VoidAndClusterBuilder};
+use stbn_core::{Combine, Filter, FilterSpec, Layout, Silent, VoidAndClusterBuilder};
 
 /// FAST's published 128×128×64 product texture (Gauss 1.3435 × EMA 0.1, β 0.1).
 const FAST_PUBLISHED: f64 = 0.00383;
@@ -56,6 +58,7 @@ fn main() {
     let (s, m) = time(VoidAndClusterBuilder::new(&dims));
     row("ours, eq. 1 STBN σ 1.9 (previous best)", Some(s), &m);
     let ema = Filter::Ema(0.1);
+    let mut layouts = Vec::new();
     for (name, spec) in [
         ("fast product gauss:1.3435 × ema:0.1", FilterSpec::default()),
         (
@@ -94,5 +97,45 @@ fn main() {
     ] {
         let (s, m) = time(VoidAndClusterBuilder::new(&dims).filter(spec));
         row(name, Some(s), &m);
+        if spec.combine == Combine::Product {
+            layouts.push((name, spec));
+        }
+    }
+    println!();
+    layout_table(&dims, &layouts);
+}
+
+/// Runs of each product kernel in the layout it picks and in the shape's own order (the
+/// previous version's), alternated: median seconds, speed-up, and whether the ranks agree.
+fn layout_table(dims: &[usize], specs: &[(&str, FilterSpec)]) {
+    const RUNS: usize = 3;
+    println!(
+        "void and cluster, median of {RUNS} alternated runs; previous: the shape's own layout"
+    );
+    println!();
+    println!("| mask | previous s | now s | speed-up | same ranks |");
+    println!("|---|---|---|---|---|");
+    for &(name, spec) in specs {
+        let b = VoidAndClusterBuilder::new(dims).filter(spec);
+        let mut times = [Vec::new(), Vec::new()];
+        let mut ranks: [Vec<u32>; 2] = [Vec::new(), Vec::new()];
+        for _ in 0..RUNS {
+            for (k, layout) in [Layout::Shape, Layout::Auto].into_iter().enumerate() {
+                let cfg = b.clone().layout(layout).build().unwrap();
+                let t = Instant::now();
+                let r = cfg.generate(&mut Silent).unwrap();
+                times[k].push(t.elapsed().as_secs_f64());
+                ranks[k] = r.as_slice().to_vec();
+            }
+        }
+        let [before, now] = times.map(|mut t| {
+            t.sort_by(f64::total_cmp);
+            t[RUNS / 2]
+        });
+        println!(
+            "| {name} | {before:.2} | {now:.2} | {:.2}× | {} |",
+            before / now,
+            if ranks[0] == ranks[1] { "yes" } else { "NO" }
+        );
     }
 }

@@ -2,6 +2,7 @@
 
 use crate::filter::{Combine, FilterSpec};
 use crate::kernel::{Kernel, Truncation, kernel_entries};
+use crate::layout::{Layout, first_axis};
 use crate::{AxisGroups, CoreError, Shape};
 
 /// Default σ on every axis (NVIDIA's choice; Ulichney used 1.5).
@@ -15,6 +16,9 @@ pub const DEFAULT_MEMORY_LIMIT: u64 = 8 << 30;
 /// levels and the returned ranks (measured by the benchmark's counting allocator for a
 /// million cells: 16.7 on one thread, 25.1 split; 19.3 for 4096 cells).
 pub const BYTES_PER_CELL: u64 = 26;
+/// Bytes per cell on top of [`BYTES_PER_CELL`] where the run works with another axis laid
+/// out first (a copy of one per-cell array at a time, carried to the shape's order).
+const RELAID_BYTES_PER_CELL: u64 = 4;
 
 /// Collects settings; [`VoidAndClusterBuilder::build`] checks them all once.
 #[derive(Debug, Clone)]
@@ -30,6 +34,7 @@ pub struct VoidAndClusterBuilder {
     memory_limit: u64,
     filter: Option<FilterSpec>,
     threads: Option<usize>,
+    layout: Layout,
 }
 
 impl VoidAndClusterBuilder {
@@ -49,7 +54,14 @@ impl VoidAndClusterBuilder {
             memory_limit: DEFAULT_MEMORY_LIMIT,
             filter: None,
             threads: None,
+            layout: Layout::Auto,
         }
+    }
+
+    /// The memory layout the run works in ([`Layout::Auto`] unless set).
+    pub fn layout(mut self, layout: Layout) -> Self {
+        self.layout = layout;
+        self
     }
 
     /// Threads one run may use: 1 never splits the search (phase 1 still runs beside phases
@@ -190,7 +202,7 @@ impl VoidAndClusterBuilder {
             Some(k) => k,
             None => Kernel::build(&shape, &axis_groups, &sigma, &weights, self.truncation)?,
         };
-        Ok(VoidAndCluster {
+        let config = VoidAndCluster {
             shape,
             groups,
             sigma,
@@ -201,7 +213,19 @@ impl VoidAndClusterBuilder {
             kernel,
             filter: self.filter,
             threads: self.threads,
-        })
+            layout: self.layout,
+        };
+        if first_axis(&config.shape, &config.kernel, config.layout).is_some() {
+            // The copies that carry ranks, snapshots and states out of the layout.
+            let needed = needed.saturating_add(config.shape.cells() as u64 * RELAID_BYTES_PER_CELL);
+            if needed > self.memory_limit {
+                return Err(CoreError::MemoryLimit {
+                    needed,
+                    limit: self.memory_limit,
+                });
+            }
+        }
+        Ok(config)
     }
 }
 
@@ -246,6 +270,7 @@ pub struct VoidAndCluster {
     pub(crate) kernel: Kernel,
     pub(crate) filter: Option<FilterSpec>,
     pub(crate) threads: Option<usize>,
+    pub(crate) layout: Layout,
 }
 
 impl VoidAndCluster {

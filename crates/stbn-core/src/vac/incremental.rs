@@ -13,6 +13,7 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use super::parts::Split;
+use super::relabel::{Outward, Relabel};
 use super::search::Search;
 use super::shared::{ANSWER_EVERY, Phase1};
 use super::simd::{Isa, Job, Portable, dispatch};
@@ -43,9 +44,41 @@ impl VoidAndCluster {
         self.run(Some(state), observer)
     }
 
+    /// Runs in the layout [`Relabel::choose`] picks, giving the ranks in the shape's order.
     fn run(
         &self,
         resume: Option<VacState>,
+        observer: &mut dyn Observer,
+    ) -> Result<Ranks, CoreError> {
+        let Some((relabel, inner)) = Relabel::choose(self) else {
+            return self.run_in(resume, None, observer);
+        };
+        let resume = match resume {
+            Some(st) => {
+                st.check(
+                    self.shape.cells(),
+                    self.initial_ones(),
+                    self.kernel.max_energy,
+                )?;
+                Some(relabel.state_to_inner(st))
+            }
+            None => None,
+        };
+        let mut outward = Outward {
+            relabel: &relabel,
+            observer,
+        };
+        let ranks = inner.run_in(resume, Some(&relabel), &mut outward)?;
+        let ranks = relabel.to_outer(ranks.as_slice());
+        Ok(Ranks::new(self.shape.clone(), ranks, RankDomain::Global))
+    }
+
+    /// Runs in this configuration's own layout; `relabel` carries the tie keys and the
+    /// initial pattern, drawn for the shape's order, into it.
+    fn run_in(
+        &self,
+        resume: Option<VacState>,
+        relabel: Option<&Relabel>,
         observer: &mut dyn Observer,
     ) -> Result<Ranks, CoreError> {
         let start = Instant::now();
@@ -70,6 +103,14 @@ impl VoidAndCluster {
         });
         let Some((tie, pattern)) = keys else {
             return Err(CoreError::Cancelled);
+        };
+        let (tie, pattern) = match relabel {
+            Some(r) => {
+                let mut cells = r.cells_to_inner(&pattern);
+                cells.sort_unstable();
+                (r.to_inner(&tie), cells)
+            }
+            None => (tie, pattern),
         };
         let split = Split::new(&self.shape, self.threads, win.rows());
         let (order, ranks) = if split.parts() == 2 {

@@ -20,6 +20,7 @@ mod neighbours;
 mod parts;
 mod polish;
 pub mod reference;
+mod relabel;
 mod search;
 mod shared;
 pub(crate) mod simd;
@@ -35,4 +36,5 @@ pub(crate) use keys::{
     Taken, cluster_key, initial_cells, relax_limit, tie_and_pattern, tie_keys, void_key,
 };
 pub use polish::{PolishBudget, PolishOutcome, fast_loss, swap_delta};
+pub(crate) use tree::LEAF;
 pub use vector_polish::{ValueDistance, VectorPolishOutcome, vector_fast_loss, vector_swap_delta};

@@ -9,6 +9,7 @@
 //! adds 0 to the cells after the row, which changes nothing, so energy arrays carry
 //! [`SLACK`] spare cells at their end.
 
+mod circle;
 pub(super) mod reach;
 mod runs;
 mod wrapping;
@@ -60,6 +61,9 @@ struct GroupRows {
     x_len: usize,
     /// `x_len` rounded up to a multiple of [`LANES`]: the length of a row in the pool.
     x_pad: usize,
+    /// Whether rows are run as the whole toroidal x axis: their weights, padded to the axis,
+    /// are twice in the pool, so that any centre's row is one run from x = 0.
+    circle: bool,
     /// Rows whose offsets on the non-x axes sum to an even number, then the odd ones
     /// (from `odd`): a split search's part updates one kind or the other ([`Part`]).
     rows: Vec<Row>,
@@ -165,6 +169,7 @@ impl Window {
                     None => (0, 1),
                 };
                 let x_pad = x_len.div_ceil(LANES) * LANES;
+                let circle = Self::fits_circle(xpos.is_some(), toroidal[0], x_len, dims[0]);
                 let others: Vec<usize> = (0..g.axes.len()).filter(|&k| Some(k) != xpos).collect();
                 let mut rows = Vec::new();
                 let n_rows = g.table.len() / x_len;
@@ -195,7 +200,11 @@ impl Window {
                     if pool[start..].iter().all(|&w| w == 0) {
                         pool.truncate(start);
                     } else {
-                        pool.resize(start + x_pad, 0);
+                        if circle {
+                            pool.resize(start + dims[0], 0);
+                            pool.extend_from_within(start..);
+                        }
+                        pool.resize(start + if circle { 2 * dims[0] } else { x_pad }, 0);
                         let odd = others.iter().map(|&k| d[k]).sum::<i32>() & 1 == 1;
                         rows.push((
                             odd,
@@ -221,6 +230,7 @@ impl Window {
                     combos: combos.flatten(),
                     axes,
                     has_x: xpos.is_some(),
+                    circle,
                     x_lo,
                     x_len,
                     x_pad,
@@ -388,10 +398,7 @@ impl Window {
         let Select { direct, parity } = select;
         let runs = &mut scratch.runs;
         let mut push = |run: Run| {
-            isa.prefetch(&f[run.start]);
-            if run.len > 1 {
-                isa.prefetch(&f[run.start + run.len - 1]);
-            }
+            run.prefetch(isa, f);
             runs.push(run);
         };
         if parity != Some(1) {
@@ -436,6 +443,12 @@ impl Window {
                         w: row.start,
                         lanes: g.x_pad,
                     });
+                }
+                continue;
+            }
+            if g.circle {
+                for row in rows {
+                    push(self.circle((center - c[0] + row.off) as usize, x0, row));
                 }
                 continue;
             }

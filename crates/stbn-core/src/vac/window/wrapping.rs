@@ -25,7 +25,7 @@ impl Window {
         }
         let runs = &mut scratch.runs;
         let mut push = |run: Run| {
-            isa.prefetch(&f[run.start]);
+            run.prefetch(isa, f);
             runs.push(run);
         };
         let nx = self.dims[0] as isize;
@@ -77,6 +77,10 @@ impl Window {
                         w: row.start,
                         lanes: g.x_pad,
                     });
+                    continue;
+                }
+                if g.circle {
+                    push(self.circle(row0 as usize, x0, row));
                     continue;
                 }
                 // Middle part, inside the axis.
