@@ -60,29 +60,39 @@ fn main() {
     }
 }
 
-/// The supplement's table 1, every row: its generation time, ours, the ratio and our peak
-/// memory; 4-D rows in both 4-D groupings. Then the exponent k of time ∝ cells^k fitted over
-/// the rows, beside theirs (fitted the same way; "nearly O(n²)"). Pass `table1` to run it.
+/// The supplement's table 1, every row, then larger 2Dx1D and 2D shapes it does not list:
+/// its generation time, ours, the ratio, our peak memory and bytes per cell; 4-D rows in both
+/// 4-D groupings. Then the exponent k of time ∝ cells^k fitted over the rows, beside theirs
+/// (fitted the same way; "nearly O(n²)"), and over our 2Dx1D rows, with the speed targets.
+/// Pass `table1` to run it.
 fn table1() {
-    // (dims, groups, the supplement's time in seconds; "< 1 second" counted as 1).
-    let rows: &[(&[usize], &str, f64)] = &[
-        (&[64, 64], "2D", 1.0),
-        (&[32, 32, 16], "2Dx1D", 1.0),
-        (&[32, 32, 32], "2Dx1D", 2.0),
-        (&[64, 64, 16], "2Dx1D", 10.0),
-        (&[256, 256], "2D", 10.0),
-        (&[128, 128, 8], "2Dx1D", 44.0),
-        (&[64, 64, 64], "2Dx1D", 180.0),
-        (&[128, 128, 32], "2Dx1D", 720.0),
-        (&[64, 64, 16, 16], "2Dx1Dx1D", 2880.0),
-        (&[64, 64, 16, 16], "2Dx2D", 2880.0),
-        (&[64, 64, 64, 64], "2Dx1Dx1D", 206.0 * 3600.0),
-        (&[64, 64, 64, 64], "2Dx2D", 206.0 * 3600.0),
+    // (dims, groups, the supplement's time in seconds; "< 1 second" counted as 1; none for
+    // the shapes it does not list).
+    let rows: &[(&[usize], &str, Option<f64>)] = &[
+        (&[64, 64], "2D", Some(1.0)),
+        (&[32, 32, 16], "2Dx1D", Some(1.0)),
+        (&[32, 32, 32], "2Dx1D", Some(2.0)),
+        (&[64, 64, 16], "2Dx1D", Some(10.0)),
+        (&[256, 256], "2D", Some(10.0)),
+        (&[128, 128, 8], "2Dx1D", Some(44.0)),
+        (&[64, 64, 64], "2Dx1D", Some(180.0)),
+        (&[128, 128, 32], "2Dx1D", Some(720.0)),
+        (&[64, 64, 16, 16], "2Dx1Dx1D", Some(2880.0)),
+        (&[64, 64, 16, 16], "2Dx2D", Some(2880.0)),
+        (&[64, 64, 64, 64], "2Dx1Dx1D", Some(206.0 * 3600.0)),
+        (&[64, 64, 64, 64], "2Dx2D", Some(206.0 * 3600.0)),
+        (&[128, 128, 64], "2Dx1D", None),
+        (&[256, 256, 64], "2Dx1D", None),
+        (&[512, 512, 64], "2Dx1D", None),
+        (&[1024, 1024], "2D", None),
     ];
     println!();
-    println!("| table 1 row | groups | cells | theirs | ours s | ratio | peak MiB |");
-    println!("|---|---|---|---|---|---|---|");
-    let (mut fit_ours, mut fit_theirs) = (Vec::new(), Vec::new());
+    println!(
+        "| table 1 row | groups | cells | theirs | ours s | ratio | M ranks/s | peak MiB | bytes/cell |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let (mut fit_ours, mut fit_theirs, mut fit_2dx1d) = (Vec::new(), Vec::new(), Vec::new());
+    let mut targets = Vec::new();
     for &(dims, groups, theirs) in rows {
         let size = dims
             .iter()
@@ -98,19 +108,37 @@ fn table1() {
         let runs = if cells > 4e6 { 1 } else { 3 };
         let (secs, peak, _) = measure(runs, || cfg.generate(&mut Silent).unwrap());
         let theirs_text = match theirs {
-            t if t <= 1.0 => "< 1 s".to_string(),
-            t if t >= 3600.0 * 100.0 => format!("{:.0} h (est.)", t / 3600.0),
-            t if t >= 60.0 => format!("{:.0} min", t / 60.0),
-            t => format!("{t:.0} s"),
+            None => "-".to_string(),
+            Some(t) if t <= 1.0 => "< 1 s".to_string(),
+            Some(t) if t >= 3600.0 * 100.0 => format!("{:.0} h (est.)", t / 3600.0),
+            Some(t) if t >= 60.0 => format!("{:.0} min", t / 60.0),
+            Some(t) => format!("{t:.0} s"),
         };
+        let ratio = theirs.map_or("-".to_string(), |t| format!("{:.0}x", t / secs));
+        let per_cell = peak as f64 / cells;
         println!(
-            "| {size} | {groups} | {cells} | {theirs_text} | {secs:.3} | {:.0}x | {:.1} |",
-            theirs / secs,
+            "| {size} | {groups} | {cells} | {theirs_text} | {secs:.3} | {ratio} | {:.2} | {:.1} | {per_cell:.1} |",
+            cells / secs / 1e6,
             peak as f64 / (1 << 20) as f64
         );
         fit_ours.push((cells.ln(), secs.ln()));
-        if theirs > 1.0 {
-            fit_theirs.push((cells.ln(), theirs.ln()));
+        if let Some(t) = theirs.filter(|&t| t > 1.0) {
+            fit_theirs.push((cells.ln(), t.ln()));
+        }
+        if groups == "2Dx1D" {
+            fit_2dx1d.push((cells.ln(), secs.ln()));
+        }
+        match (size.as_str(), groups) {
+            ("512x512x64", _) => targets.push(format!(
+                "512x512x64 2Dx1D: {secs:.2} s (target ≤ 10 s: {}), {per_cell:.1} bytes/cell (target ≤ 16: {})",
+                met(secs <= 10.0),
+                met(per_cell <= 16.0)
+            )),
+            ("64x64x64x64", "2Dx2D") => targets.push(format!(
+                "64^4 2Dx2D: {secs:.1} s (target ≤ 60 s: {})",
+                met(secs <= 60.0)
+            )),
+            _ => {}
         }
     }
     println!();
@@ -119,6 +147,30 @@ fn table1() {
         slope(&fit_ours),
         slope(&fit_theirs)
     );
+    let small: Vec<_> = fit_2dx1d
+        .iter()
+        .copied()
+        .filter(|p| p.0 <= (4e6f64).ln())
+        .collect();
+    let large: Vec<_> = fit_2dx1d
+        .iter()
+        .copied()
+        .filter(|p| p.0 >= (1e6f64).ln())
+        .collect();
+    let k = slope(&fit_2dx1d);
+    println!(
+        "2Dx1D rows: k = {k:.2} across (target ≤ 1.1: {}), {:.2} up to 4 M cells, {:.2} from 1 M cells",
+        met(k <= 1.1),
+        slope(&small),
+        slope(&large)
+    );
+    for t in targets {
+        println!("{t}");
+    }
+}
+
+fn met(ok: bool) -> &'static str {
+    if ok { "met" } else { "NOT met" }
 }
 
 /// Least-squares slope of y against x.
