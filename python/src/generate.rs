@@ -7,7 +7,9 @@ use numpy::{IntoPyArray, PyArrayDyn, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use stbn_core::baselines::BaselineKind;
-use stbn_core::swap::{Distance, ImportanceMap, SampleSpace, SwapOptimizerBuilder, SwapScope};
+use stbn_core::swap::{
+    Distance, ImportanceMap, Init, SampleSpace, SwapOptimizerBuilder, SwapScope,
+};
 use stbn_core::{
     AxisGroups, BaselineBuilder, Combine, Filter, FilterSpec, RankDomain, Ranks, ScalarMask,
     Truncation, VoidAndClusterBuilder,
@@ -283,11 +285,26 @@ where
         .map_err(|e: T::Err| value(format!("{name} '{text}': {e}")))
 }
 
+/// The swap optimizer's start named as `stbn generate --init` names it.
+fn start(name: &str) -> PyResult<Init> {
+    Ok(match name {
+        "stratified" => Init::Stratified,
+        "stbn" => Init::Stbn,
+        "stbn-channels" => Init::StbnChannels,
+        "stbn-shifted" => Init::StbnShifted,
+        _ => {
+            return Err(value(format!(
+                "init '{name}' is unknown; expected stratified, stbn, stbn-channels or stbn-shifted"
+            )));
+        }
+    })
+}
+
 /// Generates a vector mask by swap optimization; returns (values, trace).
 #[pyfunction]
 #[pyo3(signature = (dims, space, groups, sigma, value_sigma, seed, time_budget, swaps,
     energy_target, distance, within_slice, stratified_time, channel_weight, memory_limit,
-    progress, importance))]
+    progress, importance, init))]
 #[allow(clippy::too_many_arguments)]
 pub fn generate_vectors<'py>(
     py: Python<'py>,
@@ -307,6 +324,7 @@ pub fn generate_vectors<'py>(
     memory_limit: &Bound<'py, PyAny>,
     progress: Option<&Bound<'py, PyAny>>,
     importance: Option<PyReadonlyArray2<'py, f32>>,
+    init: Option<&str>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyDict>)> {
     guarded(|| {
         stbn_core::cpu::check_env().map_err(core)?;
@@ -369,6 +387,9 @@ pub fn generate_vectors<'py>(
         }
         if let Some(w) = channel_weight {
             b = b.channel_weight(w);
+        }
+        if let Some(name) = init {
+            b = b.init(start(name)?);
         }
         if let Some(t) = time_budget {
             let t = Duration::try_from_secs_f64(t).map_err(|_| {

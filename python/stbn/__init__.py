@@ -168,6 +168,7 @@ def generate_vectors(
     memory_limit: Union[int, str] = "8GiB",
     progress: ProgressArg = None,
     importance: Optional[Any] = None,
+    init: Optional[str] = None,
 ) -> Vectors:
     """Generate a vector mask by swap optimization, as ``stbn generate --kind SPACE``.
 
@@ -176,6 +177,11 @@ def generate_vectors(
         a 2-D array of luminance (rows y), as ``--kind image --importance IMAGE.png``.
     time_budget (seconds), swaps, energy_target: when to stop (the command line's defaults
         when none is given).
+    init: the start, as ``--init``: stratified, stbn (one STBN mask through the space's
+        curve), stbn-channels (one per component) or stbn-shifted (one, moved around the
+        torus per further component); None: the space's own. Under a time budget a start
+        projected to take too long gives way to a cheaper one; ``trace["start"]`` names the
+        one taken.
     Returns ``Vectors(values, trace)``: float32 values of axes (..., z, y, x, c) and the
     optimizer's energy against its run time. Same GIL, Ctrl-C and error rules as
     :func:`generate`.
@@ -204,6 +210,7 @@ def generate_vectors(
         memory_limit,
         progress_callback(progress),
         importance,
+        init,
     )
     return Vectors(values, trace)
 

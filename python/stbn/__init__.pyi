@@ -27,7 +27,7 @@ def scenes() -> list:
 def generate(shape: Union[str, Sequence[int]], *, groups: Optional[str]=None, sigma: Union[float, Sequence[float]]=1.9, seed: int=0, kind: str='stbn', dtype: str='u8', per_slice: bool=False, density: Optional[float]=None, toroidal: Union[bool, Sequence[bool]]=True, filter_xy: Optional[str]=None, filter_z: Optional[str]=None, combine: Optional[str]=None, cutoff: Optional[float]=None, first_frame: int=0, period: Optional[int]=None, bayer_order: Optional[int]=None, memory_limit: Union[int, str]='8GiB', progress: ProgressArg=None) -> np.ndarray:
     ...
 
-def generate_vectors(shape: Union[str, Sequence[int]], *, space: str='vec2', groups: Optional[str]=None, sigma: Union[float, Sequence[float]]=1.9, value_sigma: float=1.0, seed: int=0, time_budget: Optional[float]=None, swaps: Optional[int]=None, energy_target: Optional[float]=None, distance: str='l2', within_slice: bool=False, stratified_time: bool=False, channel_weight: Optional[float]=None, memory_limit: Union[int, str]='8GiB', progress: ProgressArg=None, importance: Optional[Any]=None) -> Vectors:
+def generate_vectors(shape: Union[str, Sequence[int]], *, space: str='vec2', groups: Optional[str]=None, sigma: Union[float, Sequence[float]]=1.9, value_sigma: float=1.0, seed: int=0, time_budget: Optional[float]=None, swaps: Optional[int]=None, energy_target: Optional[float]=None, distance: str='l2', within_slice: bool=False, stratified_time: bool=False, channel_weight: Optional[float]=None, memory_limit: Union[int, str]='8GiB', progress: ProgressArg=None, importance: Optional[Any]=None, init: Optional[str]=None) -> Vectors:
     ...
 
 def scores(mask: Any) -> Dict[str, Any]:

@@ -190,6 +190,32 @@ def test_a_time_budget_too_short_for_the_stbn_start_starts_stratified():
     assert full.trace["start"] == "STBN-per-channel"
 
 
+def test_init_names_the_start_as_the_command_line_does():
+    for init, name in [
+        ("stratified", "stratified"),
+        ("stbn-shifted", "STBN-shifted-channels"),
+        ("stbn-channels", "STBN-per-channel"),
+    ]:
+        v = stbn.generate_vectors((4, 16, 16), space="vec2", swaps=0, init=init)
+        assert v.trace["start"] == name
+    shifted = stbn.generate_vectors((4, 16, 16), space="vec2", swaps=0, init="stbn-shifted")
+    # The second component orders its cells as the first does, moved around the torus.
+    r0, r1 = (
+        np.argsort(np.argsort(shifted.values[..., k], axis=None)).reshape(4, 16, 16)
+        for k in (0, 1)
+    )
+    shifts = [
+        (z, y, x)
+        for z in range(4)
+        for y in range(16)
+        for x in range(16)
+        if np.array_equal(np.roll(r0, (z, y, x), axis=(0, 1, 2)), r1)
+    ]
+    assert len(shifts) == 1 and shifts[0] != (0, 0, 0), shifts
+    with pytest.raises(ValueError, match="init 'sobol' is unknown; expected stratified, stbn"):
+        stbn.generate_vectors((4, 16, 16), space="vec2", swaps=0, init="sobol")
+
+
 def test_an_unknown_simd_path_is_refused(monkeypatch):
     monkeypatch.setenv("STBN_SIMD", "sse9")
     with pytest.raises(ValueError, match='STBN_SIMD="sse9"; expected portable, avx2 or avx512'):
