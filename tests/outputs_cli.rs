@@ -227,3 +227,46 @@ fn every_simd_path_gives_the_same_bytes_and_an_unknown_one_is_refused() {
     assert!(!dir.join("never").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_constant_slice_is_left_out_of_the_xy_mean_as_the_library_leaves_it() {
+    let dir = temp("constant-slice");
+    // 16x16x3: slices 0 and 2 vary, slice 1 is constant and has no power to divide.
+    let values: Vec<f32> = (0..768)
+        .map(|i| {
+            if (256..512).contains(&i) {
+                0.5
+            } else {
+                ((i * 389) % 256) as f32 / 256.0
+            }
+        })
+        .collect();
+    stbn_io::write_npy(
+        &dir.join("m.npy"),
+        &[16, 16, 3],
+        &stbn_io::Samples::F32(values.clone()),
+    )
+    .unwrap();
+    let o = stbn(
+        &["analyze", "m.npy", "--only", "scores", "--out", "a"],
+        &dir,
+    );
+    ok(&o);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("(1 constant slices left out)"), "{out}");
+    let r = report(&dir.join("a"));
+    let per = r["scores"]["xy_low_frequency_ratio_per_slice"]
+        .as_array()
+        .unwrap()
+        .clone();
+    assert!(per[1].is_null(), "{r}");
+    let (a, b) = (per[0].as_f64().unwrap(), per[2].as_f64().unwrap());
+    let mean = r["scores"]["xy_low_frequency_ratio"].as_f64().unwrap();
+    assert!((mean - (a + b) / 2.0).abs() < 1e-12, "{mean} {a} {b}");
+    let mask = stbn_core::ScalarMask::new(&[16, 16, 3], values).unwrap();
+    let lib = stbn_analysis::xy_low_frequency_ratio(&mask).unwrap();
+    assert!(
+        (mean - lib).abs() < 1e-12,
+        "{mean} against the library's {lib}"
+    );
+}

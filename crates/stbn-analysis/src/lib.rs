@@ -51,7 +51,9 @@ pub use error::AnalysisError;
 pub use histogram::{Histogram, is_flat, is_permutation};
 pub use input::MaskView;
 pub use scores::{Scores, scores};
-pub use spectrum::{xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio};
+pub use spectrum::{
+    slices_mean, xy_low_frequency_ratio, xy_low_frequency_ratios, z_low_frequency_ratio,
+};
 pub use temporal::{TemporalCurve, TemporalParams, fast_temporal_metric};
 pub use vector::{
     HalfSpaces, halfspace_low_frequency_ratios, halfspace_monte_carlo, halfspace_temporal_metric,

@@ -14,8 +14,13 @@ pub const Z_LOW_CUTOFF: f64 = 0.125;
 /// (Fraction of non-DC power of each XY slice below 0.1 cycles/pixel, averaged over slices)
 /// ÷ (the area fraction of those frequencies). `None` if the slice has no such frequency.
 pub fn xy_low_frequency_ratio<'a>(mask: impl Into<MaskView<'a>>) -> Option<f64> {
-    let r = xy_low_frequency_ratios(mask)?;
-    let finite: Vec<f64> = r.into_iter().filter(|v| v.is_finite()).collect();
+    slices_mean(&xy_low_frequency_ratios(mask)?)
+}
+
+/// The mean of per-slice ratios over the slices that have one (constant slices give NaN and
+/// are left out); `None` if none has.
+pub fn slices_mean(ratios: &[f64]) -> Option<f64> {
+    let finite: Vec<f64> = ratios.iter().copied().filter(|v| v.is_finite()).collect();
     (!finite.is_empty()).then(|| finite.iter().sum::<f64>() / finite.len() as f64)
 }
 

@@ -10,8 +10,8 @@ use std::time::Instant;
 use stbn_analysis::plot::{self, LinePlot, Rgb, Series};
 use stbn_analysis::{
     ConvergenceParams, Histogram, PlaneSpectrum, ScalarMask, TemporalParams, axis_spectrum,
-    fast_temporal_metric, is_permutation, plane_spectrum, powers_of_two, spectrum_profile,
-    xy_low_frequency_ratios, z_low_frequency_ratio,
+    fast_temporal_metric, is_permutation, plane_spectrum, powers_of_two, slices_mean,
+    spectrum_profile, xy_low_frequency_ratios, z_low_frequency_ratio,
 };
 use stbn_core::axis_name;
 use stbn_io::{LoadedMask, Samples};
@@ -173,20 +173,30 @@ impl Analysis<'_> {
 
     fn scores(&mut self) -> Result<(), CliError> {
         let per_slice = xy_low_frequency_ratios(self.mask);
-        let xy = per_slice
-            .as_ref()
-            .map(|r| r.iter().sum::<f64>() / r.len() as f64);
+        let xy = per_slice.as_deref().and_then(slices_mean);
         let z = z_low_frequency_ratio(self.mask);
         outln!(
             "  XY low-frequency ratio {}   Z low-frequency ratio {}   (1 = white noise)",
             crate::quality::fmt(xy),
             crate::quality::fmt(z)
         );
-        if let Some(r) = per_slice.as_ref().filter(|r| r.len() > 1) {
-            let (lo, hi) = r
+        let finite: Vec<f64> = per_slice
+            .iter()
+            .flatten()
+            .copied()
+            .filter(|v| v.is_finite())
+            .collect();
+        if per_slice.as_ref().is_some_and(|r| r.len() > 1) && !finite.is_empty() {
+            let (lo, hi) = finite
                 .iter()
                 .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
-            outln!("  XY low-frequency ratio per slice: {lo:.4} to {hi:.4}");
+            let skipped = per_slice.as_ref().map_or(0, |r| r.len() - finite.len());
+            let note = if skipped > 0 {
+                format!(" ({skipped} constant slices left out)")
+            } else {
+                String::new()
+            };
+            outln!("  XY low-frequency ratio per slice: {lo:.4} to {hi:.4}{note}");
         }
         self.report.scores = Some(ScoresPart {
             xy_low_frequency_ratio: xy,
