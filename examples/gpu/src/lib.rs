@@ -1,0 +1,10 @@
+//! stbn masks in a GPU pipeline. The shader snippets that read our textures live here as
+//! files, so that docs/formats.md quotes them word for word and the tests compile them: the
+//! WGSL one with naga (wgpu's front end), the GLSL and HLSL ones with glslangValidator.
+
+/// WGSL functions that read a mask from a 3D texture or a 2D array, and decode vectors.
+pub const WGSL: &str = include_str!("../shaders/stbn.wgsl");
+/// The GLSL reading function (a `sampler3D` of R8).
+pub const GLSL: &str = include_str!("../shaders/stbn.glsl");
+/// The HLSL reading function (a `Texture3D<float>` of R8_UNORM).
+pub const HLSL: &str = include_str!("../shaders/stbn.hlsl");
