@@ -8,3 +8,7 @@ pub const WGSL: &str = include_str!("../shaders/stbn.wgsl");
 pub const GLSL: &str = include_str!("../shaders/stbn.glsl");
 /// The HLSL reading function (a `Texture3D<float>` of R8_UNORM).
 pub const HLSL: &str = include_str!("../shaders/stbn.hlsl");
+
+mod gpu;
+
+pub use gpu::{Gpu, GpuError, MaskTexture};

@@ -1,0 +1,201 @@
+//! A wgpu device and the one pipeline the tests need: a compute shader that reads a mask
+//! texture through the WGSL snippets and writes what it read to a buffer.
+
+use wgpu::util::{DeviceExt, TextureDataOrder};
+
+/// What the run needs and could not get, in one line naming the fix.
+#[derive(Debug)]
+pub struct GpuError(pub String);
+
+impl std::fmt::Display for GpuError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for GpuError {}
+
+/// A device and its queue on whatever adapter wgpu finds (Mesa's lavapipe on a machine
+/// without a GPU).
+pub struct Gpu {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    /// The adapter's name and back end, for reports.
+    pub adapter: String,
+}
+
+/// A mask as the texture it is uploaded as.
+pub struct MaskTexture {
+    /// Width, height and depth (or layers).
+    pub size: [u32; 3],
+    /// A 3D texture, or a 2D array of `size[2]` layers.
+    pub array: bool,
+    /// The texel format it is viewed as.
+    pub format: wgpu::TextureFormat,
+    /// Texels, x fastest, then y, then slices.
+    pub bytes: Vec<u8>,
+}
+
+impl MaskTexture {
+    /// The texture a mask file declares: R, RG or RGBA of 8-bit UNORM or 32-bit float, as
+    /// a 3D texture or (`array`) a 2D array; depth or layers are every axis after y.
+    pub fn from_loaded(mask: &stbn_io::LoadedMask, array: bool) -> Result<Self, GpuError> {
+        use wgpu::TextureFormat as F;
+        let (format, bytes) = match (&mask.samples, mask.channels) {
+            (stbn_io::Samples::U8(v), c) => (
+                match c {
+                    1 => F::R8Unorm,
+                    2 => F::Rg8Unorm,
+                    _ => F::Rgba8Unorm,
+                },
+                v.clone(),
+            ),
+            (stbn_io::Samples::F32(v), c) => (
+                match c {
+                    1 => F::R32Float,
+                    2 => F::Rg32Float,
+                    _ => F::Rgba32Float,
+                },
+                v.iter().flat_map(|x| x.to_le_bytes()).collect(),
+            ),
+            (s, _) => {
+                return Err(GpuError(format!(
+                    "{} samples: expected 8-bit UNORM or 32-bit float texels",
+                    s.sample_type().name()
+                )));
+            }
+        };
+        if ![1, 2, 4].contains(&mask.channels) {
+            return Err(GpuError(format!(
+                "{} channels: expected 1, 2 or 4",
+                mask.channels
+            )));
+        }
+        let dim = |a: usize| mask.dims.get(a).copied().unwrap_or(1) as u32;
+        let depth = mask.dims.iter().skip(2).product::<usize>() as u32;
+        Ok(Self {
+            size: [dim(0), dim(1), depth],
+            array,
+            format,
+            bytes,
+        })
+    }
+}
+
+impl Gpu {
+    /// The first adapter of any back end wgpu was built with.
+    pub fn new() -> Result<Self, GpuError> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+        let adapter = pollster::block_on(instance.request_adapter(&Default::default()))
+            .map_err(|e| {
+                GpuError(format!(
+                    "no GPU adapter ({e}); on Debian without a GPU: apt-get install mesa-vulkan-drivers libvulkan1"
+                ))
+            })?;
+        let info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))
+            .map_err(|e| GpuError(format!("adapter {}: no device ({e})", info.name)))?;
+        Ok(Self {
+            device,
+            queue,
+            adapter: format!("{} ({:?})", info.name, info.backend),
+        })
+    }
+
+    /// Runs `source`, WGSL whose compute entry point `main` has `@workgroup_size(8, 8, 1)`,
+    /// reads the mask at `@group(0) @binding(0)` and writes an array of f32 at binding 1,
+    /// over `grid` invocations; returns that array (`len` values).
+    pub fn run(&self, mask: &MaskTexture, source: &str, grid: [u32; 3], len: usize) -> Vec<f32> {
+        let d = &self.device;
+        let texture = d.create_texture_with_data(
+            &self.queue,
+            &wgpu::TextureDescriptor {
+                label: Some("mask"),
+                size: wgpu::Extent3d {
+                    width: mask.size[0],
+                    height: mask.size[1],
+                    depth_or_array_layers: mask.size[2],
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: if mask.array {
+                    wgpu::TextureDimension::D2
+                } else {
+                    wgpu::TextureDimension::D3
+                },
+                format: mask.format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            },
+            TextureDataOrder::LayerMajor,
+            &mask.bytes,
+        );
+        let view = texture.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(if mask.array {
+                wgpu::TextureViewDimension::D2Array
+            } else {
+                wgpu::TextureViewDimension::D3
+            }),
+            ..Default::default()
+        });
+        let bytes = (len * 4) as u64;
+        let out = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("out"),
+            size: bytes,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+            mapped_at_creation: false,
+        });
+        let back = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("back"),
+            size: bytes,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("reads"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("reads"),
+            layout: None,
+            module: &module,
+            entry_point: Some("main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        let group = d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("reads"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: out.as_entire_binding(),
+                },
+            ],
+        });
+        let mut encoder = d.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &group, &[]);
+            pass.dispatch_workgroups(grid[0].div_ceil(8), grid[1].div_ceil(8), grid[2]);
+        }
+        encoder.copy_buffer_to_buffer(&out, 0, &back, 0, bytes);
+        self.queue.submit([encoder.finish()]);
+        back.map_async(wgpu::MapMode::Read, .., |r| {
+            r.expect("mapping the read-back buffer")
+        });
+        d.poll(wgpu::PollType::wait_indefinitely())
+            .expect("waiting for the GPU");
+        let data = back
+            .get_mapped_range(..)
+            .expect("the mapped read-back buffer");
+        data.chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect()
+    }
+}
