@@ -18,8 +18,8 @@ impl std::error::Error for GpuError {}
 /// A device and its queue on whatever adapter wgpu finds (Mesa's lavapipe on a machine
 /// without a GPU).
 pub struct Gpu {
-    device: wgpu::Device,
-    queue: wgpu::Queue,
+    pub(crate) device: wgpu::Device,
+    pub(crate) queue: wgpu::Queue,
     /// The adapter's name and back end, for reports.
     pub adapter: String,
 }
@@ -102,10 +102,8 @@ impl Gpu {
         })
     }
 
-    /// Runs `source`, WGSL whose compute entry point `main` has `@workgroup_size(8, 8, 1)`,
-    /// reads the mask at `@group(0) @binding(0)` and writes an array of f32 at binding 1,
-    /// over `grid` invocations; returns that array (`len` values).
-    pub fn run(&self, mask: &MaskTexture, source: &str, grid: [u32; 3], len: usize) -> Vec<f32> {
+    /// The mask as a texture in its format, viewed as a 3D texture or a 2D array.
+    pub(crate) fn upload(&self, mask: &MaskTexture) -> wgpu::TextureView {
         let d = &self.device;
         let texture = d.create_texture_with_data(
             &self.queue,
@@ -130,14 +128,22 @@ impl Gpu {
             TextureDataOrder::LayerMajor,
             &mask.bytes,
         );
-        let view = texture.create_view(&wgpu::TextureViewDescriptor {
+        texture.create_view(&wgpu::TextureViewDescriptor {
             dimension: Some(if mask.array {
                 wgpu::TextureViewDimension::D2Array
             } else {
                 wgpu::TextureViewDimension::D3
             }),
             ..Default::default()
-        });
+        })
+    }
+
+    /// Runs `source`, WGSL whose compute entry point `main` has `@workgroup_size(8, 8, 1)`,
+    /// reads the mask at `@group(0) @binding(0)` and writes an array of f32 at binding 1,
+    /// over `grid` invocations; returns that array (`len` values).
+    pub fn run(&self, mask: &MaskTexture, source: &str, grid: [u32; 3], len: usize) -> Vec<f32> {
+        let d = &self.device;
+        let view = self.upload(mask);
         let bytes = (len * 4) as u64;
         let out = d.create_buffer(&wgpu::BufferDescriptor {
             label: Some("out"),

@@ -6,9 +6,14 @@
 pub const WGSL: &str = include_str!("../shaders/stbn.wgsl");
 /// The GLSL reading function (a `sampler3D` of R8).
 pub const GLSL: &str = include_str!("../shaders/stbn.glsl");
+/// The cosine-weighted hemisphere direction of a pixel's two values (the AO scene's map).
+pub const HEMISPHERE: &str = include_str!("../shaders/hemisphere.wgsl");
 /// The HLSL reading function (a `Texture3D<float>` of R8_UNORM).
 pub const HLSL: &str = include_str!("../shaders/stbn.hlsl");
 
 mod gpu;
 
 pub use gpu::{Gpu, GpuError, MaskTexture};
+mod render;
+
+pub use render::{Readback, Scene, Settings};

@@ -35,6 +35,10 @@ fn the_wgsl_snippets_validate_with_every_function() {
     ] {
         assert!(names.contains(&f), "{f} missing from {names:?}");
     }
+    // The scenes' shaders, built on the snippets, validate too.
+    for scene in [stbn_gpu::Scene::Transparency(None), stbn_gpu::Scene::Ao] {
+        wgsl_module(&scene.source()).unwrap();
+    }
     // The check can fail: a snippet that loads from a 2-D texture with 3-D coordinates.
     let broken = WGSL.replace("texture_3d<f32>", "texture_2d<f32>");
     assert!(wgsl_module(&broken).is_err());

@@ -1,0 +1,189 @@
+//! The scenes on the GPU, frame after frame, with the running mean and the EMA accumulated
+//! on the GPU (`shaders/frame.wgsl`, then the scene's shader).
+
+use crate::{Gpu, MaskTexture};
+
+/// A scene the GPU renders, as stbn-scenes renders it on the CPU.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Scene {
+    /// Stochastic transparency (§3.1): one scalar per pixel against an opacity, constant or
+    /// (`None`) rising over x.
+    Transparency(Option<f32>),
+    /// Ambient occlusion (§3.4): one cosine-weighted direction per pixel from two values.
+    Ao,
+}
+
+impl Scene {
+    /// The whole WGSL of the scene: the snippets, the shared frame code, the scene.
+    pub fn source(&self) -> String {
+        let scene = match self {
+            Scene::Transparency(_) => include_str!("../shaders/transparency.wgsl").to_string(),
+            Scene::Ao => format!(
+                "{}\n{}",
+                crate::HEMISPHERE,
+                include_str!("../shaders/ao.wgsl")
+            ),
+        };
+        format!(
+            "{}\n{}\n{scene}",
+            crate::WGSL,
+            include_str!("../shaders/frame.wgsl")
+        )
+    }
+}
+
+/// How to run a scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Settings {
+    /// Image width and height.
+    pub size: (u32, u32),
+    /// Frames to render.
+    pub frames: u32,
+    /// Weight of the newest frame in the EMA.
+    pub ema_alpha: f32,
+    /// Whether the mask is 8-bit UNORM (read in the published convention) rather than the
+    /// values themselves (float textures).
+    pub unorm8: bool,
+}
+
+/// One frame's images as read back: the frame, the running mean, the EMA (row by row).
+pub struct Readback<'a> {
+    /// The frame's index.
+    pub frame: u32,
+    /// The frame itself.
+    pub image: &'a [f32],
+    /// The mean of the frames so far.
+    pub mean: &'a [f32],
+    /// The EMA of the frames so far.
+    pub ema: &'a [f32],
+}
+
+impl Gpu {
+    /// Renders `settings.frames` frames of `scene` from `mask`; `each`, if given, sees every
+    /// frame's images (read back after each frame), else only the GPU works. Returns the
+    /// seconds the frames took, read-backs included.
+    pub fn render(
+        &self,
+        scene: Scene,
+        mask: &MaskTexture,
+        settings: Settings,
+        mut each: Option<&mut dyn FnMut(Readback<'_>)>,
+    ) -> f64 {
+        let d = &self.device;
+        let (w, h) = settings.size;
+        let n = (w * h) as u64;
+        let view = self.upload(mask);
+        let storage = |label| {
+            d.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: 4 * n,
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            })
+        };
+        let images = [storage("frame"), storage("mean"), storage("ema")];
+        let params = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("params"),
+            size: 32,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let back = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("back"),
+            size: 12 * n,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("scene"),
+            source: wgpu::ShaderSource::Wgsl(scene.source().into()),
+        });
+        let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("scene"),
+            layout: None,
+            module: &module,
+            entry_point: Some("main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::TextureView(&view),
+        }];
+        for (i, b) in images.iter().enumerate() {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 1 + i as u32,
+                resource: b.as_entire_binding(),
+            });
+        }
+        entries.push(wgpu::BindGroupEntry {
+            binding: 4,
+            resource: params.as_entire_binding(),
+        });
+        let group = d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("scene"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &entries,
+        });
+        let (opacity, gradient) = match scene {
+            Scene::Transparency(Some(a)) => (a, 0u32),
+            Scene::Transparency(None) => (0.0, 1),
+            Scene::Ao => (0.0, 0),
+        };
+        let start = std::time::Instant::now();
+        for k in 0..settings.frames {
+            let words: [u32; 8] = [
+                w,
+                h,
+                k,
+                u32::from(settings.unorm8),
+                settings.ema_alpha.to_bits(),
+                opacity.to_bits(),
+                gradient,
+                0,
+            ];
+            let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
+            self.queue.write_buffer(&params, 0, &bytes);
+            let mut encoder = d.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_compute_pass(&Default::default());
+                pass.set_pipeline(&pipeline);
+                pass.set_bind_group(0, &group, &[]);
+                pass.dispatch_workgroups(w.div_ceil(8), h.div_ceil(8), 1);
+            }
+            if each.is_some() {
+                for (i, b) in images.iter().enumerate() {
+                    encoder.copy_buffer_to_buffer(b, 0, &back, 4 * n * i as u64, 4 * n);
+                }
+            }
+            self.queue.submit([encoder.finish()]);
+            if let Some(f) = each.as_mut() {
+                back.map_async(wgpu::MapMode::Read, .., |r| {
+                    r.expect("mapping the read-back buffer")
+                });
+                d.poll(wgpu::PollType::wait_indefinitely())
+                    .expect("waiting for the GPU");
+                {
+                    let data = back
+                        .get_mapped_range(..)
+                        .expect("the mapped read-back buffer");
+                    let all: Vec<f32> = data
+                        .chunks_exact(4)
+                        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                        .collect();
+                    let n = n as usize;
+                    f(Readback {
+                        frame: k,
+                        image: &all[..n],
+                        mean: &all[n..2 * n],
+                        ema: &all[2 * n..],
+                    });
+                }
+                back.unmap();
+            }
+        }
+        d.poll(wgpu::PollType::wait_indefinitely())
+            .expect("waiting for the GPU");
+        start.elapsed().as_secs_f64()
+    }
+}
