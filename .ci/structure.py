@@ -234,12 +234,14 @@ def main():
                 if os.path.exists(os.path.join(src, root)):
                     roots.append((src, root))
     roots.append(("python/src", "lib.rs"))
+    for root in ("lib.rs", "main.rs"):
+        roots.append(("examples/gpu/src", root))
     for src, root in roots:
         crate = Crate(os.path.join(src, root))
         for comp in cycles(crate.edges()):
             bad = True
             print(f"error: import circle in {src}/{root}: " + " <-> ".join(comp))
-    for group in ("crates", "apps", "python"):
+    for group in ("crates", "apps", "python", "examples/gpu"):
         for dirpath, _, files in os.walk(group):
             if "/tests" in dirpath or "/benches" in dirpath or "/examples" in dirpath:
                 continue

@@ -9,6 +9,17 @@ use crate::{IoError, Samples};
 
 /// Writes one `w`×`h` gray PNG atomically; `data` is u8 or u16 samples.
 pub fn write_gray_png(path: &Path, w: usize, h: usize, data: &Samples) -> Result<(), IoError> {
+    // `from_raw` takes longer buffers too, which the encoder then refuses with a panic.
+    if data.len() != w * h {
+        return Err(IoError::geometry(
+            path,
+            format!(
+                "{} samples for a {w}×{h} image; expected {}",
+                data.len(),
+                w * h
+            ),
+        ));
+    }
     let img = match data {
         Samples::U8(v) => DynamicImage::ImageLuma8(
             ImageBuffer::<Luma<u8>, _>::from_raw(w as u32, h as u32, v.clone())
@@ -33,6 +44,16 @@ pub fn write_gray_png(path: &Path, w: usize, h: usize, data: &Samples) -> Result
 
 /// Writes one `w`×`h` 8-bit RGB PNG atomically (figures); `rgb` holds 3 bytes per pixel.
 pub fn write_rgb_png(path: &Path, w: usize, h: usize, rgb: &[u8]) -> Result<(), IoError> {
+    if rgb.len() != w * h * 3 {
+        return Err(IoError::geometry(
+            path,
+            format!(
+                "{} bytes for a {w}×{h} RGB image; expected {}",
+                rgb.len(),
+                w * h * 3
+            ),
+        ));
+    }
     let img = image::RgbImage::from_raw(w as u32, h as u32, rgb.to_vec())
         .ok_or_else(|| IoError::geometry(path, "byte count does not match w×h×3"))?;
     write_atomic(path, |out| {

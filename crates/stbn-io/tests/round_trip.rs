@@ -150,3 +150,23 @@ fn sample_estimates_bound_what_loading_decodes() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_png_given_the_wrong_number_of_samples_is_refused_and_not_written() {
+    let dir = temp("png-count");
+    let path = dir.join("wrong.png");
+    // Three bytes per pixel for a gray image: one clear error, not the encoder's panic.
+    let err = stbn_io::write_gray_png(&path, 4, 4, &Samples::U8(vec![0; 48])).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("48 samples for a 4×4 image; expected 16"),
+        "{err}"
+    );
+    let err = stbn_io::write_gray_png(&path, 4, 4, &Samples::U8(vec![0; 15])).unwrap_err();
+    assert!(err.to_string().contains("expected 16"), "{err}");
+    let err = stbn_io::write_rgb_png(&path, 4, 4, &[0; 16]).unwrap_err();
+    assert!(err.to_string().contains("expected 48"), "{err}");
+    assert!(!path.exists());
+    stbn_io::write_gray_png(&path, 4, 4, &Samples::U8(vec![7; 16])).unwrap();
+    assert!(path.exists());
+}

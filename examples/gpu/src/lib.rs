@@ -1,19 +1,15 @@
-//! stbn masks in a GPU pipeline. The shader snippets that read our textures live here as
-//! files, so that docs/formats.md quotes them word for word and the tests compile them: the
-//! WGSL one with naga (wgpu's front end), the GLSL and HLSL ones with glslangValidator.
+//! stbn masks in a GPU pipeline: the shader snippets that read our textures (files under
+//! `shaders/`, compiled by the tests: WGSL with naga, GLSL and HLSL with glslangValidator), a
+//! wgpu device that reads our texture files through them, and the supplement's transparency
+//! and AO scenes rendered frame after frame with the mean and EMA accumulated on the GPU.
 
-/// WGSL functions that read a mask from a 3D texture or a 2D array, and decode vectors.
-pub const WGSL: &str = include_str!("../shaders/stbn.wgsl");
-/// The GLSL reading function (a `sampler3D` of R8).
-pub const GLSL: &str = include_str!("../shaders/stbn.glsl");
-/// The cosine-weighted hemisphere direction of a pixel's two values (the AO scene's map).
-pub const HEMISPHERE: &str = include_str!("../shaders/hemisphere.wgsl");
-/// The HLSL reading function (a `Texture3D<float>` of R8_UNORM).
-pub const HLSL: &str = include_str!("../shaders/stbn.hlsl");
-
+pub mod app;
 mod gpu;
+mod noise;
+mod render;
+mod shaders;
 
 pub use gpu::{Gpu, GpuError, MaskTexture};
-mod render;
-
+pub use noise::{NoiseChoice, texture};
 pub use render::{Readback, Scene, Settings};
+pub use shaders::{GLSL, HEMISPHERE, HLSL, WGSL};

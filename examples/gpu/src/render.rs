@@ -1,6 +1,7 @@
 //! The scenes on the GPU, frame after frame, with the running mean and the EMA accumulated
 //! on the GPU (`shaders/frame.wgsl`, then the scene's shader).
 
+use crate::shaders::{AO, FRAME, HEMISPHERE, TRANSPARENCY, WGSL};
 use crate::{Gpu, MaskTexture};
 
 /// A scene the GPU renders, as stbn-scenes renders it on the CPU.
@@ -17,18 +18,10 @@ impl Scene {
     /// The whole WGSL of the scene: the snippets, the shared frame code, the scene.
     pub fn source(&self) -> String {
         let scene = match self {
-            Scene::Transparency(_) => include_str!("../shaders/transparency.wgsl").to_string(),
-            Scene::Ao => format!(
-                "{}\n{}",
-                crate::HEMISPHERE,
-                include_str!("../shaders/ao.wgsl")
-            ),
+            Scene::Transparency(_) => TRANSPARENCY.to_string(),
+            Scene::Ao => format!("{HEMISPHERE}\n{AO}"),
         };
-        format!(
-            "{}\n{}\n{scene}",
-            crate::WGSL,
-            include_str!("../shaders/frame.wgsl")
-        )
+        format!("{WGSL}\n{FRAME}\n{scene}")
     }
 }
 

@@ -10,6 +10,7 @@ use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, cosine_hemisphere, 
 const SIZE: usize = 64;
 const FRAMES: usize = 24;
 
+mod agree;
 mod common;
 
 /// Each pixel's local direction from the mask's (u1, u2), tiled and looped, three floats.
@@ -80,7 +81,7 @@ fn gpu_ao_with_a_hemisphere_mask_agrees_with_the_cpu() {
         ema_alpha: alpha,
         unorm8: false,
     };
-    let run = common::run(&gpu, Scene::Ao, &texture, settings, truth);
+    let run = agree::run(&gpu, Scene::Ao, &texture, settings, truth);
     let dirs = gpu.run(
         &texture,
         &directions_shader(),
@@ -109,5 +110,5 @@ fn gpu_ao_with_a_hemisphere_mask_agrees_with_the_cpu() {
     );
     // Grazing rays may fall either way in another float pipeline: a few in 10 000.
     assert!(flips * 2000 <= all, "{flips} of {all} decisions differ");
-    common::same_curves(&cpu, &run, truth, alpha);
+    agree::same_curves(&cpu, &run, truth, alpha);
 }

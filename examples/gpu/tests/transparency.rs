@@ -14,6 +14,7 @@ const FRAMES: usize = 24;
 /// The surface's gray level in stbn-scenes' transparency scene.
 const SURFACE: f32 = 0.9;
 
+mod agree;
 mod common;
 
 #[test]
@@ -58,7 +59,7 @@ fn gpu_frames_make_the_cpu_frames_coverage_decisions() {
         ema_alpha: alpha,
         unorm8: false,
     };
-    let run = common::run(&gpu, Scene::Transparency(None), &texture, settings, truth);
+    let run = agree::run(&gpu, Scene::Transparency(None), &texture, settings, truth);
     let gpu_frames: Vec<Array3<f32>> = run
         .frames
         .iter()
@@ -96,5 +97,5 @@ fn gpu_frames_make_the_cpu_frames_coverage_decisions() {
         .into_iter()
         .map(|f| f.into_raw_vec_and_offset().0)
         .collect();
-    common::same_curves(&cpu, &run, truth, alpha);
+    agree::same_curves(&cpu, &run, truth, alpha);
 }

@@ -1,0 +1,120 @@
+//! The masks a run reads, as textures: stbn-scenes' own sources (white, STBN, the AO scene's
+//! hemisphere vectors) as float textures of the values the CPU renderer reads, or a mask file
+//! in the format it declares.
+
+use std::path::Path;
+
+use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig};
+
+use crate::{GpuError, MaskTexture, Scene};
+
+/// Where the noise comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum NoiseChoice {
+    /// Seeded uniform values (stbn-scenes' white noise), `depth` slices looped.
+    White,
+    /// STBN: for transparency the 2Dx1D mask, for AO the cosine-hemisphere vector mask.
+    Stbn,
+    /// A scalar mask file (8-bit UNORM or float), read by stbn-io (transparency only).
+    File(std::path::PathBuf),
+}
+
+/// A texture of the values `scene` reads for `config`, and whether it is 8-bit UNORM.
+pub fn texture(
+    choice: &NoiseChoice,
+    scene: Scene,
+    config: &SceneConfig,
+) -> Result<(MaskTexture, bool), GpuError> {
+    let scene_err = |e: stbn_scenes::SceneError| GpuError(e.to_string());
+    let mut cache = NoiseCache::default();
+    let depth = config.depth;
+    let (w, h) = config.size;
+    let floats = |size: [usize; 3], values: Vec<f32>, format| MaskTexture {
+        size: size.map(|v| v as u32),
+        array: false,
+        format,
+        bytes: values.iter().flat_map(|v| v.to_le_bytes()).collect(),
+    };
+    match (choice, scene) {
+        (NoiseChoice::File(path), Scene::Transparency(_)) => file(path),
+        (NoiseChoice::File(path), Scene::Ao) => Err(GpuError(format!(
+            "--noise {}: the ao scene reads (u1, u2) pairs of its own masks; expected white or stbn (files are read by --scene transparency)",
+            path.display()
+        ))),
+        (_, Scene::Transparency(_)) => {
+            let kind = if *choice == NoiseChoice::White {
+                NoiseKind::White
+            } else {
+                NoiseKind::Stbn
+            };
+            let source = cache
+                .source(&Noise::Kind(kind), config)
+                .map_err(scene_err)?;
+            let (tw, th) = source.tile();
+            let mask = source.volume(0, depth);
+            let values = mask.values().to_vec();
+            Ok((
+                floats([tw, th, depth], values, wgpu::TextureFormat::R32Float),
+                false,
+            ))
+        }
+        (NoiseChoice::Stbn, Scene::Ao) => {
+            let source = cache
+                .source(&Noise::Kind(NoiseKind::Hemisphere(None)), config)
+                .map_err(scene_err)?;
+            let (tw, th) = source.tile();
+            let slices = source.restart_period().unwrap_or(1) as usize;
+            let values: Vec<f32> = (0..slices as u64)
+                .flat_map(|z| source.pairs(z).expect("a vector source").to_vec())
+                .collect();
+            Ok((
+                floats([tw, th, slices], values, wgpu::TextureFormat::Rg32Float),
+                false,
+            ))
+        }
+        (NoiseChoice::White, Scene::Ao) => {
+            // Two independent white volumes, interleaved as (u1, u2).
+            let mut pair = Vec::new();
+            for seed in [config.seed, config.seed.wrapping_add(1)] {
+                let c = SceneConfig::builder(w, h)
+                    .depth(depth)
+                    .seed(seed)
+                    .build()
+                    .map_err(scene_err)?;
+                let s = cache
+                    .source(&Noise::Kind(NoiseKind::White), &c)
+                    .map_err(scene_err)?;
+                pair.push(s.volume(0, depth).values().to_vec());
+            }
+            let values = pair[0]
+                .iter()
+                .zip(&pair[1])
+                .flat_map(|(&a, &b)| [a, b])
+                .collect();
+            Ok((
+                floats([w, h, depth], values, wgpu::TextureFormat::Rg32Float),
+                false,
+            ))
+        }
+    }
+}
+
+/// A scalar mask file as a texture: 8-bit files as the R8Unorm texture they declare (read
+/// in the published convention), any other as the float values stbn-io reads.
+fn file(path: &Path) -> Result<(MaskTexture, bool), GpuError> {
+    let loaded = stbn_io::load(path, &stbn_io::LoadOptions::default())
+        .map_err(|e| GpuError(e.to_string()))?;
+    if loaded.channels != 1 {
+        return Err(GpuError(format!(
+            "--noise {}: {} channels; expected a scalar mask",
+            path.display(),
+            loaded.channels
+        )));
+    }
+    if matches!(loaded.samples, stbn_io::Samples::U8(_)) {
+        return Ok((MaskTexture::from_loaded(&loaded, false)?, true));
+    }
+    let values = loaded.to_scalar().values().to_vec();
+    let floats = stbn_io::LoadedMask::scalar(loaded.dims.clone(), stbn_io::Samples::F32(values));
+    Ok((MaskTexture::from_loaded(&floats, false)?, false))
+}

@@ -1,0 +1,110 @@
+//! The `stbn-gpu` program: what it writes, and bad arguments refused in one line.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+mod common;
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("stbn-gpu-program-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn stbn_gpu(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_stbn-gpu"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_run_writes_frames_accumulations_and_the_error_against_frames() {
+    if common::gpu().is_none() {
+        return;
+    }
+    for scene in ["transparency", "ao"] {
+        let dir = temp(scene);
+        let out = dir.join("out");
+        let o = stbn_gpu(&[
+            "--scene",
+            scene,
+            "--size",
+            "40x24",
+            "--frames",
+            "6",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        for f in [
+            "frame_0000.png",
+            "frame_0003.png",
+            "mean.png",
+            "ema.png",
+            "truth.png",
+        ] {
+            assert!(out.join(f).exists(), "{scene}: {f}");
+        }
+        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
+        let rows: Vec<Vec<f64>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), 6, "{csv}");
+        // The mean of six frames is closer to the truth than one frame.
+        assert!(rows[5][1] < rows[0][1], "{csv}");
+        let png = image::open(out.join("mean.png")).unwrap();
+        assert_eq!((png.width(), png.height()), (40, 24));
+    }
+}
+
+#[test]
+fn bad_arguments_are_one_line_and_write_nothing() {
+    let dir = temp("bad");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    for (args, code, says) in [
+        (vec!["--size", "0x5"], 2, "expected WxH, each 1 to 8192"),
+        (
+            vec!["--noise", "nosuch.ktx2"],
+            2,
+            "neither white, stbn nor an existing mask file",
+        ),
+        (vec!["--frames", "0"], 2, "--frames"),
+        (vec!["--scene", "volume"], 2, "volume"),
+    ] {
+        let mut a = args.clone();
+        a.extend(["--out", o]);
+        let r = stbn_gpu(&a);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(code), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    }
+    if common::gpu().is_none() {
+        return;
+    }
+    // A file the AO scene cannot read: refused before anything is written.
+    let file = dir.join("m.npy");
+    stbn_io::write_npy(&file, &[4, 4, 2], &stbn_io::Samples::F32(vec![0.5; 32])).unwrap();
+    let r = stbn_gpu(&[
+        "--scene",
+        "ao",
+        "--noise",
+        file.to_str().unwrap(),
+        "--out",
+        o,
+    ]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("error")).collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(
+        lines[0].contains("the ao scene reads (u1, u2) pairs"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}
