@@ -37,6 +37,11 @@ impl Plan {
         }
     }
 
+    /// The settings of the 128 × 128 masks tiled over a large screen.
+    pub fn tile_config(&self) -> Result<SceneConfig, GpuError> {
+        self.config((128, 128))
+    }
+
     fn config(&self, size: (usize, usize)) -> Result<SceneConfig, GpuError> {
         SceneConfig::builder(size.0, size.1)
             .depth(self.depth)
@@ -133,7 +138,7 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
 /// per pixel, would take minutes at full size) and its rate is scaled by the pixel count.
 pub fn bench(gpu: &Gpu, plan: &Plan) -> Result<(), GpuError> {
     let size = (1920, 1080);
-    let tile = plan.config((128, 128))?;
+    let tile = plan.tile_config()?;
     let (tex, unorm8) = texture(&plan.noise, plan.scene, &tile)?;
     let settings = Settings {
         size: (size.0 as u32, size.1 as u32),

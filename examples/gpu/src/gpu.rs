@@ -18,6 +18,7 @@ impl std::error::Error for GpuError {}
 /// A device and its queue on whatever adapter wgpu finds (Mesa's lavapipe on a machine
 /// without a GPU).
 pub struct Gpu {
+    pub(crate) adapter_handle: wgpu::Adapter,
     pub(crate) device: wgpu::Device,
     pub(crate) queue: wgpu::Queue,
     /// The adapter's name and back end, for reports.
@@ -86,16 +87,28 @@ impl Gpu {
     /// The first adapter of any back end wgpu was built with.
     pub fn new() -> Result<Self, GpuError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
-        let adapter = pollster::block_on(instance.request_adapter(&Default::default()))
-            .map_err(|e| {
-                GpuError(format!(
-                    "no GPU adapter ({e}); on Debian without a GPU: apt-get install mesa-vulkan-drivers libvulkan1"
-                ))
-            })?;
+        Self::on(&instance, None)
+    }
+
+    /// An adapter of `instance` (one that can present to `surface`, if given).
+    pub fn on(
+        instance: &wgpu::Instance,
+        surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Self, GpuError> {
+        let options = wgpu::RequestAdapterOptions {
+            compatible_surface: surface,
+            ..Default::default()
+        };
+        let adapter = pollster::block_on(instance.request_adapter(&options)).map_err(|e| {
+            GpuError(format!(
+                "no GPU adapter ({e}); on Debian without a GPU: apt-get install mesa-vulkan-drivers libvulkan1"
+            ))
+        })?;
         let info = adapter.get_info();
         let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))
             .map_err(|e| GpuError(format!("adapter {}: no device ({e})", info.name)))?;
         Ok(Self {
+            adapter_handle: adapter,
             device,
             queue,
             adapter: format!("{} ({:?})", info.name, info.backend),

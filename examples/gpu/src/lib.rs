@@ -8,8 +8,9 @@ mod gpu;
 mod noise;
 mod render;
 mod shaders;
+pub mod window;
 
 pub use gpu::{Gpu, GpuError, MaskTexture};
 pub use noise::{NoiseChoice, texture};
-pub use render::{Readback, Scene, Settings};
+pub use render::{Frames, Readback, Scene, Settings};
 pub use shaders::{GLSL, HEMISPHERE, HLSL, WGSL};

@@ -40,8 +40,11 @@ struct Args {
     #[arg(long, default_value = "gpu-out")]
     out: PathBuf,
     /// Frames per second at 1920x1080 against the CPU renderer, instead of writing frames.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "window")]
     bench: bool,
+    /// A window showing the scene through TAA (space: next noise; Escape closes).
+    #[arg(long)]
+    window: bool,
 }
 
 fn noise(text: &str) -> Result<NoiseChoice, String> {
@@ -78,6 +81,15 @@ fn main() -> ExitCode {
         seed: args.seed,
         out: args.out,
     };
+    if args.window {
+        return match stbn_gpu::window::run(&plan) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let result = Gpu::new().and_then(|gpu| {
         if args.bench {
             return app::bench(&gpu, &plan);

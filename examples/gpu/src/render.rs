@@ -51,17 +51,44 @@ pub struct Readback<'a> {
     pub ema: &'a [f32],
 }
 
+/// A scene set up on the GPU: its pipeline, the mask, the frame, mean and EMA buffers.
+pub struct Frames {
+    pipeline: wgpu::ComputePipeline,
+    group: wgpu::BindGroup,
+    /// The frame, the running mean, the EMA: `w × h` f32 each, row by row.
+    pub images: [wgpu::Buffer; 3],
+    params: wgpu::Buffer,
+    settings: Settings,
+    opacity: (f32, u32),
+}
+
+impl Frames {
+    /// Writes frame `k`'s parameters and records its dispatch into `encoder`; the caller
+    /// submits.
+    pub fn encode(&self, gpu: &Gpu, k: u32, encoder: &mut wgpu::CommandEncoder) {
+        let (w, h) = self.settings.size;
+        let words: [u32; 8] = [
+            w,
+            h,
+            k,
+            u32::from(self.settings.unorm8),
+            self.settings.ema_alpha.to_bits(),
+            self.opacity.0.to_bits(),
+            self.opacity.1,
+            0,
+        ];
+        let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
+        gpu.queue.write_buffer(&self.params, 0, &bytes);
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &self.group, &[]);
+        pass.dispatch_workgroups(w.div_ceil(8), h.div_ceil(8), 1);
+    }
+}
+
 impl Gpu {
-    /// Renders `settings.frames` frames of `scene` from `mask`; `each`, if given, sees every
-    /// frame's images (read back after each frame), else only the GPU works. Returns the
-    /// seconds the frames took, read-backs included.
-    pub fn render(
-        &self,
-        scene: Scene,
-        mask: &MaskTexture,
-        settings: Settings,
-        mut each: Option<&mut dyn FnMut(Readback<'_>)>,
-    ) -> f64 {
+    /// `scene` set up to render from `mask` with `settings`.
+    pub fn frames(&self, scene: Scene, mask: &MaskTexture, settings: Settings) -> Frames {
         let d = &self.device;
         let (w, h) = settings.size;
         let n = (w * h) as u64;
@@ -79,12 +106,6 @@ impl Gpu {
             label: Some("params"),
             size: 32,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let back = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("back"),
-            size: 12 * n,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -118,34 +139,46 @@ impl Gpu {
             layout: &pipeline.get_bind_group_layout(0),
             entries: &entries,
         });
-        let (opacity, gradient) = match scene {
+        let opacity = match scene {
             Scene::Transparency(Some(a)) => (a, 0u32),
             Scene::Transparency(None) => (0.0, 1),
             Scene::Ao => (0.0, 0),
         };
+        Frames {
+            pipeline,
+            group,
+            images,
+            params,
+            settings,
+            opacity,
+        }
+    }
+
+    /// Renders `settings.frames` frames of `scene` from `mask`; `each`, if given, sees every
+    /// frame's images (read back after each frame), else only the GPU works. Returns the
+    /// seconds the frames took, read-backs included.
+    pub fn render(
+        &self,
+        scene: Scene,
+        mask: &MaskTexture,
+        settings: Settings,
+        mut each: Option<&mut dyn FnMut(Readback<'_>)>,
+    ) -> f64 {
+        let d = &self.device;
+        let frames = self.frames(scene, mask, settings);
+        let n = (settings.size.0 * settings.size.1) as u64;
+        let back = d.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("back"),
+            size: 12 * n,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
         let start = std::time::Instant::now();
         for k in 0..settings.frames {
-            let words: [u32; 8] = [
-                w,
-                h,
-                k,
-                u32::from(settings.unorm8),
-                settings.ema_alpha.to_bits(),
-                opacity.to_bits(),
-                gradient,
-                0,
-            ];
-            let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
-            self.queue.write_buffer(&params, 0, &bytes);
             let mut encoder = d.create_command_encoder(&Default::default());
-            {
-                let mut pass = encoder.begin_compute_pass(&Default::default());
-                pass.set_pipeline(&pipeline);
-                pass.set_bind_group(0, &group, &[]);
-                pass.dispatch_workgroups(w.div_ceil(8), h.div_ceil(8), 1);
-            }
+            frames.encode(self, k, &mut encoder);
             if each.is_some() {
-                for (i, b) in images.iter().enumerate() {
+                for (i, b) in frames.images.iter().enumerate() {
                     encoder.copy_buffer_to_buffer(b, 0, &back, 4 * n * i as u64, 4 * n);
                 }
             }

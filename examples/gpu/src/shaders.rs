@@ -15,3 +15,5 @@ pub(crate) const FRAME: &str = include_str!("../shaders/frame.wgsl");
 pub(crate) const TRANSPARENCY: &str = include_str!("../shaders/transparency.wgsl");
 /// Ambient occlusion.
 pub(crate) const AO: &str = include_str!("../shaders/ao.wgsl");
+/// The window's view of the EMA.
+pub(crate) const BLIT: &str = include_str!("../shaders/blit.wgsl");

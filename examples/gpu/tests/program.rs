@@ -84,6 +84,19 @@ fn bad_arguments_are_one_line_and_write_nothing() {
         assert!(err.contains(says), "{args:?}: {err}");
         assert!(!out.exists(), "{args:?} wrote {}", out.display());
     }
+    // --window without a display: one line, exit 1.
+    let r = Command::new(env!("CARGO_BIN_EXE_stbn-gpu"))
+        .args(["--window"])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(1), "{err}");
+    assert!(err.contains("--window: no display"), "{err}");
+    let r = stbn_gpu(&["--window", "--bench"]);
+    assert_eq!(r.status.code(), Some(2));
     if common::gpu().is_none() {
         return;
     }
