@@ -5,8 +5,9 @@ struct Params {
     width: u32,
     height: u32,
     frame: u32,
-    // 1 when the mask is an 8-bit UNORM file (read in the published convention).
-    unorm8: u32,
+    // 8 or 16 when the mask is an 8- or 16-bit UNORM file (read in the published
+    // convention), 0 for values as they are (float textures).
+    unorm_bits: u32,
     ema_alpha: f32,
     opacity: f32,
     // 1 for an opacity rising over x, (x + 0.5) / width.
@@ -25,8 +26,11 @@ struct Params {
 fn mask_values(pixel: vec2<u32>) -> vec2<f32> {
     let size = textureDimensions(stbn_mask, 0);
     let t = textureLoad(stbn_mask, vec3<u32>(pixel % size.xy, params.frame % size.z), 0);
-    if (params.unorm8 == 1u) {
+    if (params.unorm_bits == 8u) {
         return vec2<f32>(stbn_unorm8(t.r), stbn_unorm8(t.g));
+    }
+    if (params.unorm_bits == 16u) {
+        return vec2<f32>(stbn_unorm16(t.r), stbn_unorm16(t.g));
     }
     return t.rg;
 }

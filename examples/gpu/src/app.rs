@@ -75,13 +75,13 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
         .as_slice()
         .expect("a standard-layout image")
         .to_vec();
-    let (tex, unorm8) = texture(&plan.noise, plan.scene, &config)?;
+    let (tex, unorm_bits) = texture(&plan.noise, plan.scene, &config, gpu.has_unorm16())?;
     let (w, h) = plan.size;
     let settings = Settings {
         size: (w as u32, h as u32),
         frames: plan.frames,
         ema_alpha: config.ema_alpha as f32,
-        unorm8,
+        unorm_bits,
     };
     std::fs::create_dir_all(&plan.out)
         .map_err(|e| GpuError(format!("--out {}: {e}", plan.out.display())))?;
@@ -139,12 +139,12 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
 pub fn bench(gpu: &Gpu, plan: &Plan) -> Result<(), GpuError> {
     let size = (1920, 1080);
     let tile = plan.tile_config()?;
-    let (tex, unorm8) = texture(&plan.noise, plan.scene, &tile)?;
+    let (tex, unorm_bits) = texture(&plan.noise, plan.scene, &tile, gpu.has_unorm16())?;
     let settings = Settings {
         size: (size.0 as u32, size.1 as u32),
         frames: plan.frames,
         ema_alpha: tile.ema_alpha as f32,
-        unorm8,
+        unorm_bits,
     };
     // One frame first: pipeline creation and upload are not frames.
     gpu.render(

@@ -38,7 +38,8 @@ pub struct MaskTexture {
 }
 
 impl MaskTexture {
-    /// The texture a mask file declares: R, RG or RGBA of 8-bit UNORM or 32-bit float, as
+    /// The texture a mask file declares: R, RG or RGBA of 8- or 16-bit UNORM or 32-bit float
+    /// (16-bit needs [`Gpu::has_unorm16`]), as
     /// a 3D texture or (`array`) a 2D array; depth or layers are every axis after y.
     pub fn from_loaded(mask: &stbn_io::LoadedMask, array: bool) -> Result<Self, GpuError> {
         use wgpu::TextureFormat as F;
@@ -51,6 +52,14 @@ impl MaskTexture {
                 },
                 v.clone(),
             ),
+            (stbn_io::Samples::U16(v), c) => (
+                match c {
+                    1 => F::R16Unorm,
+                    2 => F::Rg16Unorm,
+                    _ => F::Rgba16Unorm,
+                },
+                v.iter().flat_map(|x| x.to_le_bytes()).collect(),
+            ),
             (stbn_io::Samples::F32(v), c) => (
                 match c {
                     1 => F::R32Float,
@@ -61,7 +70,7 @@ impl MaskTexture {
             ),
             (s, _) => {
                 return Err(GpuError(format!(
-                    "{} samples: expected 8-bit UNORM or 32-bit float texels",
+                    "{} samples: expected 8- or 16-bit UNORM or 32-bit float texels",
                     s.sample_type().name()
                 )));
             }
@@ -105,7 +114,13 @@ impl Gpu {
             ))
         })?;
         let info = adapter.get_info();
-        let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))
+        // 16-bit UNORM textures where the adapter has them (our 16-bit masks' format).
+        let required_features = adapter.features() & wgpu::Features::TEXTURE_FORMAT_16BIT_NORM;
+        let desc = wgpu::DeviceDescriptor {
+            required_features,
+            ..Default::default()
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
             .map_err(|e| GpuError(format!("adapter {}: no device ({e})", info.name)))?;
         Ok(Self {
             adapter_handle: adapter,
@@ -113,6 +128,13 @@ impl Gpu {
             queue,
             adapter: format!("{} ({:?})", info.name, info.backend),
         })
+    }
+
+    /// Whether the device takes 16-bit UNORM textures (a feature of the adapter).
+    pub fn has_unorm16(&self) -> bool {
+        self.device
+            .features()
+            .contains(wgpu::Features::TEXTURE_FORMAT_16BIT_NORM)
     }
 
     /// The mask as a texture in its format, viewed as a 3D texture or a 2D array.

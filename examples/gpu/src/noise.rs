@@ -19,12 +19,14 @@ pub enum NoiseChoice {
     File(std::path::PathBuf),
 }
 
-/// A texture of the values `scene` reads for `config`, and whether it is 8-bit UNORM.
+/// A texture of the values `scene` reads for `config`, and its UNORM bits (8 or 16; 0 for
+/// float values); `unorm16` if the device takes 16-bit UNORM textures.
 pub fn texture(
     choice: &NoiseChoice,
     scene: Scene,
     config: &SceneConfig,
-) -> Result<(MaskTexture, bool), GpuError> {
+    unorm16: bool,
+) -> Result<(MaskTexture, u32), GpuError> {
     let scene_err = |e: stbn_scenes::SceneError| GpuError(e.to_string());
     let mut cache = NoiseCache::default();
     let depth = config.depth;
@@ -36,7 +38,7 @@ pub fn texture(
         bytes: values.iter().flat_map(|v| v.to_le_bytes()).collect(),
     };
     match (choice, scene) {
-        (NoiseChoice::File(path), Scene::Transparency(_)) => file(path),
+        (NoiseChoice::File(path), Scene::Transparency(_)) => file(path, unorm16),
         (NoiseChoice::File(path), Scene::Ao) => Err(GpuError(format!(
             "--noise {}: the ao scene reads (u1, u2) pairs of its own masks; expected white or stbn (files are read by --scene transparency)",
             path.display()
@@ -55,7 +57,7 @@ pub fn texture(
             let values = mask.values().to_vec();
             Ok((
                 floats([tw, th, depth], values, wgpu::TextureFormat::R32Float),
-                false,
+                0,
             ))
         }
         (NoiseChoice::Stbn, Scene::Ao) => {
@@ -69,7 +71,7 @@ pub fn texture(
                 .collect();
             Ok((
                 floats([tw, th, slices], values, wgpu::TextureFormat::Rg32Float),
-                false,
+                0,
             ))
         }
         (NoiseChoice::White, Scene::Ao) => {
@@ -93,15 +95,16 @@ pub fn texture(
                 .collect();
             Ok((
                 floats([w, h, depth], values, wgpu::TextureFormat::Rg32Float),
-                false,
+                0,
             ))
         }
     }
 }
 
-/// A scalar mask file as a texture: 8-bit files as the R8Unorm texture they declare (read
-/// in the published convention), any other as the float values stbn-io reads.
-fn file(path: &Path) -> Result<(MaskTexture, bool), GpuError> {
+/// A scalar mask file as a texture: 8- and 16-bit files as the UNORM texture they declare
+/// (read in the published convention; 16-bit where the adapter has it), any other as the
+/// float values stbn-io reads.
+fn file(path: &Path, unorm16: bool) -> Result<(MaskTexture, u32), GpuError> {
     let loaded = stbn_io::load(path, &stbn_io::LoadOptions::default())
         .map_err(|e| GpuError(e.to_string()))?;
     if loaded.channels != 1 {
@@ -111,10 +114,14 @@ fn file(path: &Path) -> Result<(MaskTexture, bool), GpuError> {
             loaded.channels
         )));
     }
-    if matches!(loaded.samples, stbn_io::Samples::U8(_)) {
-        return Ok((MaskTexture::from_loaded(&loaded, false)?, true));
+    match loaded.samples {
+        stbn_io::Samples::U8(_) => return Ok((MaskTexture::from_loaded(&loaded, false)?, 8)),
+        stbn_io::Samples::U16(_) if unorm16 => {
+            return Ok((MaskTexture::from_loaded(&loaded, false)?, 16));
+        }
+        _ => {}
     }
     let values = loaded.to_scalar().values().to_vec();
     let floats = stbn_io::LoadedMask::scalar(loaded.dims.clone(), stbn_io::Samples::F32(values));
-    Ok((MaskTexture::from_loaded(&floats, false)?, false))
+    Ok((MaskTexture::from_loaded(&floats, false)?, 0))
 }

@@ -34,9 +34,9 @@ pub struct Settings {
     pub frames: u32,
     /// Weight of the newest frame in the EMA.
     pub ema_alpha: f32,
-    /// Whether the mask is 8-bit UNORM (read in the published convention) rather than the
-    /// values themselves (float textures).
-    pub unorm8: bool,
+    /// 8 or 16 for an 8- or 16-bit UNORM mask (read in the published convention), 0 for
+    /// the values themselves (float textures).
+    pub unorm_bits: u32,
 }
 
 /// One frame's images as read back: the frame, the running mean, the EMA (row by row).
@@ -71,7 +71,7 @@ impl Frames {
             w,
             h,
             k,
-            u32::from(self.settings.unorm8),
+            self.settings.unorm_bits,
             self.settings.ema_alpha.to_bits(),
             self.opacity.0.to_bits(),
             self.opacity.1,

@@ -65,7 +65,7 @@ struct View {
     format: wgpu::TextureFormat,
     blit: wgpu::RenderPipeline,
     blit_params: wgpu::Buffer,
-    textures: Vec<(NoiseChoice, MaskTexture, bool)>,
+    textures: Vec<(NoiseChoice, MaskTexture, u32)>,
     current: usize,
     frames: Frames,
     group: wgpu::BindGroup,
@@ -99,9 +99,9 @@ impl View {
         let textures = noises(&plan.noise)
             .into_iter()
             .filter_map(|n| {
-                texture(&n, plan.scene, &tile)
+                texture(&n, plan.scene, &tile, gpu.has_unorm16())
                     .ok()
-                    .map(|(t, unorm8)| (n, t, unorm8))
+                    .map(|(t, bits)| (n, t, bits))
             })
             .collect::<Vec<_>>();
         let module = gpu
@@ -163,7 +163,7 @@ impl View {
     fn scene(
         gpu: &Gpu,
         plan: &Plan,
-        (_, mask, unorm8): &(NoiseChoice, MaskTexture, bool),
+        (_, mask, unorm_bits): &(NoiseChoice, MaskTexture, u32),
         blit: &wgpu::RenderPipeline,
         params: &wgpu::Buffer,
     ) -> (Frames, wgpu::BindGroup) {
@@ -171,7 +171,7 @@ impl View {
             size: (plan.size.0 as u32, plan.size.1 as u32),
             frames: 0,
             ema_alpha: 0.1,
-            unorm8: *unorm8,
+            unorm_bits: *unorm_bits,
         };
         let frames = gpu.frames(plan.scene, mask, settings);
         let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {

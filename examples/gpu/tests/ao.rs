@@ -79,7 +79,7 @@ fn gpu_ao_with_a_hemisphere_mask_agrees_with_the_cpu() {
         size: (SIZE as u32, SIZE as u32),
         frames: FRAMES as u32,
         ema_alpha: alpha,
-        unorm8: false,
+        unorm_bits: 0,
     };
     let run = agree::run(&gpu, Scene::Ao, &texture, settings, truth);
     let dirs = gpu.run(

@@ -121,3 +121,65 @@ fn bad_arguments_are_one_line_and_write_nothing() {
     );
     assert!(!out.exists());
 }
+
+#[test]
+fn mask_files_of_8_and_16_bits_and_floats_render_alike() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = temp("files");
+    let ranks = stbn_core::VoidAndClusterBuilder::new(&[32, 32, 8])
+        .build()
+        .unwrap()
+        .generate(&mut stbn_core::Silent)
+        .unwrap();
+    let mask = |samples| stbn_io::LoadedMask::scalar(vec![32, 32, 8], samples);
+    let u8_file = dir.join("m8.ktx2");
+    stbn_io::write_ktx2(
+        &u8_file,
+        &mask(stbn_io::Samples::U8(ranks.to_u8())),
+        stbn_io::Layout::Volume,
+    )
+    .unwrap();
+    let u16_file = dir.join("m16.dds");
+    stbn_io::write_dds(
+        &u16_file,
+        &mask(stbn_io::Samples::U16(ranks.to_u16())),
+        stbn_io::Layout::Volume,
+    )
+    .unwrap();
+    let f32_file = dir.join("m.npy");
+    let values: Vec<f32> = ranks
+        .as_slice()
+        .iter()
+        .map(|&r| (r as f32 + 0.5) / 8192.0)
+        .collect();
+    stbn_io::write_npy(&f32_file, &[32, 32, 8], &stbn_io::Samples::F32(values)).unwrap();
+    let mut last = Vec::new();
+    for (name, file) in [("u8", &u8_file), ("u16", &u16_file), ("f32", &f32_file)] {
+        let out = dir.join(name);
+        let o = stbn_gpu(&[
+            "--noise",
+            file.to_str().unwrap(),
+            "--size",
+            "64x48",
+            "--frames",
+            "8",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
+        let row = csv.lines().last().unwrap().to_string();
+        last.push(row.split(',').nth(1).unwrap().parse::<f64>().unwrap());
+    }
+    // The same ranks at three precisions give nearly the same image after 8 frames.
+    assert!(
+        (last[0] - last[2]).abs() < 0.01 && (last[1] - last[2]).abs() < 0.002,
+        "{last:?}"
+    );
+}

@@ -1,8 +1,8 @@
 //! What a GPU reads from our texture files through the WGSL snippets equals what the CPU
 //! reads from the same files: 3D textures and 2D arrays, tiled over a screen larger than
 //! the mask, frame indices past the depth, the layers of a 4-D mask, RG8 vectors. Each
-//! classic loader bug (an SNORM view, a depth of D − 1, the + 0.5 dropped, w-minor layers,
-//! vectors decoded without the half bin) makes the comparison fail.
+//! classic loader bug (an SNORM view, a depth of D − 1, rows flipped, the + 0.5 dropped,
+//! w-minor layers, vectors decoded without the half bin) makes the comparison fail.
 
 use stbn_core::{AxisGroups, Silent, VoidAndClusterBuilder};
 use stbn_gpu::{Gpu, MaskTexture, WGSL};
@@ -144,6 +144,17 @@ fn a_3d_texture_and_a_2d_array_read_as_the_cpu_reads_them() {
         mismatches(&got, frames, expected(&volume)) > 0,
         "depth D − 1 not caught"
     );
+    // Rows flipped (bottom to top, as some loaders store images).
+    let mut flipped = MaskTexture::from_loaded(&volume, false).unwrap();
+    for slice in flipped.bytes.chunks_exact_mut(16 * 16) {
+        let rows: Vec<Vec<u8>> = slice.chunks_exact(16).rev().map(|r| r.to_vec()).collect();
+        slice.copy_from_slice(&rows.concat());
+    }
+    let got = gpu.run(&flipped, &source, [W, H, frames], len);
+    assert!(
+        mismatches(&got, frames, expected(&volume)) > 0,
+        "flipped rows not caught"
+    );
     // The + 0.5 of the published convention dropped.
     let no_half = source.replace("(t * 255.0 + 0.5) / 256.0", "(t * 255.0) / 256.0");
     assert_ne!(no_half, source);
@@ -230,4 +241,44 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
     // Decoded without the bin's scale and half, most values are off by up to 1/256.
     let naive = run(&format!("{load} * 2.0 - 1.0"));
     assert!(wrong(&naive) > 256 * 256, "the missing half bin not caught");
+}
+
+#[test]
+fn a_16_bit_mask_reads_in_its_own_convention() {
+    let Some(gpu) = gpu() else { return };
+    if !gpu.has_unorm16() {
+        return eprintln!("skipped: {} has no 16-bit UNORM textures", gpu.adapter);
+    }
+    let dims = [16usize, 16, 8];
+    let ranks = VoidAndClusterBuilder::new(&dims)
+        .seed(5)
+        .build()
+        .unwrap()
+        .generate(&mut Silent)
+        .unwrap();
+    let mask = LoadedMask::scalar(dims.to_vec(), Samples::U16(ranks.to_u16()));
+    let dir = std::env::temp_dir().join(format!("stbn-gpu-readback16-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("m16.ktx2");
+    stbn_io::write_ktx2(&path, &mask, stbn_io::Layout::Volume).unwrap();
+    let read = stbn_io::read_ktx2(&path).unwrap();
+    let tex = MaskTexture::from_loaded(&read, false).unwrap();
+    assert_eq!(tex.format, wgpu::TextureFormat::R16Unorm);
+    let Samples::U16(v) = &read.samples else {
+        panic!("16-bit samples")
+    };
+    let frames = 11;
+    let run = |convert: &str| {
+        let read =
+            format!("{convert}(textureLoad(stbn_mask, vec3<u32>(pixel % 16u, frame % 8u), 0).r)");
+        let source = format!("{WGSL}\n{}", reads("texture_3d<f32>", &read));
+        gpu.run(&tex, &source, [W, H, frames], (W * H * frames) as usize)
+    };
+    let expected = |x: u32, y: u32, f: u32| {
+        let i = ((f % 8) as usize * 16 + y as usize % 16) * 16 + x as usize % 16;
+        (v[i] as f32 + 0.5) / 65536.0
+    };
+    assert_eq!(mismatches(&run("stbn_unorm16"), frames, expected), 0);
+    // Read with the 8-bit convention, the values are off.
+    assert!(mismatches(&run("stbn_unorm8"), frames, expected) > 0);
 }

@@ -57,7 +57,7 @@ fn gpu_frames_make_the_cpu_frames_coverage_decisions() {
         size: (SIZE as u32, SIZE as u32),
         frames: FRAMES as u32,
         ema_alpha: alpha,
-        unorm8: false,
+        unorm_bits: 0,
     };
     let run = agree::run(&gpu, Scene::Transparency(None), &texture, settings, truth);
     let gpu_frames: Vec<Array3<f32>> = run
