@@ -93,7 +93,10 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = id.y * w + id.x;
     if (!first.hit) { accumulate(i, 1.0); return; }
     // One cosine-weighted direction from the pixel's two values (u1, u2).
-    let l = cosine_hemisphere(mask_values(id.xy));
+    var l = cosine_hemisphere(mask_values(id.xy));
+    if (params.directions == 1u) {
+        l = mask_direction(id.xy);
+    }
     let n = first.n;
     let p = eye + d * first.t + n * 1e-3;
     let s = select(-1.0, 1.0, n.z >= 0.0);

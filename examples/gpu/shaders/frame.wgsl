@@ -12,7 +12,8 @@ struct Params {
     opacity: f32,
     // 1 for an opacity rising over x, (x + 0.5) / width.
     gradient: u32,
-    pad: u32,
+    // 1 when the mask holds directions (x, y, z) rather than two values per pixel.
+    directions: u32,
 }
 
 @group(0) @binding(0) var stbn_mask: texture_3d<f32>;
@@ -33,6 +34,17 @@ fn mask_values(pixel: vec2<u32>) -> vec2<f32> {
         return vec2<f32>(stbn_unorm16(t.r), stbn_unorm16(t.g));
     }
     return t.rg;
+}
+
+// The mask's direction at `pixel` on the current frame (a hemisphere vector mask: 8-bit
+// components decoded to the centre of their bin), normalized.
+fn mask_direction(pixel: vec2<u32>) -> vec3<f32> {
+    let size = textureDimensions(stbn_mask, 0);
+    let t = textureLoad(stbn_mask, vec3<u32>(pixel % size.xy, params.frame % size.z), 0).rgb;
+    if (params.unorm_bits == 8u) {
+        return normalize(t * (255.0 / 256.0) * 2.0 - 1.0 + 1.0 / 256.0);
+    }
+    return normalize(t);
 }
 
 // Stores the frame's value of pixel `i` and folds it into the mean and the EMA.

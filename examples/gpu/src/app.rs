@@ -75,13 +75,14 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
         .as_slice()
         .expect("a standard-layout image")
         .to_vec();
-    let (tex, unorm_bits) = texture(&plan.noise, plan.scene, &config, gpu.has_unorm16())?;
+    let made = texture(&plan.noise, plan.scene, &config, gpu.has_unorm16())?;
     let (w, h) = plan.size;
     let settings = Settings {
         size: (w as u32, h as u32),
         frames: plan.frames,
         ema_alpha: config.ema_alpha as f32,
-        unorm_bits,
+        unorm_bits: made.unorm_bits,
+        directions: made.directions,
     };
     std::fs::create_dir_all(&plan.out)
         .map_err(|e| GpuError(format!("--out {}: {e}", plan.out.display())))?;
@@ -118,7 +119,7 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
             }
         }
     };
-    let seconds = gpu.render(plan.scene, &tex, settings, Some(&mut keep));
+    let seconds = gpu.render(plan.scene, &made.mask, settings, Some(&mut keep));
     if let Some(e) = failed {
         return Err(e);
     }
@@ -139,24 +140,25 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
 pub fn bench(gpu: &Gpu, plan: &Plan) -> Result<(), GpuError> {
     let size = (1920, 1080);
     let tile = plan.tile_config()?;
-    let (tex, unorm_bits) = texture(&plan.noise, plan.scene, &tile, gpu.has_unorm16())?;
+    let made = texture(&plan.noise, plan.scene, &tile, gpu.has_unorm16())?;
     let settings = Settings {
         size: (size.0 as u32, size.1 as u32),
         frames: plan.frames,
         ema_alpha: tile.ema_alpha as f32,
-        unorm_bits,
+        unorm_bits: made.unorm_bits,
+        directions: made.directions,
     };
     // One frame first: pipeline creation and upload are not frames.
     gpu.render(
         plan.scene,
-        &tex,
+        &made.mask,
         Settings {
             frames: 1,
             ..settings
         },
         None,
     );
-    let gpu_fps = plan.frames as f64 / gpu.render(plan.scene, &tex, settings, None);
+    let gpu_fps = plan.frames as f64 / gpu.render(plan.scene, &made.mask, settings, None);
     // The CPU: stbn-scenes' renderer on its own source's values, a few frames.
     let cpu_size = if plan.scene == Scene::Ao {
         (480, 270)

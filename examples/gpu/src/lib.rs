@@ -11,6 +11,6 @@ mod shaders;
 pub mod window;
 
 pub use gpu::{Gpu, GpuError, MaskTexture};
-pub use noise::{NoiseChoice, texture};
+pub use noise::{NoiseChoice, Texture, texture};
 pub use render::{Frames, Readback, Scene, Settings};
 pub use shaders::{GLSL, HEMISPHERE, HLSL, WGSL};

@@ -19,14 +19,41 @@ pub enum NoiseChoice {
     File(std::path::PathBuf),
 }
 
-/// A texture of the values `scene` reads for `config`, and its UNORM bits (8 or 16; 0 for
-/// float values); `unorm16` if the device takes 16-bit UNORM textures.
+/// A mask as uploaded, and how the scene reads it.
+pub struct Texture {
+    /// The texture.
+    pub mask: MaskTexture,
+    /// 8 or 16 for UNORM texels read in the published convention, 0 for float values.
+    pub unorm_bits: u32,
+    /// Whether texels are directions (a hemisphere vector mask) rather than (u1, u2).
+    pub directions: bool,
+}
+
+fn values((mask, unorm_bits): (MaskTexture, u32)) -> Texture {
+    Texture {
+        mask,
+        unorm_bits,
+        directions: false,
+    }
+}
+
+/// A texture of what `scene` reads for `config`; `unorm16` if the device takes 16-bit UNORM
+/// textures.
 pub fn texture(
     choice: &NoiseChoice,
     scene: Scene,
     config: &SceneConfig,
     unorm16: bool,
-) -> Result<(MaskTexture, u32), GpuError> {
+) -> Result<Texture, GpuError> {
+    match (choice, scene) {
+        (NoiseChoice::File(path), Scene::Ao) => directions(path),
+        (NoiseChoice::File(path), Scene::Transparency(_)) => file(path, unorm16).map(values),
+        (c, _) => made(*c == NoiseChoice::White, scene, config).map(values),
+    }
+}
+
+/// stbn-scenes' own noise for `scene` (white, or its STBN mask) as float texels.
+fn made(white: bool, scene: Scene, config: &SceneConfig) -> Result<(MaskTexture, u32), GpuError> {
     let scene_err = |e: stbn_scenes::SceneError| GpuError(e.to_string());
     let mut cache = NoiseCache::default();
     let depth = config.depth;
@@ -37,14 +64,9 @@ pub fn texture(
         format,
         bytes: values.iter().flat_map(|v| v.to_le_bytes()).collect(),
     };
-    match (choice, scene) {
-        (NoiseChoice::File(path), Scene::Transparency(_)) => file(path, unorm16),
-        (NoiseChoice::File(path), Scene::Ao) => Err(GpuError(format!(
-            "--noise {}: the ao scene reads (u1, u2) pairs of its own masks; expected white or stbn (files are read by --scene transparency)",
-            path.display()
-        ))),
+    match (white, scene) {
         (_, Scene::Transparency(_)) => {
-            let kind = if *choice == NoiseChoice::White {
+            let kind = if white {
                 NoiseKind::White
             } else {
                 NoiseKind::Stbn
@@ -60,7 +82,7 @@ pub fn texture(
                 0,
             ))
         }
-        (NoiseChoice::Stbn, Scene::Ao) => {
+        (false, Scene::Ao) => {
             let source = cache
                 .source(&Noise::Kind(NoiseKind::Hemisphere(None)), config)
                 .map_err(scene_err)?;
@@ -74,7 +96,7 @@ pub fn texture(
                 0,
             ))
         }
-        (NoiseChoice::White, Scene::Ao) => {
+        (true, Scene::Ao) => {
             // Two independent white volumes, interleaved as (u1, u2).
             let mut pair = Vec::new();
             for seed in [config.seed, config.seed.wrapping_add(1)] {
@@ -124,4 +146,64 @@ fn file(path: &Path, unorm16: bool) -> Result<(MaskTexture, u32), GpuError> {
     let values = loaded.to_scalar().values().to_vec();
     let floats = stbn_io::LoadedMask::scalar(loaded.dims.clone(), stbn_io::Samples::F32(values));
     Ok((MaskTexture::from_loaded(&floats, false)?, 0))
+}
+
+/// A hemisphere vector mask file (x, y, z per cell, as stbn writes `--kind hemisphere`) as
+/// directions: 8-bit RGBA as the Rgba8Unorm texture it declares, floats as Rgba32Float.
+fn directions(path: &Path) -> Result<Texture, GpuError> {
+    let loaded = stbn_io::load_all(path, &stbn_io::LoadOptions::default())
+        .map_err(|e| GpuError(e.to_string()))?;
+    let c = loaded.channels;
+    if !(c == 3 || c == 4) {
+        return Err(GpuError(format!(
+            "--noise {}: {c} channel(s); --scene ao reads a hemisphere vector mask (x, y, z)",
+            path.display()
+        )));
+    }
+    let cells = loaded.samples.len() / c;
+    let (samples, unorm_bits) = match &loaded.samples {
+        stbn_io::Samples::U8(v) => (
+            stbn_io::Samples::U8(
+                (0..cells)
+                    .flat_map(|i| pad(&v[i * c..][..c], 255))
+                    .collect(),
+            ),
+            8,
+        ),
+        stbn_io::Samples::F32(f) => (
+            stbn_io::Samples::F32(
+                (0..cells)
+                    .flat_map(|i| pad(&f[i * c..][..c], 1.0))
+                    .collect(),
+            ),
+            0,
+        ),
+        other => {
+            return Err(GpuError(format!(
+                "--noise {}: {} vector components; expected 8-bit or float",
+                path.display(),
+                other.sample_type().name()
+            )));
+        }
+    };
+    let four = stbn_io::LoadedMask {
+        dims: loaded.dims.clone(),
+        channels: 4,
+        samples,
+    };
+    Ok(Texture {
+        mask: MaskTexture::from_loaded(&four, false)?,
+        unorm_bits,
+        directions: true,
+    })
+}
+
+/// A cell's components padded to four with `one`.
+fn pad<T: Copy>(cell: &[T], one: T) -> [T; 4] {
+    [
+        cell[0],
+        cell[1],
+        cell[2],
+        if cell.len() == 4 { cell[3] } else { one },
+    ]
 }

@@ -37,6 +37,8 @@ pub struct Settings {
     /// 8 or 16 for an 8- or 16-bit UNORM mask (read in the published convention), 0 for
     /// the values themselves (float textures).
     pub unorm_bits: u32,
+    /// Whether the mask holds directions (a hemisphere vector mask) rather than (u1, u2).
+    pub directions: bool,
 }
 
 /// One frame's images as read back: the frame, the running mean, the EMA (row by row).
@@ -75,7 +77,7 @@ impl Frames {
             self.settings.ema_alpha.to_bits(),
             self.opacity.0.to_bits(),
             self.opacity.1,
-            0,
+            u32::from(self.settings.directions),
         ];
         let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
         gpu.queue.write_buffer(&self.params, 0, &bytes);

@@ -12,7 +12,7 @@ use winit::window::{Window, WindowId};
 
 use crate::app::Plan;
 use crate::shaders::BLIT;
-use crate::{Frames, Gpu, GpuError, MaskTexture, NoiseChoice, Settings, texture};
+use crate::{Frames, Gpu, GpuError, NoiseChoice, Settings, Texture, texture};
 
 /// Opens the window and runs until it is closed.
 pub fn run(plan: &Plan) -> Result<(), GpuError> {
@@ -65,7 +65,7 @@ struct View {
     format: wgpu::TextureFormat,
     blit: wgpu::RenderPipeline,
     blit_params: wgpu::Buffer,
-    textures: Vec<(NoiseChoice, MaskTexture, u32)>,
+    textures: Vec<(NoiseChoice, Texture)>,
     current: usize,
     frames: Frames,
     group: wgpu::BindGroup,
@@ -101,7 +101,7 @@ impl View {
             .filter_map(|n| {
                 texture(&n, plan.scene, &tile, gpu.has_unorm16())
                     .ok()
-                    .map(|(t, bits)| (n, t, bits))
+                    .map(|t| (n, t))
             })
             .collect::<Vec<_>>();
         let module = gpu
@@ -163,7 +163,7 @@ impl View {
     fn scene(
         gpu: &Gpu,
         plan: &Plan,
-        (_, mask, unorm_bits): &(NoiseChoice, MaskTexture, u32),
+        (_, made): &(NoiseChoice, Texture),
         blit: &wgpu::RenderPipeline,
         params: &wgpu::Buffer,
     ) -> (Frames, wgpu::BindGroup) {
@@ -171,9 +171,10 @@ impl View {
             size: (plan.size.0 as u32, plan.size.1 as u32),
             frames: 0,
             ema_alpha: 0.1,
-            unorm_bits: *unorm_bits,
+            unorm_bits: made.unorm_bits,
+            directions: made.directions,
         };
-        let frames = gpu.frames(plan.scene, mask, settings);
+        let frames = gpu.frames(plan.scene, &made.mask, settings);
         let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("blit"),
             layout: &blit.get_bind_group_layout(0),

@@ -80,6 +80,7 @@ fn gpu_ao_with_a_hemisphere_mask_agrees_with_the_cpu() {
         frames: FRAMES as u32,
         ema_alpha: alpha,
         unorm_bits: 0,
+        directions: false,
     };
     let run = agree::run(&gpu, Scene::Ao, &texture, settings, truth);
     let dirs = gpu.run(

@@ -100,7 +100,7 @@ fn bad_arguments_are_one_line_and_write_nothing() {
     if common::gpu().is_none() {
         return;
     }
-    // A file the AO scene cannot read: refused before anything is written.
+    // A scalar file where the AO scene reads directions: refused before anything is written.
     let file = dir.join("m.npy");
     stbn_io::write_npy(&file, &[4, 4, 2], &stbn_io::Samples::F32(vec![0.5; 32])).unwrap();
     let r = stbn_gpu(&[
@@ -116,7 +116,7 @@ fn bad_arguments_are_one_line_and_write_nothing() {
     let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("error")).collect();
     assert_eq!(lines.len(), 1, "{err}");
     assert!(
-        lines[0].contains("the ao scene reads (u1, u2) pairs"),
+        lines[0].contains("--scene ao reads a hemisphere vector mask"),
         "{err}"
     );
     assert!(!out.exists());
@@ -181,5 +181,70 @@ fn mask_files_of_8_and_16_bits_and_floats_render_alike() {
     assert!(
         (last[0] - last[2]).abs() < 0.01 && (last[1] - last[2]).abs() < 0.002,
         "{last:?}"
+    );
+}
+
+#[test]
+fn ao_reads_a_hemisphere_vector_file_as_directions() {
+    if common::gpu().is_none() {
+        return;
+    }
+    use stbn_core::swap::{SampleSpace, SwapOptimizerBuilder};
+    let dir = temp("hemisphere");
+    let dims = [32usize, 32, 8];
+    let opt = SwapOptimizerBuilder::new(&dims, SampleSpace::Hemisphere)
+        .max_swaps(20_000)
+        .build()
+        .unwrap();
+    let mask = opt.optimize(&mut stbn_core::Silent).unwrap().mask;
+    let bytes: Vec<u8> = mask
+        .values()
+        .iter()
+        .map(|&v| stbn_io::encode_unorm8(v))
+        .collect();
+    let loaded = stbn_io::LoadedMask {
+        dims: dims.to_vec(),
+        channels: 3,
+        samples: stbn_io::Samples::U8(bytes),
+    };
+    let file = dir.join("hemisphere.ktx2");
+    stbn_io::write_ktx2(&file, &loaded, stbn_io::Layout::Volume).unwrap();
+    let mut errors = Vec::new();
+    for noise in [file.to_str().unwrap(), "white"] {
+        let out = dir.join(if noise == "white" { "white" } else { "file" });
+        let o = stbn_gpu(&[
+            "--scene",
+            "ao",
+            "--noise",
+            noise,
+            "--size",
+            "64x48",
+            "--frames",
+            "8",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            o.status.success(),
+            "{noise}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
+        let last = csv
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .nth(1)
+            .unwrap()
+            .to_string();
+        errors.push(last.parse::<f64>().unwrap());
+    }
+    // The blue-noise directions converge faster than white noise's.
+    assert!(
+        errors[0] < errors[1],
+        "hemisphere file {} against white {}",
+        errors[0],
+        errors[1]
     );
 }

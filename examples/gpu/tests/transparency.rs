@@ -58,6 +58,7 @@ fn gpu_frames_make_the_cpu_frames_coverage_decisions() {
         frames: FRAMES as u32,
         ema_alpha: alpha,
         unorm_bits: 0,
+        directions: false,
     };
     let run = agree::run(&gpu, Scene::Transparency(None), &texture, settings, truth);
     let gpu_frames: Vec<Array3<f32>> = run
