@@ -41,6 +41,23 @@ pub fn write_dds(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), I
     })
 }
 
+/// Whether a DDS file holds a 3D texture or a 2D texture (array): its DX10 header's
+/// dimension, else the volume flag.
+pub fn dds_layout(path: &Path) -> Result<Layout, IoError> {
+    let file = std::fs::File::open(path).map_err(|e| IoError::io(path, e))?;
+    let dds = Dds::read(std::io::BufReader::new(file))
+        .map_err(|e| IoError::format(path, format!("not a readable DDS file: {e}")))?;
+    let volume = match &dds.header10 {
+        Some(h) => h.resource_dimension == D3D10ResourceDimension::Texture3D,
+        None => dds.header.caps2.contains(Caps2::VOLUME),
+    };
+    Ok(if volume {
+        Layout::Volume
+    } else {
+        Layout::Array
+    })
+}
+
 /// Reads a DDS 3D texture, 2D texture or 2D texture array (R, RG or RGBA of 8 / 16-bit
 /// UNORM or 32-bit float; depth or layers become the third axis).
 pub fn read_dds(path: &Path) -> Result<LoadedMask, IoError> {

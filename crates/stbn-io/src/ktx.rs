@@ -99,6 +99,18 @@ pub fn read_ktx2(path: &Path) -> Result<LoadedMask, IoError> {
     texture(path, [w, hh, d], sample, channels, level.data)
 }
 
+/// Whether a KTX2 file holds a 3D texture or a 2D array (its header's layer count).
+pub fn ktx2_layout(path: &Path) -> Result<Layout, IoError> {
+    let bytes = std::fs::read(path).map_err(|e| IoError::io(path, e))?;
+    let r = ktx2::Reader::new(&bytes[..])
+        .map_err(|e| IoError::format(path, format!("not a readable KTX2 file: {e:?}")))?;
+    Ok(if r.header().layer_count > 0 {
+        Layout::Array
+    } else {
+        Layout::Volume
+    })
+}
+
 /// ktx2 0.5 panics on a basic data format descriptor whose texel block dimension byte is 255
 /// (it adds 1 in u8; found by tests/fuzz_readers.rs). Such a descriptor is corrupt, so it is
 /// refused before the crate parses it; anything else malformed is left to the crate's checks.

@@ -42,12 +42,12 @@ pub use bin::{BinSidecar, read_bin, sidecar_path, write_bin};
 pub use checkpoint::{
     CHECKPOINT_MAGIC, CHECKPOINT_VERSION, RunCheckpoint, read_checkpoint, write_checkpoint,
 };
-pub use dds::{read_dds, write_dds};
+pub use dds::{dds_layout, read_dds, write_dds};
 pub use error::IoError;
 pub use estimate::estimate_samples;
 pub use exr::{read_exr, write_exr};
 pub use format::{Container, Content, FORMAT_NAMES, Format, SampleType};
-pub use ktx::{read_ktx2, write_ktx2};
+pub use ktx::{ktx2_layout, read_ktx2, write_ktx2};
 pub use manifest::{MANIFEST_NAME, Manifest};
 pub use npy::{read_npy, read_npz, write_npy};
 pub use png::{

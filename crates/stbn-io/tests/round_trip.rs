@@ -170,3 +170,21 @@ fn a_png_given_the_wrong_number_of_samples_is_refused_and_not_written() {
     stbn_io::write_gray_png(&path, 4, 4, &Samples::U8(vec![7; 16])).unwrap();
     assert!(path.exists());
 }
+
+#[test]
+fn texture_files_say_whether_they_are_volumes_or_arrays() {
+    let dir = temp("layouts");
+    let mask = stbn_io::LoadedMask::scalar(vec![4, 4, 3], Samples::U8((0..48).collect()));
+    for layout in [stbn_io::Layout::Volume, stbn_io::Layout::Array] {
+        let k = dir.join(format!("{layout:?}.ktx2"));
+        stbn_io::write_ktx2(&k, &mask, layout).unwrap();
+        assert_eq!(stbn_io::ktx2_layout(&k).unwrap(), layout);
+        let d = dir.join(format!("{layout:?}.dds"));
+        stbn_io::write_dds(&d, &mask, layout).unwrap();
+        assert_eq!(stbn_io::dds_layout(&d).unwrap(), layout);
+    }
+    let junk = dir.join("junk.ktx2");
+    std::fs::write(&junk, b"not a texture").unwrap();
+    assert!(stbn_io::ktx2_layout(&junk).is_err());
+    assert!(stbn_io::dds_layout(&junk).is_err());
+}

@@ -136,16 +136,17 @@ fn file(path: &Path, unorm16: bool) -> Result<(MaskTexture, u32), GpuError> {
             loaded.channels
         )));
     }
+    let array = is_array(path)?;
     match loaded.samples {
-        stbn_io::Samples::U8(_) => return Ok((MaskTexture::from_loaded(&loaded, false)?, 8)),
+        stbn_io::Samples::U8(_) => return Ok((MaskTexture::from_loaded(&loaded, array)?, 8)),
         stbn_io::Samples::U16(_) if unorm16 => {
-            return Ok((MaskTexture::from_loaded(&loaded, false)?, 16));
+            return Ok((MaskTexture::from_loaded(&loaded, array)?, 16));
         }
         _ => {}
     }
     let values = loaded.to_scalar().values().to_vec();
     let floats = stbn_io::LoadedMask::scalar(loaded.dims.clone(), stbn_io::Samples::F32(values));
-    Ok((MaskTexture::from_loaded(&floats, false)?, 0))
+    Ok((MaskTexture::from_loaded(&floats, array)?, 0))
 }
 
 /// A hemisphere vector mask file (x, y, z per cell, as stbn writes `--kind hemisphere`) as
@@ -192,7 +193,7 @@ fn directions(path: &Path) -> Result<Texture, GpuError> {
         samples,
     };
     Ok(Texture {
-        mask: MaskTexture::from_loaded(&four, false)?,
+        mask: MaskTexture::from_loaded(&four, is_array(path)?)?,
         unorm_bits,
         directions: true,
     })
@@ -206,4 +207,14 @@ fn pad<T: Copy>(cell: &[T], one: T) -> [T; 4] {
         cell[2],
         if cell.len() == 4 { cell[3] } else { one },
     ]
+}
+
+/// Whether a texture file declares a 2D array (KTX2 and DDS; anything else is a volume).
+fn is_array(path: &Path) -> Result<bool, GpuError> {
+    let layout = match path.extension().and_then(|e| e.to_str()) {
+        Some("ktx2") => stbn_io::ktx2_layout(path),
+        Some("dds") => stbn_io::dds_layout(path),
+        _ => return Ok(false),
+    };
+    Ok(layout.map_err(|e| GpuError(e.to_string()))? == stbn_io::Layout::Array)
 }

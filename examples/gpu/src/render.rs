@@ -15,13 +15,24 @@ pub enum Scene {
 }
 
 impl Scene {
-    /// The whole WGSL of the scene: the snippets, the shared frame code, the scene.
-    pub fn source(&self) -> String {
+    /// The whole WGSL of the scene: the snippets, the shared frame code (reading a 3D
+    /// texture, or with `array` a 2D array), the scene.
+    pub fn source(&self, array: bool) -> String {
         let scene = match self {
             Scene::Transparency(_) => TRANSPARENCY.to_string(),
             Scene::Ao => format!("{HEMISPHERE}\n{AO}"),
         };
-        format!("{WGSL}\n{FRAME}\n{scene}")
+        let frame = if array {
+            FRAME
+                .replace("texture_3d<f32>", "texture_2d_array<f32>")
+                .replace(
+                    "vec3<u32>(pixel % size.xy, params.frame % size.z)",
+                    "pixel % size.xy, params.frame % textureNumLayers(stbn_mask)",
+                )
+        } else {
+            FRAME.to_string()
+        };
+        format!("{WGSL}\n{frame}\n{scene}")
     }
 }
 
@@ -112,7 +123,7 @@ impl Gpu {
         });
         let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene"),
-            source: wgpu::ShaderSource::Wgsl(scene.source().into()),
+            source: wgpu::ShaderSource::Wgsl(scene.source(mask.array).into()),
         });
         let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some("scene"),

@@ -248,3 +248,54 @@ fn ao_reads_a_hemisphere_vector_file_as_directions() {
         errors[1]
     );
 }
+
+#[test]
+fn a_2d_array_file_renders_as_its_3d_twin() {
+    if common::gpu().is_none() {
+        return;
+    }
+    let dir = temp("arrays");
+    let ranks = stbn_core::VoidAndClusterBuilder::new(&[32, 32, 8])
+        .seed(2)
+        .build()
+        .unwrap()
+        .generate(&mut stbn_core::Silent)
+        .unwrap();
+    let mask = stbn_io::LoadedMask::scalar(vec![32, 32, 8], stbn_io::Samples::U8(ranks.to_u8()));
+    let mut csvs = Vec::new();
+    for (name, layout) in [
+        ("v.ktx2", stbn_io::Layout::Volume),
+        ("a.ktx2", stbn_io::Layout::Array),
+        ("a.dds", stbn_io::Layout::Array),
+        ("v.dds", stbn_io::Layout::Volume),
+    ] {
+        let file = dir.join(name);
+        if name.ends_with("ktx2") {
+            stbn_io::write_ktx2(&file, &mask, layout).unwrap();
+            assert_eq!(stbn_io::ktx2_layout(&file).unwrap(), layout);
+        } else {
+            stbn_io::write_dds(&file, &mask, layout).unwrap();
+            assert_eq!(stbn_io::dds_layout(&file).unwrap(), layout);
+        }
+        let out = dir.join(format!("out-{name}"));
+        let o = stbn_gpu(&[
+            "--noise",
+            file.to_str().unwrap(),
+            "--size",
+            "48x40",
+            "--frames",
+            "12",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        csvs.push(std::fs::read_to_string(out.join("error.csv")).unwrap());
+    }
+    for c in &csvs[1..] {
+        assert_eq!(c, &csvs[0]);
+    }
+}

@@ -37,7 +37,11 @@ fn the_wgsl_snippets_validate_with_every_function() {
     }
     // The scenes' shaders, built on the snippets, validate too.
     for scene in [stbn_gpu::Scene::Transparency(None), stbn_gpu::Scene::Ao] {
-        wgsl_module(&scene.source()).unwrap();
+        wgsl_module(&scene.source(false)).unwrap();
+        let array = scene.source(true);
+        assert!(array.contains("var stbn_mask: texture_2d_array<f32>;"));
+        assert_eq!(array.matches("textureNumLayers(stbn_mask)").count(), 2);
+        wgsl_module(&array).unwrap();
     }
     // The check can fail: a snippet that loads from a 2-D texture with 3-D coordinates.
     let broken = WGSL.replace("texture_3d<f32>", "texture_2d<f32>");
