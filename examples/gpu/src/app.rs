@@ -26,6 +26,8 @@ pub struct Plan {
     pub seed: u64,
     /// Folder of the outputs.
     pub out: PathBuf,
+    /// Frames written as PNGs, from the first.
+    pub keep_frames: u32,
 }
 
 impl Plan {
@@ -62,7 +64,8 @@ pub struct Summary {
     pub last: (f64, f64),
 }
 
-/// Renders `plan` on `gpu` and writes, into `plan.out`: the first frames, the mean, the EMA
+/// Renders `plan` on `gpu` and writes, into `plan.out`: the first `keep_frames` frames, the
+/// mean, the EMA
 /// and the truth as sRGB PNGs, and `error.csv` (RMSE of the mean and of the EMA against the
 /// truth after each frame).
 pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
@@ -106,7 +109,7 @@ pub fn render(gpu: &Gpu, plan: &Plan) -> Result<Summary, GpuError> {
     let mut keep = |r: Readback<'_>| {
         last = (rmse(r.mean), rmse(r.ema));
         csv.push_str(&format!("{},{:.6},{:.6}\n", r.frame + 1, last.0, last.1));
-        if r.frame < 4
+        if r.frame < plan.keep_frames
             && let Err(e) = png(&format!("frame_{:04}.png", r.frame), r.image)
         {
             failed = Some(e);

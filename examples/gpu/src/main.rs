@@ -39,6 +39,9 @@ struct Args {
     /// Folder of the outputs.
     #[arg(long, default_value = "gpu-out")]
     out: PathBuf,
+    /// Frames written as PNGs, from the first (the mean, EMA and truth always are).
+    #[arg(long, default_value_t = 4)]
+    keep_frames: u32,
     /// Frames per second at 1920x1080 against the CPU renderer, instead of writing frames.
     #[arg(long, conflicts_with = "window")]
     bench: bool,
@@ -80,6 +83,7 @@ fn main() -> ExitCode {
         depth: args.depth as usize,
         seed: args.seed,
         out: args.out,
+        keep_frames: args.keep_frames,
     };
     if args.window {
         return match stbn_gpu::window::run(&plan) {
@@ -107,7 +111,8 @@ fn main() -> ExitCode {
             s.last.1
         );
         println!(
-            "wrote frames, mean.png, ema.png, truth.png and error.csv to {}",
+            "wrote {} frames, mean.png, ema.png, truth.png and error.csv to {}",
+            plan.keep_frames.min(plan.frames),
             plan.out.display()
         );
         Ok(())

@@ -34,13 +34,16 @@ fn a_run_writes_frames_accumulations_and_the_error_against_frames() {
             "40x24",
             "--frames",
             "6",
+            "--keep-frames",
+            "99",
             "--out",
             out.to_str().unwrap(),
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(!out.join("frame_0006.png").exists());
         for f in [
             "frame_0000.png",
-            "frame_0003.png",
+            "frame_0005.png",
             "mean.png",
             "ema.png",
             "truth.png",
