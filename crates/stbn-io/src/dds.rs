@@ -5,7 +5,7 @@ use std::path::Path;
 use ddsfile::{AlphaMode, Caps2, D3D10ResourceDimension, Dds, NewDxgiParams};
 
 use crate::atomic::write_atomic;
-use crate::texture::{Layout, TEXEL_FORMATS, extent, padded, texel_format, texture};
+use crate::texture::{Layout, TEXEL_FORMATS, extent, texel_bytes, texel_format, texture};
 use crate::{IoError, LoadedMask};
 
 /// Writes a mask's samples (`channels` per cell) as a DDS 3D texture or 2D texture array.
@@ -34,7 +34,7 @@ pub fn write_dds(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), I
         alpha_mode: AlphaMode::Unknown,
     })
     .map_err(|e| IoError::format(path, format!("cannot build a DDS header: {e}")))?;
-    dds.data = padded(&mask.samples, mask.channels).to_le_bytes();
+    dds.data = texel_bytes(mask);
     write_atomic(path, |w| {
         dds.write(w)
             .map_err(|e| IoError::format(path, format!("cannot write DDS: {e}")))

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::atomic::write_atomic;
-use crate::texture::{Layout, TEXEL_FORMATS, extent, padded, texel_format, texture};
+use crate::texture::{Layout, TEXEL_FORMATS, extent, texel_bytes, texel_format, texture};
 use crate::{IoError, LoadedMask};
 
 /// Writes a mask's samples as an uncompressed KTX2 3D texture or 2D array, one level.
@@ -23,7 +23,7 @@ pub fn write_ktx2(path: &Path, mask: &LoadedMask, layout: Layout) -> Result<(), 
     // the texel size (and 4 bytes, since the DFD ends on a multiple of 4).
     let dfd_offset = ktx2::Header::LENGTH + ktx2::LevelIndex::LENGTH;
     let dfd_length = 4 + dfd_block.len();
-    let data = padded(&mask.samples, mask.channels).to_le_bytes();
+    let data = texel_bytes(mask);
     let data_offset = (dfd_offset + dfd_length).next_multiple_of(16);
     let (pixel_depth, layer_count) = match layout {
         Layout::Volume => (if depth > 1 { depth } else { 0 }, 0),

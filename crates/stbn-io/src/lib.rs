@@ -55,7 +55,7 @@ pub use png::{
 };
 pub use read::{LoadOptions, is_vector, load, load_all, unit_range};
 pub use samples::{LoadedMask, Samples};
-pub use texture::{Layout, MAX_TEXTURE_SAMPLES};
+pub use texture::{Layout, MAX_TEXTURE_SAMPLES, texel_bytes};
 pub use vectors::{decode_unorm8, encode_unorm8, load_vectors};
 pub use write::{
     content_of, write_loaded, write_ranks, write_values, write_vectors, write_vectors_with_alpha,

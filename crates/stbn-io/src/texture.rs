@@ -84,8 +84,14 @@ pub(crate) fn texture_channels(channels: usize) -> usize {
     if channels == 3 { 4 } else { channels }
 }
 
+/// The texels of `mask`'s texture as DDS and KTX2 hold them (and a graphics API takes them):
+/// little-endian samples, three components padded to four.
+pub fn texel_bytes(mask: &LoadedMask) -> Vec<u8> {
+    padded(&mask.samples, mask.channels).to_le_bytes()
+}
+
 /// The samples padded from 3 to 4 channels (the pad is the largest value, or 1.0).
-pub(crate) fn padded(samples: &Samples, channels: usize) -> Samples {
+fn padded(samples: &Samples, channels: usize) -> Samples {
     if channels != 3 {
         return samples.clone();
     }

@@ -44,7 +44,8 @@ pub use measure::{Columns, Curve, column_frames, log_log_slope};
 pub use noise::{Noise, NoiseKind, Reads};
 pub use player::Player;
 pub use render::{
-    Measured, Rendered, Renderer, Rendering, Run, file_stem, measure_each, render_frames,
+    Measured, Rendered, Renderer, Rendering, Run, file_stem, fill_values, measure_each,
+    render_frames,
 };
 pub use report::{Chart, NoiseReport, Picture, SceneReport, Section, SectionData, SpectrumProfile};
 pub use run::{check_noises, run_scene};

@@ -89,8 +89,8 @@ pub struct Rendered<'a> {
 }
 
 /// Fills `values` (axes value, y, x) for frame index `frame` as `reads` says, tiling the
-/// source over the image.
-pub(crate) fn fill_values(
+/// source over the image: what a scene's renderer reads in that frame.
+pub fn fill_values(
     source: &Source,
     reads: Reads,
     frame: u64,

@@ -5,7 +5,9 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use ndarray::Array3;
-use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, find_scene, to_srgb8};
+use stbn_scenes::{
+    Noise, NoiseCache, NoiseKind, Reads, SceneConfig, fill_values, find_scene, to_srgb8,
+};
 
 use crate::{Gpu, GpuError, NoiseChoice, Readback, Scene, Settings, texture};
 
@@ -169,9 +171,8 @@ pub fn bench(gpu: &Gpu, plan: &Plan) -> Result<(), GpuError> {
         size
     };
     let config = plan.config(cpu_size)?;
-    let rendering = find_scene(plan.scene_name())
-        .map_err(|e| GpuError(e.to_string()))?
-        .rendering(&config);
+    let scene = find_scene(plan.scene_name()).map_err(|e| GpuError(e.to_string()))?;
+    let rendering = scene.rendering(&config);
     let kind = match (plan.scene, &plan.noise) {
         (_, NoiseChoice::White) => NoiseKind::White,
         (Scene::Ao, _) => NoiseKind::Hemisphere(None),
@@ -180,25 +181,17 @@ pub fn bench(gpu: &Gpu, plan: &Plan) -> Result<(), GpuError> {
     let source = NoiseCache::default()
         .source(&Noise::Kind(kind), &tile)
         .map_err(|e| GpuError(e.to_string()))?;
-    let per_pixel = if plan.scene == Scene::Ao { 2 } else { 1 };
+    let reads = scene.reads()[0];
+    let Reads::Scalars { per_pixel, .. } = reads else {
+        unreachable!("the GPU scenes read scalars per pixel")
+    };
     let cpu_frames = plan.frames.min(4);
     let mut values = Array3::<f32>::zeros((per_pixel, cpu_size.1, cpu_size.0));
     let mut out = Array3::<f32>::zeros(rendering.truth.dim());
     let mut buf = Vec::new();
-    let (tw, th) = source.tile();
     let start = Instant::now();
     for k in 0..cpu_frames as u64 {
-        match source.pairs(k) {
-            Some(p) => values.indexed_iter_mut().for_each(|((i, y, x), v)| {
-                *v = p[((y % th) * tw + x % tw) * 2 + i];
-            }),
-            None => {
-                let s = source.slice(k, &mut buf);
-                values.indexed_iter_mut().for_each(|((_, y, x), v)| {
-                    *v = s[(y % th) * tw + x % tw];
-                });
-            }
-        }
+        fill_values(&source, reads, k, &mut values, &mut buf);
         rendering.renderer.render(values.view(), out.view_mut());
     }
     let scale = (cpu_size.0 * cpu_size.1) as f64 / (size.0 * size.1) as f64;

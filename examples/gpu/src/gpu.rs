@@ -1,5 +1,6 @@
-//! A wgpu device and the one pipeline the tests need: a compute shader that reads a mask
-//! texture through the WGSL snippets and writes what it read to a buffer.
+//! A wgpu device, masks as its textures, and the pieces every pipeline here is made of:
+//! buffers, compute pipelines, their bindings and read-backs. [`Gpu::run`] is the one the
+//! read-back tests use: a compute shader that writes what it read from a mask.
 
 use wgpu::util::{DeviceExt, TextureDataOrder};
 
@@ -42,52 +43,35 @@ impl MaskTexture {
     /// (16-bit needs [`Gpu::has_unorm16`]), as
     /// a 3D texture or (`array`) a 2D array; depth or layers are every axis after y.
     pub fn from_loaded(mask: &stbn_io::LoadedMask, array: bool) -> Result<Self, GpuError> {
+        use stbn_io::SampleType as S;
         use wgpu::TextureFormat as F;
-        let (format, bytes) = match (&mask.samples, mask.channels) {
-            (stbn_io::Samples::U8(v), c) => (
-                match c {
-                    1 => F::R8Unorm,
-                    2 => F::Rg8Unorm,
-                    _ => F::Rgba8Unorm,
-                },
-                v.clone(),
-            ),
-            (stbn_io::Samples::U16(v), c) => (
-                match c {
-                    1 => F::R16Unorm,
-                    2 => F::Rg16Unorm,
-                    _ => F::Rgba16Unorm,
-                },
-                v.iter().flat_map(|x| x.to_le_bytes()).collect(),
-            ),
-            (stbn_io::Samples::F32(v), c) => (
-                match c {
-                    1 => F::R32Float,
-                    2 => F::Rg32Float,
-                    _ => F::Rgba32Float,
-                },
-                v.iter().flat_map(|x| x.to_le_bytes()).collect(),
-            ),
-            (s, _) => {
+        let formats = match mask.samples.sample_type() {
+            S::U8 => [F::R8Unorm, F::Rg8Unorm, F::Rgba8Unorm],
+            S::U16 => [F::R16Unorm, F::Rg16Unorm, F::Rgba16Unorm],
+            S::F32 => [F::R32Float, F::Rg32Float, F::Rgba32Float],
+            other => {
                 return Err(GpuError(format!(
                     "{} samples: expected 8- or 16-bit UNORM or 32-bit float texels",
-                    s.sample_type().name()
+                    other.name()
                 )));
             }
         };
-        if ![1, 2, 4].contains(&mask.channels) {
-            return Err(GpuError(format!(
-                "{} channels: expected 1, 2 or 4",
-                mask.channels
-            )));
-        }
+        // Three components are padded to RGBA, as the texture files hold them.
+        let format = match mask.channels {
+            1 => formats[0],
+            2 => formats[1],
+            3 | 4 => formats[2],
+            c => {
+                return Err(GpuError(format!("{c} channels: expected 1 to 4")));
+            }
+        };
         let dim = |a: usize| mask.dims.get(a).copied().unwrap_or(1) as u32;
         let depth = mask.dims.iter().skip(2).product::<usize>() as u32;
         Ok(Self {
             size: [dim(0), dim(1), depth],
             array,
             format,
-            bytes,
+            bytes: stbn_io::texel_bytes(mask),
         })
     }
 }
@@ -177,48 +161,17 @@ impl Gpu {
     /// reads the mask at `@group(0) @binding(0)` and writes an array of f32 at binding 1,
     /// over `grid` invocations; returns that array (`len` values).
     pub fn run(&self, mask: &MaskTexture, source: &str, grid: [u32; 3], len: usize) -> Vec<f32> {
-        let d = &self.device;
         let view = self.upload(mask);
         let bytes = (len * 4) as u64;
-        let out = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("out"),
-            size: bytes,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-            mapped_at_creation: false,
-        });
-        let back = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("back"),
-            size: bytes,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("reads"),
-            source: wgpu::ShaderSource::Wgsl(source.into()),
-        });
-        let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("reads"),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let group = d.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("reads"),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: out.as_entire_binding(),
-                },
-            ],
-        });
-        let mut encoder = d.create_command_encoder(&Default::default());
+        let out = self.buffer(
+            "out",
+            bytes,
+            wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+        );
+        let back = self.read_buffer(bytes);
+        let pipeline = self.compute("reads", source);
+        let group = self.bind(&pipeline, &view, &[&out]);
+        let mut encoder = self.device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(&pipeline);
@@ -227,16 +180,96 @@ impl Gpu {
         }
         encoder.copy_buffer_to_buffer(&out, 0, &back, 0, bytes);
         self.queue.submit([encoder.finish()]);
+        self.read_back(&back)
+    }
+
+    /// A buffer of `bytes` for `usage`.
+    pub(crate) fn buffer(
+        &self,
+        label: &str,
+        bytes: u64,
+        usage: wgpu::BufferUsages,
+    ) -> wgpu::Buffer {
+        self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: bytes,
+            usage,
+            mapped_at_creation: false,
+        })
+    }
+
+    /// A buffer that GPU buffers are copied into to be read back.
+    pub(crate) fn read_buffer(&self, bytes: u64) -> wgpu::Buffer {
+        self.buffer(
+            "back",
+            bytes,
+            wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        )
+    }
+
+    /// The compute pipeline of `source`'s entry point `main`, its layout from the shader.
+    pub(crate) fn compute(&self, label: &str, source: &str) -> wgpu::ComputePipeline {
+        let module = self
+            .device
+            .create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(source.into()),
+            });
+        self.device
+            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(label),
+                layout: None,
+                module: &module,
+                entry_point: Some("main"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+    }
+
+    /// Group 0 of `pipeline`: the mask at binding 0, `buffers` at bindings 1, 2, ….
+    pub(crate) fn bind(
+        &self,
+        pipeline: &wgpu::ComputePipeline,
+        mask: &wgpu::TextureView,
+        buffers: &[&wgpu::Buffer],
+    ) -> wgpu::BindGroup {
+        let mut entries = vec![wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::TextureView(mask),
+        }];
+        for (i, b) in buffers.iter().enumerate() {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 1 + i as u32,
+                resource: b.as_entire_binding(),
+            });
+        }
+        self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &entries,
+        })
+    }
+
+    /// The f32 values of `back` (a [`Gpu::read_buffer`]) once the submitted work is done.
+    pub(crate) fn read_back(&self, back: &wgpu::Buffer) -> Vec<f32> {
         back.map_async(wgpu::MapMode::Read, .., |r| {
             r.expect("mapping the read-back buffer")
         });
-        d.poll(wgpu::PollType::wait_indefinitely())
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
             .expect("waiting for the GPU");
-        let data = back
+        let values = back
             .get_mapped_range(..)
-            .expect("the mapped read-back buffer");
-        data.chunks_exact(4)
+            .expect("the mapped read-back buffer")
+            .chunks_exact(4)
             .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect()
+            .collect();
+        back.unmap();
+        values
     }
+}
+
+/// Words as the little-endian bytes a uniform buffer holds.
+pub(crate) fn le_bytes(words: &[u32]) -> Vec<u8> {
+    words.iter().flat_map(|v| v.to_le_bytes()).collect()
 }

@@ -58,11 +58,14 @@ fn made(white: bool, scene: Scene, config: &SceneConfig) -> Result<(MaskTexture,
     let mut cache = NoiseCache::default();
     let depth = config.depth;
     let (w, h) = config.size;
-    let floats = |size: [usize; 3], values: Vec<f32>, format| MaskTexture {
-        size: size.map(|v| v as u32),
-        array: false,
-        format,
-        bytes: values.iter().flat_map(|v| v.to_le_bytes()).collect(),
+    // Float texels of `channels` values per cell, one texture slice per mask slice.
+    let floats = |dims: [usize; 3], channels: usize, values: Vec<f32>| {
+        let mask = stbn_io::LoadedMask {
+            dims: dims.to_vec(),
+            channels,
+            samples: stbn_io::Samples::F32(values),
+        };
+        Ok((MaskTexture::from_loaded(&mask, false)?, 0))
     };
     match (white, scene) {
         (_, Scene::Transparency(_)) => {
@@ -77,10 +80,7 @@ fn made(white: bool, scene: Scene, config: &SceneConfig) -> Result<(MaskTexture,
             let (tw, th) = source.tile();
             let mask = source.volume(0, depth);
             let values = mask.values().to_vec();
-            Ok((
-                floats([tw, th, depth], values, wgpu::TextureFormat::R32Float),
-                0,
-            ))
+            floats([tw, th, depth], 1, values)
         }
         (false, Scene::Ao) => {
             let source = cache
@@ -91,10 +91,7 @@ fn made(white: bool, scene: Scene, config: &SceneConfig) -> Result<(MaskTexture,
             let values: Vec<f32> = (0..slices as u64)
                 .flat_map(|z| source.pairs(z).expect("a vector source").to_vec())
                 .collect();
-            Ok((
-                floats([tw, th, slices], values, wgpu::TextureFormat::Rg32Float),
-                0,
-            ))
+            floats([tw, th, slices], 2, values)
         }
         (true, Scene::Ao) => {
             // Two independent white volumes, interleaved as (u1, u2).
@@ -115,10 +112,7 @@ fn made(white: bool, scene: Scene, config: &SceneConfig) -> Result<(MaskTexture,
                 .zip(&pair[1])
                 .flat_map(|(&a, &b)| [a, b])
                 .collect();
-            Ok((
-                floats([w, h, depth], values, wgpu::TextureFormat::Rg32Float),
-                0,
-            ))
+            floats([w, h, depth], 2, values)
         }
     }
 }
@@ -161,25 +155,10 @@ fn directions(path: &Path) -> Result<Texture, GpuError> {
             path.display()
         )));
     }
-    let cells = loaded.samples.len() / c;
-    let (samples, unorm_bits) = match &loaded.samples {
-        stbn_io::Samples::U8(v) => (
-            stbn_io::Samples::U8(
-                (0..cells)
-                    .flat_map(|i| pad(&v[i * c..][..c], 255))
-                    .collect(),
-            ),
-            8,
-        ),
-        stbn_io::Samples::F32(f) => (
-            stbn_io::Samples::F32(
-                (0..cells)
-                    .flat_map(|i| pad(&f[i * c..][..c], 1.0))
-                    .collect(),
-            ),
-            0,
-        ),
-        other => {
+    let unorm_bits = match loaded.samples {
+        stbn_io::Samples::U8(_) => 8,
+        stbn_io::Samples::F32(_) => 0,
+        ref other => {
             return Err(GpuError(format!(
                 "--noise {}: {} vector components; expected 8-bit or float",
                 path.display(),
@@ -187,26 +166,11 @@ fn directions(path: &Path) -> Result<Texture, GpuError> {
             )));
         }
     };
-    let four = stbn_io::LoadedMask {
-        dims: loaded.dims.clone(),
-        channels: 4,
-        samples,
-    };
     Ok(Texture {
-        mask: MaskTexture::from_loaded(&four, is_array(path)?)?,
+        mask: MaskTexture::from_loaded(&loaded, is_array(path)?)?,
         unorm_bits,
         directions: true,
     })
-}
-
-/// A cell's components padded to four with `one`.
-fn pad<T: Copy>(cell: &[T], one: T) -> [T; 4] {
-    [
-        cell[0],
-        cell[1],
-        cell[2],
-        if cell.len() == 4 { cell[3] } else { one },
-    ]
 }
 
 /// Whether a texture file declares a 2D array (KTX2 and DDS; anything else is a volume).

@@ -1,6 +1,7 @@
 //! The scenes on the GPU, frame after frame, with the running mean and the EMA accumulated
 //! on the GPU (`shaders/frame.wgsl`, then the scene's shader).
 
+use crate::gpu::le_bytes;
 use crate::shaders::{AO, FRAME, HEMISPHERE, TRANSPARENCY, WGSL};
 use crate::{Gpu, MaskTexture};
 
@@ -90,8 +91,7 @@ impl Frames {
             self.opacity.1,
             u32::from(self.settings.directions),
         ];
-        let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
-        gpu.queue.write_buffer(&self.params, 0, &bytes);
+        gpu.queue.write_buffer(&self.params, 0, &le_bytes(&words));
         let mut pass = encoder.begin_compute_pass(&Default::default());
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.group, &[]);
@@ -102,56 +102,19 @@ impl Frames {
 impl Gpu {
     /// `scene` set up to render from `mask` with `settings`.
     pub fn frames(&self, scene: Scene, mask: &MaskTexture, settings: Settings) -> Frames {
-        let d = &self.device;
         let (w, h) = settings.size;
         let n = (w * h) as u64;
         let view = self.upload(mask);
-        let storage = |label| {
-            d.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size: 4 * n,
-                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
-                mapped_at_creation: false,
-            })
-        };
-        let images = [storage("frame"), storage("mean"), storage("ema")];
-        let params = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("params"),
-            size: 32,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("scene"),
-            source: wgpu::ShaderSource::Wgsl(scene.source(mask.array).into()),
-        });
-        let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("scene"),
-            layout: None,
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let mut entries = vec![wgpu::BindGroupEntry {
-            binding: 0,
-            resource: wgpu::BindingResource::TextureView(&view),
-        }];
-        for (i, b) in images.iter().enumerate() {
-            entries.push(wgpu::BindGroupEntry {
-                binding: 1 + i as u32,
-                resource: b.as_entire_binding(),
-            });
-        }
-        entries.push(wgpu::BindGroupEntry {
-            binding: 4,
-            resource: params.as_entire_binding(),
-        });
-        let group = d.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("scene"),
-            layout: &pipeline.get_bind_group_layout(0),
-            entries: &entries,
-        });
+        let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC;
+        let images = ["frame", "mean", "ema"].map(|label| self.buffer(label, 4 * n, storage));
+        let params = self.buffer(
+            "params",
+            32,
+            wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        );
+        let pipeline = self.compute("scene", &scene.source(mask.array));
+        let [frame, mean, ema] = &images;
+        let group = self.bind(&pipeline, &view, &[frame, mean, ema, &params]);
         let opacity = match scene {
             Scene::Transparency(Some(a)) => (a, 0u32),
             Scene::Transparency(None) => (0.0, 1),
@@ -177,18 +140,12 @@ impl Gpu {
         settings: Settings,
         mut each: Option<&mut dyn FnMut(Readback<'_>)>,
     ) -> f64 {
-        let d = &self.device;
         let frames = self.frames(scene, mask, settings);
         let n = (settings.size.0 * settings.size.1) as u64;
-        let back = d.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("back"),
-            size: 12 * n,
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let back = self.read_buffer(12 * n);
         let start = std::time::Instant::now();
         for k in 0..settings.frames {
-            let mut encoder = d.create_command_encoder(&Default::default());
+            let mut encoder = self.device.create_command_encoder(&Default::default());
             frames.encode(self, k, &mut encoder);
             if each.is_some() {
                 for (i, b) in frames.images.iter().enumerate() {
@@ -197,31 +154,18 @@ impl Gpu {
             }
             self.queue.submit([encoder.finish()]);
             if let Some(f) = each.as_mut() {
-                back.map_async(wgpu::MapMode::Read, .., |r| {
-                    r.expect("mapping the read-back buffer")
+                let all = self.read_back(&back);
+                let n = n as usize;
+                f(Readback {
+                    frame: k,
+                    image: &all[..n],
+                    mean: &all[n..2 * n],
+                    ema: &all[2 * n..],
                 });
-                d.poll(wgpu::PollType::wait_indefinitely())
-                    .expect("waiting for the GPU");
-                {
-                    let data = back
-                        .get_mapped_range(..)
-                        .expect("the mapped read-back buffer");
-                    let all: Vec<f32> = data
-                        .chunks_exact(4)
-                        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-                        .collect();
-                    let n = n as usize;
-                    f(Readback {
-                        frame: k,
-                        image: &all[..n],
-                        mean: &all[n..2 * n],
-                        ema: &all[2 * n..],
-                    });
-                }
-                back.unmap();
             }
         }
-        d.poll(wgpu::PollType::wait_indefinitely())
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
             .expect("waiting for the GPU");
         start.elapsed().as_secs_f64()
     }

@@ -11,6 +11,7 @@ use winit::keyboard::{Key, NamedKey};
 use winit::window::{Window, WindowId};
 
 use crate::app::Plan;
+use crate::gpu::le_bytes;
 use crate::shaders::BLIT;
 use crate::{Frames, Gpu, GpuError, NoiseChoice, Settings, Texture, texture};
 
@@ -133,15 +134,13 @@ impl View {
                 multiview_mask: None,
                 cache: None,
             });
-        let blit_params = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("blit"),
-            size: 16,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
+        let blit_params = gpu.buffer(
+            "blit",
+            16,
+            wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        );
         let words = [w as u32, h as u32, u32::from(format.is_srgb()), 0];
-        let bytes: Vec<u8> = words.iter().flat_map(|v| v.to_le_bytes()).collect();
-        gpu.queue.write_buffer(&blit_params, 0, &bytes);
+        gpu.queue.write_buffer(&blit_params, 0, &le_bytes(&words));
         let (frames, group) = Self::scene(&gpu, plan, &textures[0], &blit, &blit_params);
         Ok(Self {
             window,

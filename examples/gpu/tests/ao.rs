@@ -3,8 +3,7 @@
 //! hit or miss except for a bounded few grazing rays, and the MC and EMA error curves within
 //! 1e-4.
 
-use ndarray::Array3;
-use stbn_gpu::{HEMISPHERE, MaskTexture, Scene, Settings, WGSL};
+use stbn_gpu::{HEMISPHERE, NoiseChoice, Scene, WGSL, texture};
 use stbn_scenes::{Noise, NoiseCache, NoiseKind, SceneConfig, cosine_hemisphere, find_scene};
 
 const SIZE: usize = 64;
@@ -43,45 +42,23 @@ fn gpu_ao_with_a_hemisphere_mask_agrees_with_the_cpu() {
         .vector_swaps(20_000)
         .build()
         .unwrap();
-    let rendering = find_scene("ao").unwrap().rendering(&config);
+    let scene = find_scene("ao").unwrap();
+    let rendering = scene.rendering(&config);
     let source = NoiseCache::default()
         .source(&Noise::Kind(NoiseKind::Hemisphere(None)), &config)
         .unwrap();
     let (tw, th) = source.tile();
-    let slices = source.restart_period().expect("a looped vector mask") as usize;
-    // The CPU: stbn-scenes' renderer on the pairs its source gives each frame, tiled.
-    let cpu: Vec<Vec<f32>> = (0..FRAMES as u64)
-        .map(|k| {
-            let pairs = source.pairs(k).unwrap();
-            let values = Array3::from_shape_fn((2, SIZE, SIZE), |(i, y, x)| {
-                pairs[((y % th) * tw + x % tw) * 2 + i]
-            });
-            let mut out = Array3::<f32>::zeros(rendering.truth.dim());
-            rendering.renderer.render(values.view(), out.view_mut());
-            out.into_raw_vec_and_offset().0
-        })
-        .collect();
-    // The GPU: the mask's slices as an RG32Float 3D texture, tiled and looped on the GPU.
-    let bytes: Vec<u8> = (0..slices as u64)
-        .flat_map(|z| source.pairs(z).unwrap().to_vec())
-        .flat_map(|v| v.to_le_bytes())
-        .collect();
-    let texture = MaskTexture {
-        size: [tw as u32, th as u32, slices as u32],
-        array: false,
-        format: wgpu::TextureFormat::Rg32Float,
-        bytes,
-    };
+    let cpu = agree::cpu_frames(scene, &rendering, &source, FRAMES);
+    // The GPU: the scene's vector mask as the program uploads it (an RG32Float 3D texture of
+    // its (u1, u2) slices), tiled and looped on the GPU.
+    let texture = texture(&NoiseChoice::Stbn, Scene::Ao, &config, false)
+        .unwrap()
+        .mask;
+    assert_eq!(texture.format, wgpu::TextureFormat::Rg32Float);
     let pixels = SIZE * SIZE;
     let truth = rendering.truth.as_slice().unwrap();
     let alpha = config.ema_alpha as f32;
-    let settings = Settings {
-        size: (SIZE as u32, SIZE as u32),
-        frames: FRAMES as u32,
-        ema_alpha: alpha,
-        unorm_bits: 0,
-        directions: false,
-    };
+    let settings = agree::settings(SIZE, FRAMES, alpha);
     let run = agree::run(&gpu, Scene::Ao, &texture, settings, truth);
     let dirs = gpu.run(
         &texture,

@@ -1,6 +1,6 @@
 //! The `stbn-gpu` program: what it writes, and bad arguments refused in one line.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 mod common;
@@ -19,6 +19,25 @@ fn stbn_gpu(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs `stbn-gpu` with `args` and `--out out`, which must succeed; its `error.csv`.
+fn rendered(args: &[&str], out: &Path) -> String {
+    let mut all = args.to_vec();
+    all.extend(["--out", out.to_str().unwrap()]);
+    let o = stbn_gpu(&all);
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    std::fs::read_to_string(out.join("error.csv")).unwrap()
+}
+
+/// The MC error after the last frame in an `error.csv`.
+fn last_mc(csv: &str) -> f64 {
+    let row = csv.lines().last().unwrap();
+    row.split(',').nth(1).unwrap().parse().unwrap()
+}
+
 #[test]
 fn a_run_writes_frames_accumulations_and_the_error_against_frames() {
     if common::gpu().is_none() {
@@ -27,19 +46,19 @@ fn a_run_writes_frames_accumulations_and_the_error_against_frames() {
     for scene in ["transparency", "ao"] {
         let dir = temp(scene);
         let out = dir.join("out");
-        let o = stbn_gpu(&[
-            "--scene",
-            scene,
-            "--size",
-            "40x24",
-            "--frames",
-            "6",
-            "--keep-frames",
-            "99",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let csv = rendered(
+            &[
+                "--scene",
+                scene,
+                "--size",
+                "40x24",
+                "--frames",
+                "6",
+                "--keep-frames",
+                "99",
+            ],
+            &out,
+        );
         assert!(!out.join("frame_0006.png").exists());
         for f in [
             "frame_0000.png",
@@ -50,7 +69,6 @@ fn a_run_writes_frames_accumulations_and_the_error_against_frames() {
         ] {
             assert!(out.join(f).exists(), "{scene}: {f}");
         }
-        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
         let rows: Vec<Vec<f64>> = csv
             .lines()
             .skip(1)
@@ -160,25 +178,15 @@ fn mask_files_of_8_and_16_bits_and_floats_render_alike() {
     stbn_io::write_npy(&f32_file, &[32, 32, 8], &stbn_io::Samples::F32(values)).unwrap();
     let mut last = Vec::new();
     for (name, file) in [("u8", &u8_file), ("u16", &u16_file), ("f32", &f32_file)] {
-        let out = dir.join(name);
-        let o = stbn_gpu(&[
+        let args = [
             "--noise",
             file.to_str().unwrap(),
             "--size",
             "64x48",
             "--frames",
             "8",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(
-            o.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
-        let row = csv.lines().last().unwrap().to_string();
-        last.push(row.split(',').nth(1).unwrap().parse::<f64>().unwrap());
+        ];
+        last.push(last_mc(&rendered(&args, &dir.join(name))));
     }
     // The same ranks at three precisions give nearly the same image after 8 frames.
     assert!(
@@ -215,33 +223,10 @@ fn ao_reads_a_hemisphere_vector_file_as_directions() {
     let mut errors = Vec::new();
     for noise in [file.to_str().unwrap(), "white"] {
         let out = dir.join(if noise == "white" { "white" } else { "file" });
-        let o = stbn_gpu(&[
-            "--scene",
-            "ao",
-            "--noise",
-            noise,
-            "--size",
-            "64x48",
-            "--frames",
-            "8",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(
-            o.status.success(),
-            "{noise}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let csv = std::fs::read_to_string(out.join("error.csv")).unwrap();
-        let last = csv
-            .lines()
-            .last()
-            .unwrap()
-            .split(',')
-            .nth(1)
-            .unwrap()
-            .to_string();
-        errors.push(last.parse::<f64>().unwrap());
+        let args = [
+            "--scene", "ao", "--noise", noise, "--size", "64x48", "--frames", "8",
+        ];
+        errors.push(last_mc(&rendered(&args, &out)));
     }
     // The blue-noise directions converge faster than white noise's.
     assert!(
@@ -280,23 +265,15 @@ fn a_2d_array_file_renders_as_its_3d_twin() {
             stbn_io::write_dds(&file, &mask, layout).unwrap();
             assert_eq!(stbn_io::dds_layout(&file).unwrap(), layout);
         }
-        let out = dir.join(format!("out-{name}"));
-        let o = stbn_gpu(&[
+        let args = [
             "--noise",
             file.to_str().unwrap(),
             "--size",
             "48x40",
             "--frames",
             "12",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert!(
-            o.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        csvs.push(std::fs::read_to_string(out.join("error.csv")).unwrap());
+        ];
+        csvs.push(rendered(&args, &dir.join(format!("out-{name}"))));
     }
     for c in &csvs[1..] {
         assert_eq!(c, &csvs[0]);

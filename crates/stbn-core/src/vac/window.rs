@@ -203,8 +203,9 @@ impl Window {
                         if circle {
                             pool.resize(start + dims[0], 0);
                             pool.extend_from_within(start..);
+                        } else {
+                            pool.resize(start + x_pad, 0);
                         }
-                        pool.resize(start + if circle { 2 * dims[0] } else { x_pad }, 0);
                         let odd = others.iter().map(|&k| d[k]).sum::<i32>() & 1 == 1;
                         rows.push((
                             odd,

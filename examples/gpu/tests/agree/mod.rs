@@ -1,6 +1,8 @@
 //! What the agreement tests share: the error curves, accumulated on the CPU and on the GPU.
 
-use stbn_gpu::Gpu;
+use ndarray::Array3;
+use stbn_gpu::{Gpu, Settings};
+use stbn_scenes::{Rendering, Scene, Source, fill_values};
 
 /// RMSE of `img` against `truth`.
 pub fn rmse(img: &[f32], truth: &[f32]) -> f64 {
@@ -85,4 +87,40 @@ pub fn same_curves(cpu: &[Vec<f32>], gpu: &GpuRun, truth: &[f32], ema_alpha: f32
         );
     }
     assert!(mc[cpu.len() - 1] < 0.6 * mc[0], "no convergence: {mc:?}");
+}
+
+/// stbn-scenes' CPU frames of `scene`: its renderer on the values `fill_values` gives it
+/// from `source` in each of `frames` frames, row by row.
+pub fn cpu_frames(
+    scene: &dyn Scene,
+    rendering: &Rendering,
+    source: &Source,
+    frames: usize,
+) -> Vec<Vec<f32>> {
+    let reads = scene.reads()[0];
+    let stbn_scenes::Reads::Scalars { per_pixel, .. } = reads else {
+        panic!("a scene reading scalars per pixel")
+    };
+    let (_, h, w) = rendering.truth.dim();
+    let mut values = Array3::<f32>::zeros((per_pixel, h, w));
+    let mut buf = Vec::new();
+    (0..frames as u64)
+        .map(|k| {
+            fill_values(source, reads, k, &mut values, &mut buf);
+            let mut out = Array3::<f32>::zeros(rendering.truth.dim());
+            rendering.renderer.render(values.view(), out.view_mut());
+            out.into_raw_vec_and_offset().0
+        })
+        .collect()
+}
+
+/// GPU settings for `frames` frames of a `size`×`size` image from float texels.
+pub fn settings(size: usize, frames: usize, ema_alpha: f32) -> Settings {
+    Settings {
+        size: (size as u32, size as u32),
+        frames: frames as u32,
+        ema_alpha,
+        unorm_bits: 0,
+        directions: false,
+    }
 }

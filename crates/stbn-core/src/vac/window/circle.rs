@@ -33,7 +33,7 @@ impl Window {
         has_x && toroidal && 2 * x_len > nx && nx.is_multiple_of(LANES)
     }
 
-    /// The run of `row` (of a [`fits`] group) whose cell at x = 0 is `row0`, for a
+    /// The run of `row` (of a group that [`Window::fits_circle`]) whose cell at x = 0 is `row0`, for a
     /// window whose first x offset lands at `x0` (any integer).
     #[inline(always)]
     pub(super) fn circle(&self, row0: usize, x0: isize, row: &Row) -> Run {
