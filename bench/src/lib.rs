@@ -59,20 +59,40 @@ pub fn measure<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, usize, T) {
     (times[times.len() / 2], peak, last.expect("runs > 0"))
 }
 
-/// The CPU model and the SIMD path the generators take, for the line above every table.
+/// The CPU model, its family and model numbers (the model name alone does not tell AMD EPYC
+/// generations apart), L3 size and the SIMD path the generators take, for the line above
+/// every table.
 pub fn machine() -> String {
-    let model = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|m| m.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
+    let info = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let field = |name: &str| {
+        info.lines()
+            .find(|l| l.split(':').next().is_some_and(|k| k.trim() == name))
+            .and_then(|l| l.split(':').nth(1))
+            .map(|v| v.trim().to_string())
+    };
+    let model = field("model name").unwrap_or_else(|| "unknown CPU".into());
+    let generation = match (field("cpu family"), field("model")) {
+        (Some(f), Some(m)) => format!(" (family {f} model {m}{})", zen(&f, &m)),
+        _ => String::new(),
+    };
+    let l3 = std::fs::read_to_string("/sys/devices/system/cpu/cpu0/cache/index3/size")
+        .map_or(String::new(), |s| format!(", L3 {}", s.trim()));
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     format!(
-        "CPU: {model}, {threads} threads, SIMD path {}",
+        "CPU: {model}{generation}{l3}, {threads} threads, SIMD path {}",
         stbn_core::cpu::simd_path()
     )
+}
+
+/// The AMD Zen generation of a family and model, where it is one we know.
+fn zen(family: &str, model: &str) -> &'static str {
+    let m: u32 = model.parse().unwrap_or(u32::MAX);
+    match (family, m) {
+        ("23", 0..=0x2f) => ", Zen 1",
+        ("23", 0x30..=0xff) => ", Zen 2",
+        ("25", 0..=0x0f | 0x20..=0x5f) => ", Zen 3",
+        ("25", 0x10..=0x1f | 0x60..=0xff) => ", Zen 4",
+        ("26", _) => ", Zen 5",
+        _ => "",
+    }
 }
