@@ -270,3 +270,38 @@ fn a_constant_slice_is_left_out_of_the_xy_mean_as_the_library_leaves_it() {
         "{mean} against the library's {lib}"
     );
 }
+
+#[test]
+fn a_time_budget_the_start_up_cannot_fit_is_said_to_be_overrun() {
+    let dir = temp("overrun");
+    // Every cell's energy of a 128x128x16 vec2 mask takes milliseconds; 1 ms cannot hold it.
+    let args = [
+        "generate",
+        "--kind",
+        "vec2",
+        "--size",
+        "128x128x16",
+        "--init",
+        "stratified",
+    ];
+    let tight = ok(&stbn(
+        &[
+            &args[..],
+            &["--time-budget", "1ms", "--no-report", "--out", "a"],
+        ]
+        .concat(),
+        &dir,
+    ));
+    let note = tight
+        .lines()
+        .find(|l| l.starts_with("note: the start-up alone took"))
+        .unwrap_or_else(|| panic!("no overrun note in:\n{tight}"));
+    assert!(note.contains("over the --time-budget of 0.001 s"), "{note}");
+    // A swap count sets no time budget: nothing to overrun.
+    let counted = ok(&stbn(
+        &[&args[..], &["--swaps", "100", "--no-report", "--out", "b"]].concat(),
+        &dir,
+    ));
+    assert!(!counted.contains("note: the start-up"), "{counted}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -98,6 +98,14 @@ pub fn run(
         swaps.as_secs_f64(),
         writing.elapsed().as_secs_f64()
     );
+    let took = startup.values + startup.energies;
+    if let Some(budget) = opt.time_budget().filter(|&b| took > b) {
+        outln!(
+            "note: the start-up alone took {:.3} s, over the --time-budget of {:.3} s (its values and every cell's energy come before the first swap, whatever the budget)",
+            took.as_secs_f64(),
+            budget.as_secs_f64()
+        );
+    }
     if out.report {
         vector_report(mask, space);
     }

@@ -97,6 +97,11 @@ impl SwapOptimizer {
         self.init
     }
 
+    /// The time the whole run may take, start included, if one was set.
+    pub fn time_budget(&self) -> Option<Duration> {
+        self.time_budget
+    }
+
     /// Runs until a budget is spent (swap count, time, energy target; without a swap count
     /// or time budget at most 0.001·N² swaps) or the observer cancels. Checkpoints go to the observer as
     /// [`Event::Checkpoint`] and into the outcome. Deterministic for a seed: one thread, one
