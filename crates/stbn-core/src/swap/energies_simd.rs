@@ -1,7 +1,7 @@
-//! Every cell's energy on eight lanes (AVX2): eight neighbouring cells along x at once, each
-//! lane summing its own window in window order in f64. Each term is the scalar term's own
-//! operations on lanes — no fused multiply-adds, the table interpolated lane by lane — so every
-//! cell's energy has the scalar loop's bits.
+//! The start-up energies' terms on eight lanes (AVX2): one window offset's terms for eight
+//! neighbouring cells along x at once. Each term is the scalar term's own operations on
+//! lanes — no fused multiply-adds, the table interpolated lane by lane — so every term, and
+//! every energy summed from them, has the scalar loop's bits.
 
 #![allow(unsafe_code)]
 
@@ -24,12 +24,6 @@ impl Table {
         let pairs = values.windows(2).map(|t| [t[0], t[1] - t[0]]).collect();
         Self { pairs, scale }
     }
-}
-
-/// The window: flat offsets into one component's plane, and their weights, in window order.
-pub(super) struct Window<'a> {
-    pub offsets: &'a [isize],
-    pub weights: &'a [f32],
 }
 
 /// u = d^e on lanes, for each exponent's type.
@@ -89,76 +83,79 @@ unsafe fn lookup(table: &Table, u: __m256) -> __m256 {
     }
 }
 
-/// The energies of the eight cells at `at..at + 8` of the planes (`D` planes of `plane`
-/// floats, one per component) into `out`, on the loop compiled for the term's form.
+/// The terms w·f(v_c, v_{c+off}) of the cells c from `at`, eight at a time, into `dst`
+/// (`D` planes of `plane` floats, one per component), on the loop compiled for the term's
+/// form; returns how many it wrote: all of them from eight on (the last eight are
+/// recomputed over the end, with the same bits), none below.
 ///
 /// # Safety
-/// The CPU must have AVX2; `at + offset + 8 ≤ plane` and `at + offset ≥ 0` for every offset.
+/// The CPU must have AVX2; `at + dst.len() ≤ plane`, `at + off ≥ 0` and
+/// `at + off + dst.len() ≤ plane`.
 #[inline]
-pub(super) unsafe fn eight<const D: usize>(
+pub(super) unsafe fn row<const D: usize>(
     planes: &[f32],
     plane: usize,
-    at: usize,
-    window: &Window,
+    (at, off, w): (usize, isize, f32),
     table: &Table,
     form: Form,
-    out: &mut [f64; 8],
-) {
-    let a = (planes, plane, at, window, table, form.lambda);
+    dst: &mut [f32],
+) -> usize {
+    let a = (planes, plane, at, off, w, table, form.lambda);
     // SAFETY: the caller's contract.
     unsafe {
         match (form.power, form.lambda > 0.0) {
-            (Power::Half, false) => lanes::<D, PowHalf, false>(a, out),
-            (Power::Half, true) => lanes::<D, PowHalf, true>(a, out),
-            (Power::One, false) => lanes::<D, PowOne, false>(a, out),
-            (Power::One, true) => lanes::<D, PowOne, true>(a, out),
-            (Power::OneAndHalf, false) => lanes::<D, PowOneAndHalf, false>(a, out),
-            (Power::OneAndHalf, true) => lanes::<D, PowOneAndHalf, true>(a, out),
-            (Power::Two, false) => lanes::<D, PowTwo, false>(a, out),
-            (Power::Two, true) => lanes::<D, PowTwo, true>(a, out),
+            (Power::Half, false) => lanes::<D, PowHalf, false>(a, dst),
+            (Power::Half, true) => lanes::<D, PowHalf, true>(a, dst),
+            (Power::One, false) => lanes::<D, PowOne, false>(a, dst),
+            (Power::One, true) => lanes::<D, PowOne, true>(a, dst),
+            (Power::OneAndHalf, false) => lanes::<D, PowOneAndHalf, false>(a, dst),
+            (Power::OneAndHalf, true) => lanes::<D, PowOneAndHalf, true>(a, dst),
+            (Power::Two, false) => lanes::<D, PowTwo, false>(a, dst),
+            (Power::Two, true) => lanes::<D, PowTwo, true>(a, dst),
         }
     }
 }
 
-/// [`eight`] for one exponent and channel flag; `a` holds the planes, their length, `at`,
-/// the window, the table and λ.
+/// [`row`] for one exponent and channel flag; `a` holds the planes, their length, `at`,
+/// the offset, its weight, the table and λ.
 #[target_feature(enable = "avx2")]
 unsafe fn lanes<const D: usize, P: LanesPower, const CH: bool>(
-    a: (&[f32], usize, usize, &Window, &Table, f32),
-    out: &mut [f64; 8],
-) {
-    let (planes, plane, at, window, table, lambda) = a;
-    // SAFETY: [`eight`]'s contract.
+    a: (&[f32], usize, usize, isize, f32, &Table, f32),
+    dst: &mut [f32],
+) -> usize {
+    let (planes, plane, at, off, w, table, lambda) = a;
+    let len = dst.len();
+    if len < 8 {
+        return 0;
+    }
+    // SAFETY: [`row`]'s contract.
     unsafe {
         let base = planes.as_ptr();
-        let mut v = [_mm256_setzero_ps(); D];
-        for (k, v) in v.iter_mut().enumerate() {
-            *v = _mm256_loadu_ps(base.add(k * plane + at));
-        }
-        let (mut lo, mut hi) = (_mm256_setzero_pd(), _mm256_setzero_pd());
-        let lambda = _mm256_set1_ps(lambda);
-        for (&o, &w) in window.offsets.iter().zip(window.weights) {
-            let j = (at as isize + o) as usize;
+        let (w, lambda) = (_mm256_set1_ps(w), _mm256_set1_ps(lambda));
+        let abs = _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX));
+        let mut k = 0;
+        loop {
+            let i = at + k;
+            let j = (i as isize + off) as usize;
             let (mut d2, mut ch) = (_mm256_setzero_ps(), _mm256_setzero_ps());
             let mut diffs = [_mm256_setzero_ps(); D];
-            for k in 0..D {
-                let diff = _mm256_sub_ps(v[k], _mm256_loadu_ps(base.add(k * plane + j)));
-                d2 = _mm256_add_ps(d2, _mm256_mul_ps(diff, diff));
-                diffs[k] = diff;
+            for (c, diff) in diffs.iter_mut().enumerate() {
+                let v = _mm256_loadu_ps(base.add(c * plane + i));
+                *diff = _mm256_sub_ps(v, _mm256_loadu_ps(base.add(c * plane + j)));
+                d2 = _mm256_add_ps(d2, _mm256_mul_ps(*diff, *diff));
             }
             let mut t = lookup(table, P::pow(_mm256_sqrt_ps(d2)));
             if CH {
-                let abs = _mm256_castsi256_ps(_mm256_set1_epi32(i32::MAX));
                 for diff in diffs {
                     ch = _mm256_add_ps(ch, lookup(table, P::pow(_mm256_and_ps(diff, abs))));
                 }
                 t = _mm256_add_ps(t, _mm256_mul_ps(lambda, ch));
             }
-            let wt = _mm256_mul_ps(_mm256_set1_ps(w), t);
-            lo = _mm256_add_pd(lo, _mm256_cvtps_pd(_mm256_castps256_ps128(wt)));
-            hi = _mm256_add_pd(hi, _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(wt)));
+            _mm256_storeu_ps(dst.as_mut_ptr().add(k), _mm256_mul_ps(w, t));
+            if k + 8 == len {
+                return len;
+            }
+            k = (k + 8).min(len - 8);
         }
-        _mm256_storeu_pd(out.as_mut_ptr(), lo);
-        _mm256_storeu_pd(out.as_mut_ptr().add(4), hi);
     }
 }

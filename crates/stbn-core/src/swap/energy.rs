@@ -437,4 +437,5 @@ impl Energy {
     }
 }
 
+mod half;
 mod totals;

@@ -189,7 +189,7 @@ impl SwapOptimizer {
             .then(|| Screen::new(&self.energy, &values))
             .flatten();
         let local_energies = |values: &[[f32; D]], screen: Option<&Screen<D>>| match screen {
-            Some(sc) => sc.local_energies(&self.energy),
+            Some(sc) => sc.local_energies(&self.energy, values),
             None => self.energy.local_energies(values),
         };
         // Each cell's energy, so a proposal needs only the new values' terms.

@@ -190,63 +190,9 @@ impl<const D: usize> Screen<D> {
         (sum, w_skip)
     }
 
-    /// [`Energy::local_energies`] over the padded copy: the same sums, in parallel by rows
-    /// along x, eight cells at a time on the vector loop where the screen has one.
-    pub(super) fn local_energies(&self, energy: &Energy) -> Vec<f64> {
-        let n: usize = self.dims.iter().product();
-        let row = self.dims[0];
-        #[cfg(target_arch = "x86_64")]
-        let planes = self.simd.as_ref().map(|_| {
-            let (values, scale) = energy.table();
-            (
-                self.planes(),
-                super::energies_simd::Table::new(values, scale),
-            )
-        });
-        let mut out = vec![0f64; n];
-        out.par_chunks_mut(row).enumerate().for_each_init(
-            || vec![0usize; self.dims.len()],
-            |c, (r, cells)| {
-                let mut rest = r;
-                for (a, &d) in self.dims.iter().enumerate().skip(1) {
-                    c[a] = rest % d;
-                    rest /= d;
-                }
-                let at = self.index(c);
-                #[allow(unused_mut)]
-                let mut x = 0;
-                #[cfg(target_arch = "x86_64")]
-                if let (Some(s), Some((planes, table))) = (&self.simd, &planes) {
-                    while x + 8 <= row {
-                        let eight: &mut [f64; 8] = (&mut cells[x..x + 8]).try_into().unwrap();
-                        self.eight(s, planes, table, at + x, eight);
-                        x += 8;
-                    }
-                }
-                for (x, e) in cells.iter_mut().enumerate().skip(x) {
-                    *e = self.cell_energy(energy, at + x);
-                }
-            },
-        );
-        out
-    }
-
-    /// The energy of the cell at padded index `at`.
-    #[inline]
-    fn cell_energy(&self, energy: &Energy, at: usize) -> f64 {
-        let v = &self.padded[at];
-        let mut s = 0f64;
-        with_term!(energy, D, term, {
-            for (&o, &w) in self.offsets.iter().zip(&self.weights) {
-                s += (w * term(v, &self.padded[(at as isize + o) as usize])) as f64;
-            }
-        });
-        s
-    }
-
     /// The padded values one component per plane (the vector loop loads eight cells at once).
     #[cfg(target_arch = "x86_64")]
-    fn planes(&self) -> Vec<f32> {
+    pub(super) fn planes(&self) -> Vec<f32> {
         let len = self.padded.len();
         let mut planes = vec![0f32; len * D];
         for (i, v) in self.padded.iter().enumerate() {
@@ -255,28 +201,6 @@ impl<const D: usize> Screen<D> {
             }
         }
         planes
-    }
-
-    /// The energies of the eight cells from padded index `at` on the vector loop.
-    #[cfg(target_arch = "x86_64")]
-    #[allow(unsafe_code)]
-    fn eight(
-        &self,
-        s: &Simd,
-        planes: &[f32],
-        table: &super::energies_simd::Table,
-        at: usize,
-        out: &mut [f64; 8],
-    ) {
-        use super::energies_simd::{Window, eight};
-        let window = Window {
-            offsets: &self.offsets,
-            weights: &self.weights,
-        };
-        // SAFETY: `Simd::new` checked AVX2; the eight cells from `at` are cells of one row
-        // (unit stride along x in the padded layout), and every window entry of a cell lies
-        // in its halo.
-        unsafe { eight::<D>(planes, self.padded.len(), at, &window, table, s.form(), out) }
     }
 
     /// Whether the quick look rejects swapping the cells at `c.0` and `c.1` (values `v`,
@@ -416,5 +340,6 @@ fn cell_map(dims: &[usize], reach: &[usize], padded_dims: &[usize]) -> Vec<u32> 
     cells
 }
 
+mod local;
 #[cfg(test)]
 mod tests;

@@ -63,22 +63,29 @@ impl Energy {
         (sum, w_skip)
     }
 
-    /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum).
+    /// Each cell's own energy Σ_r w·f(v_p, v_r) (E is their sum). Where every offset of the
+    /// window has its mirror (the usual kernels), summed pair by pair: each pair's term
+    /// with c + o, then with c − o, in window order — the order the optimizer's screen
+    /// reproduces while computing each pair's term once.
     pub fn local_energies<const D: usize>(&self, values: &[[f32; D]]) -> Vec<f64> {
         use rayon::prelude::*;
         // Each cell's sum is computed alone, in the same order: the same bytes on any number
         // of threads.
+        let half = self.half_window();
         values
             .par_iter()
             .enumerate()
             .map_init(
                 || vec![0usize; self.dims.len()],
-                |coords, (p, vp)| {
-                    let mut s = 0f64;
-                    self.for_window(p, coords, |r, w| {
-                        s += (w * self.term(vp, &values[r])) as f64
-                    });
-                    s
+                |coords, (p, vp)| match &half {
+                    Some(h) => self.half_sum(values, p, coords, h),
+                    None => {
+                        let mut s = 0f64;
+                        self.for_window(p, coords, |r, w| {
+                            s += (w * self.term(vp, &values[r])) as f64
+                        });
+                        s
+                    }
                 },
             )
             .collect()
@@ -87,14 +94,7 @@ impl Energy {
     /// Calls `f(neighbour, weight)` for every cell in the window of `cell`.
     #[inline]
     fn for_window(&self, cell: usize, coords: &mut [usize], mut f: impl FnMut(usize, f32)) {
-        let mut rest = cell;
-        let mut inside = true;
-        for ((c, &n), &r) in coords.iter_mut().zip(&self.dims).zip(&self.reach) {
-            *c = rest % n;
-            rest /= n;
-            inside &= *c >= r && *c + r < n;
-        }
-        if inside {
+        if self.locate(cell, coords) {
             for (o, &d) in self.offsets.iter().zip(&self.flat) {
                 f((cell as isize + d) as usize, o.w);
             }

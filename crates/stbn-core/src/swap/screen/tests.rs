@@ -182,18 +182,34 @@ fn screened_runs_give_the_exact_runs_bytes() {
 }
 
 /// The screen's energies of every cell (eight at a time on the vector loop, the rest one by
-/// one) have the bits of the plain loop's and of the energy's own.
+/// one) have the bits of the plain loop's and of the energy's own, and equal each cell's
+/// window summed in window order to 1e-12 relative.
 fn same_local_energies<const D: usize>(b: SwapOptimizerBuilder) {
     let opt = b.build().unwrap();
     let e = &opt.energy;
     let values = super::super::arrays::as_arrays::<D>(&opt.initial_values());
     let sc = Screen::new(e, &values).expect("toroidal");
-    let vector = sc.local_energies(e);
-    let plain = sc.clone().portable().local_energies(e);
+    assert!(
+        e.half_window().is_some(),
+        "{:?}: a window of mirror pairs",
+        opt.shape.dims()
+    );
+    let vector = sc.local_energies(e, &values);
+    let plain = sc.clone().portable().local_energies(e, &values);
     let direct = e.local_energies(&values);
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&vector), bits(&plain), "{:?}", opt.shape.dims());
     assert_eq!(bits(&vector), bits(&direct), "{:?}", opt.shape.dims());
+    let (mut coords, mut buf) = (vec![0; opt.shape.ndim()], Vec::new());
+    for (p, &got) in vector.iter().enumerate() {
+        let (window, _) = e.window_sum(&values, p, &values[p], usize::MAX, &mut coords, &mut buf);
+        let err = (got - window).abs() / window.abs().max(f64::MIN_POSITIVE);
+        assert!(
+            err <= 1e-12,
+            "{:?} cell {p}: {got} against {window}",
+            opt.shape.dims()
+        );
+    }
 }
 
 #[test]
