@@ -84,7 +84,7 @@ impl<const D: usize> Screen<D> {
         out
     }
 
-    /// The energies `e` of the rows from `y0` of plane `pi` (`at`), `buf` for the terms.
+    /// The energies `e` of the rows from `y0` of plane `pi`; `buf` holds the terms.
     fn band(
         &self,
         energy: &Energy,
