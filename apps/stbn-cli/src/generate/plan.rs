@@ -40,7 +40,7 @@ pub enum Job {
     /// 2-D vectors by curve inversion of an STBN mask.
     Curve(CurveJob),
     /// Vectors by swap optimization.
-    Vectors(Vectors),
+    Vectors(Box<Vectors>),
     /// Vectors for a renderer's filter, by swaps that lower FAST's vector loss.
     FastVectors(Box<FastVectors>),
 }
@@ -328,7 +328,7 @@ fn vectors(args: &GenerateArgs, space: SampleSpace) -> Result<Resolved, CliError
         opt,
         stratified_time: args.swap.stratified_time,
     };
-    Ok((Job::Vectors(job), format, manifest))
+    Ok((Job::Vectors(Box::new(job)), format, manifest))
 }
 
 fn fast_vectors(args: &GenerateArgs) -> Result<Resolved, CliError> {

@@ -83,6 +83,14 @@ pub(crate) enum Power {
     Other,
 }
 
+/// One offset of the half window: its index, and whether it is its own mirror (its term
+/// counted once).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct HalfEntry {
+    pub(crate) index: usize,
+    pub(crate) once: bool,
+}
+
 /// Entries of the value-term table.
 const TABLE: usize = 1 << 14;
 
@@ -95,6 +103,8 @@ pub struct Energy {
     table_scale: f32,
     /// Flat index deltas of every offset, valid for cells whose window does not wrap.
     flat: Vec<isize>,
+    /// The window as mirror pairs ([`Energy::half_window`]), found once.
+    half: Option<Vec<HalfEntry>>,
     /// Per axis, the largest |offset| of any window: cells at least this far from both ends
     /// of every axis take the flat path.
     reach: Vec<usize>,
@@ -208,10 +218,11 @@ impl Energy {
             .collect::<Vec<f32>>()
             .try_into()
             .expect("TABLE entries");
-        Ok(Self {
+        let mut energy = Self {
             table,
             table_scale,
             flat,
+            half: None,
             reach,
             wrap,
             dims: shape.dims().to_vec(),
@@ -230,7 +241,9 @@ impl Energy {
             },
             inv_sigma2,
             channel_weight: 0.0,
-        })
+        };
+        energy.half = energy.mirror_pairs();
+        Ok(energy)
     }
 
     /// Neighbours in one window.

@@ -9,20 +9,17 @@ use std::collections::HashMap;
 
 use super::*;
 
-/// One offset of the half window: its index, and whether it is its own mirror (its term
-/// counted once).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct HalfEntry {
-    pub(crate) index: usize,
-    pub(crate) once: bool,
-}
-
 impl Energy {
     /// One offset of every mirror pair, the first in window order, and the offsets that are
     /// their own mirror, where every offset's mirror is in the window with the same weight
     /// and no two offsets reach the same cell; `None` otherwise (the energies are then summed
     /// over the whole window, in window order).
-    pub(crate) fn half_window(&self) -> Option<Vec<HalfEntry>> {
+    pub(crate) fn half_window(&self) -> Option<&[HalfEntry]> {
+        self.half.as_deref()
+    }
+
+    /// [`Self::half_window`], found from the window (once, when the energy is built).
+    pub(super) fn mirror_pairs(&self) -> Option<Vec<HalfEntry>> {
         let key = |o: &Offset, sign: i32| {
             let mut d = vec![0i32; self.dims.len()];
             for (k, &a) in self.groups[o.group as usize].iter().enumerate() {

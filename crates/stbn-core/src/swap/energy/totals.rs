@@ -77,7 +77,7 @@ impl Energy {
             .enumerate()
             .map_init(
                 || vec![0usize; self.dims.len()],
-                |coords, (p, vp)| match &half {
+                |coords, (p, vp)| match half {
                     Some(h) => self.half_sum(values, p, coords, h),
                     None => {
                         let mut s = 0f64;
@@ -100,18 +100,10 @@ impl Energy {
             }
             return;
         }
-        'next: for o in &self.offsets {
-            let mut idx = cell as isize;
-            for (k, &a) in self.groups[o.group as usize].iter().enumerate() {
-                let r = self.reach[a] as isize;
-                let w =
-                    self.wrap[a][(coords[a] as isize * (2 * r + 1) + o.d[k] as isize + r) as usize];
-                if w == isize::MIN {
-                    continue 'next;
-                }
-                idx += w;
+        for (i, o) in self.offsets.iter().enumerate() {
+            if let Some(r) = self.neighbour(cell, coords, false, i, 1) {
+                f(r, o.w);
             }
-            f(idx as usize, o.w);
         }
     }
 

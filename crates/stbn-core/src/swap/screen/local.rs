@@ -22,6 +22,10 @@ struct Pair {
 }
 
 /// The vector loop's inputs: the form, the values one component per plane, the table.
+#[cfg(not(target_arch = "x86_64"))]
+struct Lanes;
+
+/// The vector loop's inputs: the form, the values one component per plane, the table.
 #[cfg(target_arch = "x86_64")]
 struct Lanes {
     form: super::super::screen_simd::Form,
@@ -59,7 +63,7 @@ impl<const D: usize> Screen<D> {
             }
         });
         #[cfg(not(target_arch = "x86_64"))]
-        let lanes: Option<()> = None;
+        let lanes: Option<Lanes> = None;
         let nx = self.dims[0];
         let ny = self.dims.get(1).copied().unwrap_or(1);
         let n = values.len();
@@ -92,8 +96,7 @@ impl<const D: usize> Screen<D> {
         (pi, y0): (usize, usize),
         e: &mut [f64],
         buf: &mut Vec<f32>,
-        #[cfg(target_arch = "x86_64")] lanes: Option<&Lanes>,
-        #[cfg(not(target_arch = "x86_64"))] lanes: Option<&()>,
+        lanes: Option<&Lanes>,
     ) {
         let nx = self.dims[0];
         let rows = e.len() / nx;
