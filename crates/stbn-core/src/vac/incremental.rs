@@ -116,6 +116,7 @@ impl VoidAndCluster {
         let (order, ranks) = if split.parts() == 2 {
             let mut resume = resume;
             let mut handed_over = false;
+            let mut words = None;
             if resume.is_none() {
                 // Phase 1 on the second core beside phase 2 on one thread, then the split.
                 let (phase1, ranks, hand) = self.run_all(&win, &tie, &pattern, true, observer)?;
@@ -127,27 +128,31 @@ impl VoidAndCluster {
                 resume = Some(VacState {
                     order,
                     phase1: Vec::new(),
-                    words: h.words.all()[..n].to_vec(),
+                    words: Vec::new(),
                     ranks,
                     next_rank: h.rank as u64,
                     second_half: h.second_half,
                 });
+                words = Some(h.words);
             }
-            let ranks = match &mut resume {
-                Some(st) => std::mem::take(&mut st.ranks),
-                None => vec![u32::MAX; n],
+            // Only a fresh relaxation reads the initial pattern.
+            drop(pattern);
+            let (order, ranks) = match &mut resume {
+                Some(st) => (std::mem::take(&mut st.order), std::mem::take(&mut st.ranks)),
+                None => (Vec::new(), vec![u32::MAX; n]),
             };
             let shared = split::Shared {
                 config: self,
                 win: &win,
                 tie: &tie,
-                pattern: &pattern,
+                pattern: &[],
                 split: &split,
                 ones,
                 resume: resume.as_ref(),
+                removed: order.len(),
                 handed_over,
             };
-            split::run(&shared, observer, ranks)?
+            split::run(&shared, observer, order, ranks, words)?
         } else {
             let (phase1, ranks) = match resume {
                 Some(st) => {
@@ -214,6 +219,7 @@ impl VoidAndCluster {
             split: &relax_split,
             ones,
             resume: None,
+            removed: 0,
             handed_over: false,
         };
         let (words, voids, clusters) = split::relax(&shared, observer)?;

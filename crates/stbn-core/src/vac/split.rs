@@ -27,21 +27,26 @@ const PATTERN_PIECE: usize = 4096;
 const SEND_STATE: u64 = 1;
 
 /// Runs a split search from the start or from `resume`: the removal order of phase 1 and
-/// the ranks of phases 2 and 3.
+/// the ranks of phases 2 and 3. The state's removal `order` (its first
+/// [`Shared::removed`] cells) and `ranks` come apart from it, and `words`, when given, are
+/// phase 2's words in place of the state's (a hand-over's): moved rather than copied, one
+/// copy fewer at the peak.
 pub(super) fn run(
     shared: &Shared<'_>,
     observer: &mut dyn Observer,
+    order: Vec<u32>,
     ranks: Vec<u32>,
+    words: Option<Words>,
 ) -> Result<(Vec<u32>, Vec<u32>), CoreError> {
     let resume = shared.resume;
     let mut lead = Lead {
         observer,
-        order: resume.map_or_else(Vec::new, |st| st.order.clone()),
+        order,
         ranks,
         taken: Taken::new(resume.map_or(shared.ones, |st| st.next_rank as usize)),
         from_other: None,
     };
-    run_parts(shared, &mut lead, false)?;
+    run_parts(shared, &mut lead, false, words)?;
     Ok((lead.order, lead.ranks))
 }
 
@@ -62,7 +67,7 @@ pub(super) fn relax(
         taken: Taken::new(0),
         from_other: None,
     };
-    let [a, b] = run_parts(shared, &mut lead, true)?;
+    let [a, b] = run_parts(shared, &mut lead, true, None)?;
     let (mut a, b) = (a.expect("relaxed words"), b);
     if let Some((b, _, _)) = b {
         shared.split.merge_into(a.0.all_mut(), b.all());
@@ -71,12 +76,13 @@ pub(super) fn relax(
     Ok(a)
 }
 
-/// Runs part 0 here and, when the search is split, part 1 on a second thread; with
-/// `relax_only`, returns each part's relaxation.
+/// Runs part 0 here and, when the search is split, part 1 on a second thread (each on
+/// its own copy of `words`, if given); with `relax_only`, returns each part's relaxation.
 fn run_parts(
     shared: &Shared<'_>,
     lead: &mut Lead<'_>,
     relax_only: bool,
+    words: Option<Words>,
 ) -> Result<[Option<Relaxed>; 2], CoreError> {
     if shared.split.parts() == 1 {
         let alone = dispatch(PartRun {
@@ -85,9 +91,11 @@ fn run_parts(
             link: Link::alone(),
             role: Role::Lead(lead),
             relax_only,
+            words,
         })?;
         return Ok([alone, None]);
     }
+    let follower_words = words.as_ref().map(Words::copy);
     let ex = Exchange::default();
     let (tx, rx) = mpsc::channel();
     lead.from_other = Some(rx);
@@ -100,6 +108,7 @@ fn run_parts(
                 link: Link::new(&ex, 1),
                 role: Role::Follow(tx),
                 relax_only,
+                words: follower_words,
             })
         });
         let _guard = StopOnPanic(&ex);
@@ -109,6 +118,7 @@ fn run_parts(
             link: Link::new(&ex, 0),
             role: Role::Lead(lead),
             relax_only,
+            words,
         });
         let other = follower.join().expect("the second part's thread panicked");
         Ok([r?, other?])
@@ -124,8 +134,10 @@ pub(super) struct Shared<'a> {
     pub(super) pattern: &'a [u32],
     pub(super) split: &'a Split,
     pub(super) ones: usize,
-    /// The state to continue from, if resuming.
+    /// The state to continue from, if resuming (its order and ranks taken out).
     pub(super) resume: Option<&'a VacState>,
+    /// Removals of phase 1 done in the state.
+    pub(super) removed: usize,
     /// The state is where a run on one thread handed over (its phase events are sent).
     pub(super) handed_over: bool,
 }
@@ -154,6 +166,8 @@ struct PartRun<'a, 'l, 'o> {
     role: Role<'l, 'o>,
     /// Stop after the relaxation and return the words.
     relax_only: bool,
+    /// Phase 2's words, in place of the state's.
+    words: Option<Words>,
 }
 
 impl Job for PartRun<'_, '_, '_> {
@@ -167,6 +181,7 @@ impl Job for PartRun<'_, '_, '_> {
             part: self.part,
             role: self.role,
             n: self.shared.tie.len(),
+            words: self.words,
         };
         let r = if self.relax_only {
             runner
@@ -188,6 +203,7 @@ struct Runner<'a, 'l, 'o, I> {
     part: Part<'a>,
     role: Role<'l, 'o>,
     n: usize,
+    words: Option<Words>,
 }
 
 impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
@@ -259,8 +275,12 @@ impl<'a, 'o, I: Isa> Runner<'a, '_, 'o, I> {
         let (p1, p2) = match s.resume {
             Some(st) => {
                 let p1 = (!st.phase1.is_empty())
-                    .then(|| (Words::from_cells(&st.phase1), None, st.order.len()));
-                let p2 = (Words::from_cells(&st.words), None, st.next_rank as usize);
+                    .then(|| (Words::from_cells(&st.phase1), None, s.removed));
+                let words = self
+                    .words
+                    .take()
+                    .unwrap_or_else(|| Words::from_cells(&st.words));
+                let p2 = (words, None, st.next_rank as usize);
                 (p1, (p2, st.second_half))
             }
             None => {
