@@ -69,12 +69,14 @@ fn step<I: Isa, const CLUSTER: bool>(
         }
         mine[m] = (key, c);
         m += 1;
-        search.pop(c);
+        search.withdraw(c);
     }
+    let withdrawn = m;
+    m = search.confirm(&mine[..withdrawn]);
     let mut theirs = [(u32::MAX, 0usize); BATCH];
-    let t = link.trade_list(&mine[..m], &mut theirs)?;
     // A full list may go on beyond what it shows: the merge stops where it ends.
-    let (full_m, full_t) = (m == k, t == k);
+    let full_m = withdrawn == k || m < withdrawn;
+    let (t, full_t) = link.trade_list(&mine[..m], full_m, &mut theirs)?;
     let flip = Search::<I, CLUSTER>::FLIP;
     let win = search.win;
     let groups = win.group_count();

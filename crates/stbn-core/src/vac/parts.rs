@@ -245,27 +245,29 @@ impl<'a> Link<'a> {
         })))
     }
 
-    /// Publishes this part's candidates (at most [`BATCH`]) and returns the other part's
-    /// (none alone) in `theirs`, with their count.
+    /// Publishes this part's candidates (at most [`BATCH`]; `full`: more may follow them)
+    /// and returns the other part's (none alone) in `theirs`, with their count and whether
+    /// more may follow them.
     #[inline(always)]
     pub(super) fn trade_list(
         &mut self,
         mine: &[Candidate],
+        full: bool,
         theirs: &mut [Candidate; BATCH],
-    ) -> Result<usize, CoreError> {
+    ) -> Result<(usize, bool), CoreError> {
         let mut words = [0u64; SLOT_WORDS];
-        words[0] = mine.len() as u64;
+        words[0] = mine.len() as u64 | u64::from(full) << 32;
         for (w, &(k, c)) in words[1..].iter_mut().zip(mine) {
             *w = (u64::from(k) << 32) | c as u64;
         }
         let Some(got) = self.trade(words)? else {
-            return Ok(0);
+            return Ok((0, false));
         };
-        let count = (got[0] as usize).min(BATCH);
+        let count = ((got[0] & u64::from(u32::MAX)) as usize).min(BATCH);
         for (t, &w) in theirs.iter_mut().zip(&got[1..=count]) {
             *t = ((w >> 32) as u32, (w & u64::from(u32::MAX)) as usize);
         }
-        Ok(count)
+        Ok((count, got[0] >> 32 != 0))
     }
 
     /// The leader's `command` on both parts.

@@ -1,6 +1,7 @@
 //! One part's search state: its words, trees and scratch, and the moves of each phase
 //! (turning a cell on or off, then repairing the trees over the blocks the part owns).
 
+use super::parts::{Candidate, better};
 use super::simd::Isa;
 use super::tree::Part;
 use super::tree::{Cells, FLAG, LEAF, MinTree};
@@ -164,7 +165,10 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
             tree: &self.tree,
         };
         let (isa, part) = (self.isa, self.part);
-        Self::set_taken(words, cell, true);
+        // Another part's cell: its flag is that part's, and reading the line would stall.
+        if part.owns(cell) {
+            Self::set_taken(words, cell, true);
+        }
         if CLUSTER {
             self.win
                 .apply::<false>(isa, part, words, cell, &mut self.scratch, &mut mark);
@@ -192,34 +196,62 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         }
     }
 
-    /// Takes `cell` out of the candidates without its update (its key only grows), so that
-    /// the tree's root is the next best of the present keys.
+    /// Takes the block of `cell` (its winner) out of the candidates without reading its
+    /// words, and starts loading them: the root is then the best of the other blocks, known
+    /// without waiting for the line. [`Self::confirm`] puts the block back.
     #[inline(always)]
-    pub(super) fn pop(&mut self, cell: usize) {
-        self.flag(cell, true);
+    pub(super) fn withdraw(&mut self, cell: usize) {
+        let b = cell / LEAF;
+        let block = &self.words.all()[b * LEAF..(b + 1) * LEAF];
+        for line in block.chunks(16) {
+            self.isa.prefetch(&line[0]);
+        }
+        self.tree.withdraw(self.isa, b, self.tie);
     }
 
-    /// Undoes [`Search::pop`] of `cell`.
+    /// Puts back the blocks of the cells [`Self::withdraw`] took, in order, taking each cell
+    /// out of the candidates, and returns how many of them are the true next candidates in
+    /// turn: the run stops at the first that a withdrawn block's next best beats (that cell
+    /// and the later ones stay candidates).
+    #[inline(always)]
+    pub(super) fn confirm(&mut self, withdrawn: &[Candidate]) -> usize {
+        let flip = Self::FLIP;
+        let mut runner_up: Candidate = (u32::MAX, 0);
+        let mut valid = withdrawn.len();
+        for (i, &cand) in withdrawn.iter().enumerate() {
+            if i < valid
+                && runner_up.0 != u32::MAX
+                && better(runner_up, cand, flip, self.tie) == runner_up
+            {
+                valid = i;
+            }
+            let words = self.words.all_mut();
+            if i < valid {
+                Self::set_taken(words, cand.1, true);
+            }
+            let at = Cells {
+                words,
+                tie: self.tie,
+            };
+            let next = self.tree.restore(self.isa, cand.1 / LEAF, at);
+            if i < valid {
+                runner_up = better(runner_up, next, flip, self.tie);
+            }
+        }
+        valid
+    }
+
+    /// Makes a cell [`Self::confirm`] took out of the candidates one again, without its
+    /// update: its key only shrinks, so the cell is offered to the tree.
     #[inline(always)]
     pub(super) fn unpop(&mut self, cell: usize) {
-        self.flag(cell, false);
-    }
-
-    /// Sets whether `cell` is taken, without its update, and repairs the tree: its block is
-    /// rescanned when the cell leaves the candidates, and the cell offered when it returns.
-    #[inline(always)]
-    fn flag(&mut self, cell: usize, taken: bool) {
         let words = self.words.all_mut();
-        Self::set_taken(words, cell, taken);
+        Self::set_taken(words, cell, false);
         let at = Cells {
             words,
             tie: self.tie,
         };
-        if taken {
-            self.tree.refresh_grown(self.isa, cell / LEAF, at);
-        } else {
-            self.tree.offer(cell, at);
-        }
+        self.tree.offer(cell, at);
     }
 
     /// Adds `offset[i]` to the energy of every cell, then rebuilds the tree.

@@ -149,9 +149,36 @@ impl MinTree {
         if l0.key[b] == k && l0.arg[b] == a {
             return;
         }
-        let mut old_arg = l0.arg[b];
+        let old_arg = l0.arg[b];
         l0.key[b] = k;
         l0.arg[b] = a;
+        self.grow_above(isa, b, old_arg, at.tie);
+    }
+
+    /// Takes leaf block `b` out of the candidates without reading its words (its cells'
+    /// keys are unknown until [`Self::restore`] rescans it).
+    #[inline(always)]
+    pub(crate) fn withdraw(&mut self, isa: impl Isa, b: usize, tie: &[u32]) {
+        let l0 = &mut self.levels[0];
+        let old_arg = l0.arg[b];
+        l0.key[b] = u32::MAX;
+        l0.arg[b] = 0;
+        self.grow_above(isa, b, old_arg, tie);
+    }
+
+    /// Rescans leaf block `b`, withdrawn or with keys only shrunk since the last repair, and
+    /// returns its winner.
+    #[inline(always)]
+    pub(crate) fn restore(&mut self, isa: impl Isa, b: usize, at: Cells<'_>) -> (u32, usize) {
+        let (k, a) = scan_block(isa, at, self.flip, self.cells, b);
+        self.lift(b, k, a, at.tie);
+        (k, a as usize)
+    }
+
+    /// Repairs the nodes above leaf block `b`, whose winner `old_arg` lost: each node that
+    /// it won is rescanned, up to the first that keeps its winner.
+    #[inline(always)]
+    fn grow_above(&mut self, isa: impl Isa, b: usize, mut old_arg: u32, tie: &[u32]) {
         let mut idx = b;
         for lv in 1..self.levels.len() {
             let p = idx / FANOUT;
@@ -161,7 +188,7 @@ impl MinTree {
             if node.arg[p] != old_arg {
                 return;
             }
-            let (k, a) = scan_level(isa, below, p, self.flip, at.tie);
+            let (k, a) = scan_level(isa, below, p, self.flip, tie);
             if node.key[p] == k && node.arg[p] == a {
                 return;
             }
@@ -366,5 +393,40 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn withdrawn_blocks_leave_the_root_to_the_others_until_restored() {
+        let n = 64 * 40 + 7;
+        let mut rng = SplitMix64::new(3, 4);
+        let mut words: Vec<u32> = (0..n).map(|_| rng.below(50) as u32).collect();
+        let tie = crate::rng::permutation(n, 9, 0);
+        fn at<'a>(words: &'a [u32], tie: &'a [u32]) -> Cells<'a> {
+            Cells { words, tie }
+        }
+        let mut tree = MinTree::build(Portable, Part::WHOLE, n, 0, at(&words, &tie));
+        // Withdraw the winners' blocks one after another: the root is the best outside them.
+        let mut out = Vec::new();
+        for _ in 0..6 {
+            let (_, c) = tree.root();
+            let b = c / LEAF;
+            tree.withdraw(Portable, b, &tie);
+            out.push(b);
+            let mut masked = words.clone();
+            for &o in &out {
+                let end = ((o + 1) * LEAF).min(n);
+                masked[o * LEAF..end].fill(FLAG);
+            }
+            assert_eq!(tree.root(), brute(&masked, &tie, 0));
+        }
+        // Take one cell of each block, then restore: the tree is as if rebuilt.
+        for &b in &out {
+            words[b * LEAF + 1] |= FLAG;
+            let got = tree.restore(Portable, b, at(&words, &tie));
+            let end = ((b + 1) * LEAF).min(n);
+            let (k, i) = brute(&words[b * LEAF..end], &tie[b * LEAF..end], 0);
+            assert_eq!(got, (k, b * LEAF + i));
+        }
+        assert_eq!(tree.root(), brute(&words, &tie, 0));
     }
 }
