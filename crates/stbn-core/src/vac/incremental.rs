@@ -119,7 +119,7 @@ impl VoidAndCluster {
             let mut words = None;
             if resume.is_none() {
                 // Phase 1 on the second core beside phase 2 on one thread, then the split.
-                let (phase1, ranks, hand) = self.run_all(&win, &tie, &pattern, true, observer)?;
+                let (phase1, ranks, hand) = self.run_all(&win, &tie, pattern, true, observer)?;
                 let order = phase1.snapshot().0;
                 let Some(h) = hand else {
                     return self.finish(start, order, ranks, observer);
@@ -135,8 +135,6 @@ impl VoidAndCluster {
                 });
                 words = Some(h.words);
             }
-            // Only a fresh relaxation reads the initial pattern.
-            drop(pattern);
             let (order, ranks) = match &mut resume {
                 Some(st) => (std::mem::take(&mut st.order), std::mem::take(&mut st.ranks)),
                 None => (Vec::new(), vec![u32::MAX; n]),
@@ -166,7 +164,7 @@ impl VoidAndCluster {
                     (shared, ranks)
                 }
                 None => {
-                    let (phase1, ranks, _) = self.run_all(&win, &tie, &pattern, false, observer)?;
+                    let (phase1, ranks, _) = self.run_all(&win, &tie, pattern, false, observer)?;
                     (phase1, ranks)
                 }
             };
@@ -204,7 +202,7 @@ impl VoidAndCluster {
         &self,
         win: &Window,
         tie: &[u32],
-        pattern: &[u32],
+        pattern: Vec<u32>,
         hand_over: bool,
         observer: &mut dyn Observer,
     ) -> Result<(Phase1, Vec<u32>, Option<Handover>), CoreError> {
@@ -215,7 +213,7 @@ impl VoidAndCluster {
             config: self,
             win,
             tie,
-            pattern,
+            pattern: &pattern,
             split: &relax_split,
             ones,
             resume: None,
@@ -223,6 +221,8 @@ impl VoidAndCluster {
             handed_over: false,
         };
         let (words, voids, clusters) = split::relax(&shared, observer)?;
+        // Its cells are in the words now; the phases never read it.
+        drop(pattern);
         let mut ranks = vec![u32::MAX; n];
         let shared = Phase1::new(ones, &[]);
         let p1 = Some((words.copy(), clusters, 0));
