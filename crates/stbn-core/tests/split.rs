@@ -94,6 +94,30 @@ fn states_of_a_split_search_resume_in_either_mode() {
     }
 }
 
+#[test]
+fn every_case_resumed_split_from_one_threads_states_gives_its_ranks() {
+    // A fresh split run hands over wherever phase 1 happens to end; resuming from a state
+    // takes the split path at a known rank, whatever the threads' timing.
+    for b in cases() {
+        let one = b.clone().threads(1).build().unwrap();
+        let two = b.threads(2).build().unwrap();
+        let dims = one.shape().dims().to_vec();
+        let mut keep = Keep::default();
+        let whole = one.generate(&mut keep).unwrap();
+        for s in keep.0 {
+            let ResumeState::VoidAndCluster(s) = s else {
+                panic!("a void-and-cluster run sent another state")
+            };
+            let done = s.done();
+            assert_eq!(
+                two.resume(s, &mut Silent).unwrap(),
+                whole,
+                "{dims:?}, {done}"
+            );
+        }
+    }
+}
+
 /// Cancels at the `k`-th progress report.
 struct CancelAt(usize);
 

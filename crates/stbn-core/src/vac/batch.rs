@@ -74,8 +74,9 @@ fn step<I: Isa, const CLUSTER: bool>(
     let withdrawn = m;
     m = search.confirm(&mine[..withdrawn]);
     let mut theirs = [(u32::MAX, 0usize); BATCH];
-    // A full list may go on beyond what it shows: the merge stops where it ends.
-    let full_m = withdrawn == k || m < withdrawn;
+    // A full list may go on beyond what it shows (the tree still holds candidates, such as
+    // a withdrawn block's next best): the merge stops where it ends.
+    let full_m = m == k || search.best().0 != u32::MAX;
     let (t, full_t) = link.trade_list(&mine[..m], full_m, &mut theirs)?;
     let flip = Search::<I, CLUSTER>::FLIP;
     let win = search.win;
