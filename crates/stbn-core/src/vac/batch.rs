@@ -73,6 +73,18 @@ fn step<I: Isa, const CLUSTER: bool>(
     }
     let withdrawn = m;
     m = search.confirm(&mine[..withdrawn]);
+    if m < withdrawn {
+        // Cut short by a block's next best: the rest one at a time, their lines now loaded.
+        while m < k {
+            let (key, c) = search.best();
+            if key == u32::MAX {
+                break;
+            }
+            mine[m] = (key, c);
+            m += 1;
+            search.pop(c);
+        }
+    }
     let mut theirs = [(u32::MAX, 0usize); BATCH];
     // A full list may go on beyond what it shows (the tree still holds candidates, such as
     // a withdrawn block's next best): the merge stops where it ends.

@@ -241,7 +241,20 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         valid
     }
 
-    /// Makes a cell [`Self::confirm`] took out of the candidates one again, without its
+    /// Takes `cell`, the root, out of the candidates without its update (its key only
+    /// grows), so that the tree's root is the next best of the present keys.
+    #[inline(always)]
+    pub(super) fn pop(&mut self, cell: usize) {
+        let words = self.words.all_mut();
+        Self::set_taken(words, cell, true);
+        let at = Cells {
+            words,
+            tie: self.tie,
+        };
+        self.tree.refresh_grown(self.isa, cell / LEAF, at);
+    }
+
+    /// Makes a cell [`Self::confirm`] or [`Self::pop`] took out of the candidates one again, without its
     /// update: its key only shrinks, so the cell is offered to the tree.
     #[inline(always)]
     pub(super) fn unpop(&mut self, cell: usize) {
