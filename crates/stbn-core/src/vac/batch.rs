@@ -48,6 +48,28 @@ impl Picks {
     }
 }
 
+/// Fills `list[from..]` with the search's best candidates in turn, each taken out of the
+/// tree by `take_out` before the next is read, and returns how many the list holds.
+#[inline(always)]
+fn best_into<'a, I: Isa, const CLUSTER: bool>(
+    search: &mut Search<'a, I, CLUSTER>,
+    list: &mut [Candidate],
+    from: usize,
+    take_out: impl Fn(&mut Search<'a, I, CLUSTER>, usize),
+) -> usize {
+    let mut m = from;
+    while m < list.len() {
+        let (key, c) = search.best();
+        if key == u32::MAX {
+            break;
+        }
+        list[m] = (key, c);
+        m += 1;
+        take_out(search, c);
+    }
+    m
+}
+
 /// Takes the next steps of a split search, at most `limit` (at least one while candidates
 /// remain), appending their cells to `out` in order.
 #[inline(always)]
@@ -61,29 +83,11 @@ fn step<I: Isa, const CLUSTER: bool>(
 ) -> Result<(), CoreError> {
     let k = limit.min(BATCH);
     let mut mine = [(u32::MAX, 0usize); BATCH];
-    let mut m = 0;
-    while m < k {
-        let (key, c) = search.best();
-        if key == u32::MAX {
-            break;
-        }
-        mine[m] = (key, c);
-        m += 1;
-        search.withdraw(c);
-    }
-    let withdrawn = m;
-    m = search.confirm(&mine[..withdrawn]);
+    let withdrawn = best_into(search, &mut mine[..k], 0, Search::withdraw);
+    let mut m = search.confirm(&mine[..withdrawn]);
     if m < withdrawn {
         // Cut short by a block's next best: the rest one at a time, their lines now loaded.
-        while m < k {
-            let (key, c) = search.best();
-            if key == u32::MAX {
-                break;
-            }
-            mine[m] = (key, c);
-            m += 1;
-            search.pop(c);
-        }
+        m = best_into(search, &mut mine[..k], m, Search::pop);
     }
     let mut theirs = [(u32::MAX, 0usize); BATCH];
     // A full list may go on beyond what it shows (the tree still holds candidates, such as

@@ -2,7 +2,7 @@
 //! (turning a cell on or off, then repairing the trees over the blocks the part owns).
 
 use super::parts::{Candidate, better};
-use super::simd::Isa;
+use super::simd::{Isa, LINE};
 use super::tree::Part;
 use super::tree::{Cells, FLAG, LEAF, MinTree};
 use super::window::{Scratch, Window};
@@ -202,9 +202,9 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
     #[inline(always)]
     pub(super) fn withdraw(&mut self, cell: usize) {
         let b = cell / LEAF;
-        let block = &self.words.all()[b * LEAF..(b + 1) * LEAF];
-        for line in block.chunks(16) {
-            self.isa.prefetch(&line[0]);
+        let words = self.words.all();
+        for at in (b * LEAF..((b + 1) * LEAF).min(self.words.cells)).step_by(LINE) {
+            self.isa.prefetch(&words[at]);
         }
         self.tree.withdraw(self.isa, b, self.tie);
     }
@@ -219,10 +219,8 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         let mut runner_up: Candidate = (u32::MAX, 0);
         let mut valid = withdrawn.len();
         for (i, &cand) in withdrawn.iter().enumerate() {
-            if i < valid
-                && runner_up.0 != u32::MAX
-                && better(runner_up, cand, flip, self.tie) == runner_up
-            {
+            // No runner-up yet (key u32::MAX) never beats a candidate.
+            if i < valid && better(runner_up, cand, flip, self.tie) == runner_up {
                 valid = i;
             }
             let words = self.words.all_mut();
@@ -254,8 +252,8 @@ impl<'a, I: Isa, const CLUSTER: bool> Search<'a, I, CLUSTER> {
         self.tree.refresh_grown(self.isa, cell / LEAF, at);
     }
 
-    /// Makes a cell [`Self::confirm`] or [`Self::pop`] took out of the candidates one again, without its
-    /// update: its key only shrinks, so the cell is offered to the tree.
+    /// Makes a cell [`Self::confirm`] or [`Self::pop`] took out of the candidates one again,
+    /// without its update: its key only shrinks, so the cell is offered to the tree.
     #[inline(always)]
     pub(super) fn unpop(&mut self, cell: usize) {
         let words = self.words.all_mut();

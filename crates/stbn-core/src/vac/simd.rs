@@ -10,6 +10,9 @@
 /// Words per vector step: one leaf block, one padded row piece.
 pub(crate) const LANES: usize = 16;
 
+/// Words per 64-byte cache line: the step between two prefetches of a long run.
+pub(crate) const LINE: usize = 16;
+
 /// The vector operations of the hot loops.
 pub(crate) trait Isa: Copy {
     /// `dst[i] ± w[i]` (wrapping) over whole blocks of [`LANES`] words.

@@ -5,10 +5,7 @@
 //! wrapped pieces.
 
 use super::{Row, Run, Window};
-use crate::vac::simd::{Isa, LANES};
-
-/// Cells between two prefetches of a long run: one 64-byte line.
-const LINE: usize = 16;
+use crate::vac::simd::{Isa, LANES, LINE};
 
 impl Run {
     /// Asks for every cache line of the run.
